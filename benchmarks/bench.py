@@ -7,7 +7,7 @@ Prints two tables of medians:
    (``method="sympy"``), the certified closed form (``method="fast"``, sympy
    objects included), and Singular's ``std`` through passagemath's
    libsingular when ``passagemath-singular`` is importable;
-2. the numeric batch solver (:func:`rpr3.batch.solve_batch`) on the legs of
+2. the numeric batch solver (:func:`rpr3.numeric.batch.solve_batch`) on the legs of
    random poses, for the paper's geometry and a six-mode one, at
    N = 1e4 and 1e5, and a 400 x 400 assembly-mode map.
 """
@@ -24,12 +24,12 @@ import numba
 import numpy as np
 import sympy
 
-from rpr3.batch import count_batch, solve_batch
-from rpr3.elimination import reduced_basis
-from rpr3.gallery import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, TEN_DIGIT_LEGS
-from rpr3.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
-from rpr3.ideal import PositionIdeal, position_ideal
-from rpr3.modemap import assembly_mode_counts
+from rpr3.numeric.batch import count_batch, solve_batch
+from rpr3.exact.groebner import reduced_basis
+from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, TEN_DIGIT_LEGS
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from rpr3.core.ideal import PositionIdeal, position_ideal
+from rpr3.numeric.modemap import assembly_mode_counts
 
 CASES = {
     "paper example 1": (PAPER_EXAMPLES["example1"], PAPER_GEOMETRY),

@@ -2,25 +2,25 @@
 
 The modules follow the paper:
 
-- :mod:`rpr3.numbers`: exact Gaussian rationals and the parsing of input;
-- :mod:`rpr3.geometry`: base, platform and legs of a 3-RPR;
-- :mod:`rpr3.inversion`: inversion in a circle (Theorem 1, Corollary 1, Proposition 1);
-- :mod:`rpr3.polynomials`: conjugate reciprocal, self-inversive and self-reciprocal polynomials;
-- :mod:`rpr3.ideal`: the position ideal ``I = <f1, ..., f8>`` over Q(i);
-- :mod:`rpr3.elimination`: reduced lex Groebner basis, elimination ideals, triangular solve;
-- :mod:`rpr3.postures`: real postures, in degrees, and the platform joints;
+- :mod:`rpr3.core.numbers`: exact Gaussian rationals and the parsing of input;
+- :mod:`rpr3.core.geometry`: base, platform and legs of a 3-RPR;
+- :mod:`rpr3.exact.inversion`: inversion in a circle (Theorem 1, Corollary 1, Proposition 1);
+- :mod:`rpr3.exact.selfinversive`: conjugate reciprocal, self-inversive and self-reciprocal polynomials;
+- :mod:`rpr3.core.ideal`: the position ideal ``I = <f1, ..., f8>`` over Q(i);
+- :mod:`rpr3.exact.groebner`: reduced lex Groebner basis, elimination ideals, triangular solve;
+- :mod:`rpr3.exact.postures`: real postures, in degrees, and the platform joints;
 - :mod:`rpr3.cli`: the command line ``python -m rpr3``.
 
 and go beyond it (chapter "Beyond the paper"):
 
-- :mod:`rpr3.sextic`, :mod:`rpr3.gaussian_poly`, :mod:`rpr3.fastbasis`: the
+- :mod:`rpr3.exact.sextic`, :mod:`rpr3.exact.gausspoly`, :mod:`rpr3.exact.shape`: the
   eliminant in closed form and the reduced basis without Buchberger;
-- :mod:`rpr3.circle_roots`, :mod:`rpr3.quotient`, :mod:`rpr3.counting`: the
+- :mod:`rpr3.exact.circle`, :mod:`rpr3.exact.quotient`, :mod:`rpr3.exact.counting`: the
   exact number of real assembly modes;
-- :mod:`rpr3.batch` (with :mod:`rpr3.batch_kernel`) and :mod:`rpr3.modemap`:
+- :mod:`rpr3.numeric.batch` (with :mod:`rpr3.numeric.kernel`) and :mod:`rpr3.numeric.modemap`:
   numeric postures of many leg triples at once, and assembly-mode maps (import
   them explicitly: they load a compiled kernel);
-- :mod:`rpr3.gallery`: manipulators with six modes, a singular pose, and more.
+- :mod:`rpr3.core.designs`: manipulators with six modes, a singular pose, and more.
 
 Examples
 --------
@@ -29,12 +29,12 @@ Examples
 >>> len(sol.postures), sol.self_inversive_factor
 (4, 1)
 """
-from .elimination import Elimination, ExtensionStep, NumericalFailure, eliminate, elimination_basis, reduced_basis
-from .geometry import GEOMETRIES, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
-from .ideal import VARIABLE_NAMES, VARIABLES, PositionIdeal, position_ideal
-from .inversion import are_harmonic_conjugates, harmonic_ratios, inversion_relation, invert, invert_unit
-from .numbers import InputError, gaussian, positive_rational
-from .polynomials import (
+from .exact.groebner import Elimination, ExtensionStep, NumericalFailure, eliminate, elimination_basis, reduced_basis
+from .core.geometry import GEOMETRIES, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
+from .core.ideal import VARIABLE_NAMES, VARIABLES, PositionIdeal, position_ideal
+from .exact.inversion import are_harmonic_conjugates, harmonic_ratios, inversion_relation, invert, invert_unit
+from .core.numbers import InputError, gaussian, positive_rational
+from .exact.selfinversive import (
     RootClassification,
     classify_roots,
     conjugate_reciprocal,
@@ -43,8 +43,8 @@ from .polynomials import (
     reciprocal,
     self_inversive_factor,
 )
-from .counting import ModeCount, count_real_postures
-from .postures import Posture, Solution, is_real_point, pose_legs, solve
+from .exact.counting import ModeCount, count_real_postures
+from .exact.postures import Posture, Solution, is_real_point, pose_legs, solve
 
 __all__ = [
     # numbers and geometry

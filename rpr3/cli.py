@@ -16,12 +16,12 @@ from typing import Sequence
 
 import numpy as np
 
-from .counting import ModeCount, count_real_postures
-from .elimination import NumericalFailure
-from .geometry import Geometry, geometry_by_name, load_geometry, parse_legs
-from .ideal import VARIABLE_NAMES
-from .numbers import InputError, positive_rational
-from .postures import Solution, solve
+from .exact.counting import ModeCount, count_real_postures
+from .exact.groebner import NumericalFailure
+from .core.geometry import Geometry, geometry_by_name, load_geometry, parse_legs
+from .core.ideal import VARIABLE_NAMES
+from .core.numbers import InputError, positive_rational
+from .exact.postures import Solution, solve
 
 __all__ = ["main", "build_parser"]
 
@@ -50,7 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
     p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_b")
     p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_c")
-    p.add_argument("--n", required=True, metavar="N", help="samples per axis (see rpr3.modemap.MAX_SAMPLES)")
+    p.add_argument("--n", required=True, metavar="N", help="samples per axis (see rpr3.numeric.modemap.MAX_SAMPLES)")
     p.add_argument("--svg", required=True, metavar="OUT", help="the SVG file to write")
     p.add_argument("--json", action="store_true", help="print a JSON summary instead of a line")
     return parser
@@ -128,8 +128,8 @@ def _map_range(values: Sequence[str], name: str) -> tuple[float, float]:
 def _map(args: argparse.Namespace) -> dict[str, object]:
     """Run ``map``: validate everything first, then compute, draw and write."""
     # Imported here: the compiled kernel and matplotlib would slow every other command's start.
-    from .figures import assembly_mode_map_figure, save_svg
-    from .modemap import MAX_SAMPLES, assembly_mode_counts
+    from .plot.figures import assembly_mode_map_figure, save_svg
+    from .numeric.modemap import MAX_SAMPLES, assembly_mode_counts
 
     geometry = _geometry(args.geometry)
     sa = float(positive_rational(args.sa, "--sa"))

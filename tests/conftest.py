@@ -2,7 +2,7 @@ from pathlib import Path
 
 import pytest
 
-from rpr3.paper import load_paper_values
+from rpr3.paper.transcription import load_paper_values
 
 ROOT = Path(__file__).resolve().parent.parent
 

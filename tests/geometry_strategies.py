@@ -7,7 +7,7 @@ import math
 from hypothesis import strategies as st
 from sympy import Rational
 
-from rpr3.geometry import Geometry
+from rpr3.core.geometry import Geometry
 
 
 def _gaussian(bound: int) -> st.SearchStrategy:

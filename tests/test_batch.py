@@ -9,12 +9,12 @@ import pytest
 from hypothesis import given, settings
 
 from geometry_strategies import geometry_and_legs
-from rpr3.batch import MAX_POSTURES, count_batch, solve_batch
-from rpr3.counting import count_real_postures
-from rpr3.gallery import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
+from rpr3.numeric.batch import MAX_POSTURES, count_batch, solve_batch
+from rpr3.exact.counting import count_real_postures
+from rpr3.core.designs import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
                           SIX_MODE_GEOMETRY, SIX_MODE_LEGS)
-from rpr3.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from rpr3.postures import solve
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from rpr3.exact.postures import solve
 
 
 def floats(legs) -> list[float]:

@@ -6,7 +6,7 @@ import pytest
 import sympy
 
 from rpr3.cli import main
-from rpr3.ideal import VARIABLE_NAMES
+from rpr3.core.ideal import VARIABLE_NAMES
 
 
 def run(capsys, *args):

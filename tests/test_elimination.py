@@ -1,10 +1,10 @@
 import pytest
 from sympy import I, Poly, QQ_I, Rational
 
-from rpr3.elimination import eliminate, elimination_basis, reduced_basis
-from rpr3.geometry import PAPER_EXAMPLES, Geometry
-from rpr3.ideal import VARIABLE_NAMES, VARIABLES, position_ideal
-from rpr3.paper import compare_basis, max_residual
+from rpr3.exact.groebner import eliminate, elimination_basis, reduced_basis
+from rpr3.core.geometry import PAPER_EXAMPLES, Geometry
+from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES, position_ideal
+from rpr3.paper.transcription import compare_basis, max_residual
 
 #: Coefficients where the paper's appendices differ from the recomputed basis.
 #: Each is checked below: the printed polynomial does not vanish on V(I).

@@ -1,4 +1,4 @@
-"""The errata machinery of rpr3.errata: every printed number against the recomputation."""
+"""The errata machinery of rpr3.paper.errata: every printed number against the recomputation."""
 import json
 from pathlib import Path
 from types import SimpleNamespace
@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from sympy import Rational
 
-from rpr3.errata import (
+from rpr3.paper.errata import (
     CATEGORIES,
     ERRATUM_KINDS,
     Erratum,
@@ -27,11 +27,11 @@ from rpr3.errata import (
     vertex_tolerance,
     write_errata,
 )
-from rpr3.formatting import DEGREE_DIGITS, format_complex
-from rpr3.geometry import PAPER_EXAMPLES
-from rpr3.numbers import gaussian
-from rpr3.paper_figures import PAPER_S, example_solution, postures_in_paper_order
-from rpr3.postures import solve
+from rpr3.display.formatting import DEGREE_DIGITS, format_complex
+from rpr3.core.geometry import PAPER_EXAMPLES
+from rpr3.core.numbers import gaussian
+from rpr3.paper.figures import PAPER_S, example_solution, postures_in_paper_order
+from rpr3.exact.postures import solve
 
 ROOT = Path(__file__).resolve().parent.parent
 ERRATA_JSON = ROOT / "book" / "data" / "errata.json"

@@ -7,15 +7,15 @@ from hypothesis import given, settings
 from sympy import QQ_I, groebner
 
 from geometry_strategies import geometry_and_legs
-from rpr3.elimination import METHODS, eliminate, reduced_basis
-from rpr3.fastbasis import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
-from rpr3.gallery import (GENERAL_GEOMETRY, GENERAL_LEGS, NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS,
+from rpr3.exact.groebner import METHODS, eliminate, reduced_basis
+from rpr3.exact.shape import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
+from rpr3.core.designs import (GENERAL_GEOMETRY, GENERAL_LEGS, NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS,
                           SINGULAR_GEOMETRY, SINGULAR_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TEN_DIGIT_LEGS,
                           TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
-from rpr3.gaussian_poly import GaussPoly
-from rpr3.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from rpr3.ideal import VARIABLES, position_ideal
-from rpr3.postures import solve
+from rpr3.exact.gausspoly import GaussPoly
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from rpr3.core.ideal import VARIABLES, position_ideal
+from rpr3.exact.postures import solve
 
 CASES = {
     "paper example 1": (PAPER_GEOMETRY, PAPER_EXAMPLES["example1"]),

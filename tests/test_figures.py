@@ -1,7 +1,7 @@
-"""Tests of rpr3.figures: what each figure draws, and byte-stable SVG output.
+"""Tests of rpr3.plot.figures: what each figure draws, and byte-stable SVG output.
 
 Figures are checked through their artists (labelled as documented in
-rpr3.figures), never against committed figure files.
+rpr3.plot.figures), never against committed figure files.
 """
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from matplotlib.figure import Figure
 
-from rpr3.figures import (
+from rpr3.plot.figures import (
     COUNT_COLORS,
     assembly_mode_map_figure,
     posture_axes,

@@ -3,8 +3,8 @@ import json
 import pytest
 from sympy import I, Rational
 
-from rpr3.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
-from rpr3.numbers import InputError
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
+from rpr3.core.numbers import InputError
 
 PAPER_JSON = {"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}
 

@@ -1,9 +1,9 @@
 import pytest
 from sympy import I, QQ_I, Rational, conjugate, expand
 
-from rpr3.geometry import PAPER_GEOMETRY, Geometry
-from rpr3.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable, position_ideal
-from rpr3.numbers import InputError
+from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
+from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable, position_ideal
+from rpr3.core.numbers import InputError
 
 cis_a, cis_b, cis_c, cis_alpha, cisbar_a, cisbar_b, cisbar_c, cisbar_alpha = VARIABLES
 

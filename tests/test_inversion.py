@@ -4,7 +4,7 @@ import sympy
 from hypothesis import given, strategies as st
 from sympy import I, Rational, conjugate, simplify
 
-from rpr3.inversion import are_harmonic_conjugates, harmonic_ratios, invert, invert_unit, inversion_relation
+from rpr3.exact.inversion import are_harmonic_conjugates, harmonic_ratios, invert, invert_unit, inversion_relation
 
 finite = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
 gauss = st.builds(lambda p, q: p + q * I, st.fractions(max_denominator=1000).map(lambda f: Rational(f.numerator, f.denominator)),

@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rpr3.batch import count_batch
-from rpr3.gallery import SIX_MODE_GEOMETRY
-from rpr3.geometry import PAPER_GEOMETRY
-from rpr3.modemap import MAX_SAMPLES, assembly_mode_counts, assembly_mode_map
+from rpr3.numeric.batch import count_batch
+from rpr3.core.designs import SIX_MODE_GEOMETRY
+from rpr3.core.geometry import PAPER_GEOMETRY
+from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts, assembly_mode_map
 
 
 def test_counts_follow_the_meshgrid_layout() -> None:

@@ -5,7 +5,7 @@ import sympy
 from hypothesis import given, strategies as st
 from sympy import I, Rational
 
-from rpr3.numbers import MAX_DIGITS, InputError, gaussian, positive_rational
+from rpr3.core.numbers import MAX_DIGITS, InputError, gaussian, positive_rational
 
 
 @pytest.mark.parametrize("text, expected", [

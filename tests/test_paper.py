@@ -3,10 +3,10 @@ import re
 
 import pytest
 
-from rpr3.elimination import eliminate
-from rpr3.geometry import PAPER_EXAMPLES
-from rpr3.ideal import VARIABLE_NAMES, position_ideal
-from rpr3.paper import (
+from rpr3.exact.groebner import eliminate
+from rpr3.core.geometry import PAPER_EXAMPLES
+from rpr3.core.ideal import VARIABLE_NAMES, position_ideal
+from rpr3.paper.transcription import (
     compare_basis,
     compare_polynomials,
     parse_printed_complex,

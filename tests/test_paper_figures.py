@@ -4,8 +4,8 @@ from pathlib import Path
 import pytest
 
 from rpr3 import PAPER_EXAMPLES, solve
-from rpr3.figures import save_svg
-from rpr3.paper_figures import (
+from rpr3.plot.figures import save_svg
+from rpr3.paper.figures import (
     PAPER_FIGURES,
     PAPER_S,
     example_solution,
@@ -22,10 +22,10 @@ def test_committed_figure_is_what_the_code_draws(name, tmp_path):
     committed = FIGURES / name
     if not committed.exists():
         pytest.fail(f"book/figures/{name} is missing: run the chapter that writes it "
-                    f"(or rpr3.paper_figures.write_figures('book/figures', [{name!r}]))")
+                    f"(or rpr3.paper.figures.write_figures('book/figures', [{name!r}]))")
     (fresh,) = write_figures(tmp_path, [name])
     assert fresh.read_bytes() == committed.read_bytes(), (
-        f"book/figures/{name} differs from what rpr3.paper_figures draws now; re-run its chapter")
+        f"book/figures/{name} differs from what rpr3.paper.figures draws now; re-run its chapter")
 
 
 def test_write_figures_writes_every_figure_by_default(tmp_path):
@@ -56,7 +56,7 @@ def test_one_panel_per_real_posture(example, panels):
 
 
 def test_fig1_is_the_inversion_chapters_call(tmp_path):
-    from rpr3.figures import power_of_a_point_figure
+    from rpr3.plot.figures import power_of_a_point_figure
 
     a = save_svg(power_of_a_point_figure(0.5), tmp_path / "a.svg").read_bytes()
     b = save_svg(PAPER_FIGURES["fig1-power-of-a-point.svg"](), tmp_path / "b.svg").read_bytes()

@@ -6,7 +6,7 @@ import sympy
 from hypothesis import given, settings, strategies as st
 from sympy import I, Poly, QQ_I, Rational, Symbol, conjugate, expand
 
-from rpr3.polynomials import (
+from rpr3.exact.selfinversive import (
     classify_roots,
     conjugate_reciprocal,
     is_self_inversive,

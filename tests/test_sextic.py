@@ -7,12 +7,12 @@ from hypothesis import given, settings
 from sympy import QQ_I, Poly
 
 from geometry_strategies import geometry_and_legs
-from rpr3.elimination import reduced_basis
-from rpr3.gallery import GENERAL_GEOMETRY, GENERAL_LEGS
-from rpr3.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from rpr3.ideal import VARIABLES, position_ideal
-from rpr3.polynomials import self_inversive_factor
-from rpr3.sextic import LEG_MONOMIALS, leading_coefficient, sextic_parts, sextic_tensor, unimodular_factor
+from rpr3.exact.groebner import reduced_basis
+from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from rpr3.core.ideal import VARIABLES, position_ideal
+from rpr3.exact.selfinversive import self_inversive_factor
+from rpr3.exact.sextic import LEG_MONOMIALS, leading_coefficient, sextic_parts, sextic_tensor, unimodular_factor
 
 T = VARIABLES[-1]
 

@@ -10,7 +10,7 @@ itself, not as the nearest double, and a tie such as ``"0.125"`` goes to the
 even digit; ``-0.000`` is never shown.  A complex number whose imaginary part
 rounds to zero is shown as a real number, as the paper prints ``0.549``.
 
-Polynomials in the eight variables of :mod:`rpr3.ideal` are typeset in lex
+Polynomials in the eight variables of :mod:`rpr3.core.ideal` are typeset in lex
 order with :data:`VARIABLE_LATEX` (:func:`latex`, :func:`latex_terms`,
 :func:`latex_aligned`); :func:`markdown_table` builds the tables of the
 chapters and :func:`myst_markup` turns the plain names of the errata
@@ -32,7 +32,7 @@ from typing import Any
 import mpmath
 import sympy
 
-from .ideal import VARIABLE_NAMES, as_poly
+from ..core.ideal import VARIABLE_NAMES, as_poly
 
 __all__ = [
     "COMPLEX_DIGITS",
@@ -190,7 +190,7 @@ def latex_terms(poly: sympy.Expr | sympy.Poly) -> list[str]:
 
     Examples
     --------
-    >>> from rpr3.ideal import VARIABLES
+    >>> from rpr3.core.ideal import VARIABLES
     >>> latex_terms(VARIABLES[0] + (1 - sympy.I / 2) * VARIABLES[-1] - 3)
     ['{\\operatorname{cis}_{a}}', '+\\left(1 - \\frac{\\mathrm{i}}{2}\\right) {\\overline{\\operatorname{cis}}_{\\alpha}}', '-3']
     """
@@ -225,7 +225,7 @@ def latex(poly: sympy.Expr | sympy.Poly) -> str:
 
     Examples
     --------
-    >>> from rpr3.ideal import VARIABLES
+    >>> from rpr3.core.ideal import VARIABLES
     >>> latex(VARIABLES[-1] ** 2 - sympy.Rational(213, 50) * VARIABLES[-1] + 1)
     '{\\overline{\\operatorname{cis}}_{\\alpha}}^{2} - \\frac{213}{50} {\\overline{\\operatorname{cis}}_{\\alpha}} + 1'
     """
@@ -241,7 +241,7 @@ def latex_aligned(lhs: str, poly: sympy.Expr | sympy.Poly, per_line: int = 1) ->
 
     Examples
     --------
-    >>> from rpr3.ideal import VARIABLES
+    >>> from rpr3.core.ideal import VARIABLES
     >>> print(latex_aligned("g", VARIABLES[0] + VARIABLES[-1]))
     \begin{aligned}g &= {\operatorname{cis}_{a}}\\
       &\quad + {\overline{\operatorname{cis}}_{\alpha}}\end{aligned}
@@ -282,7 +282,7 @@ def _escape_markdown(text: str) -> str:
 
 
 def myst_markup(text: Any) -> str:
-    r"""Plain text (``cisbar_alpha``, ``V(I_7)``, ``g1``, as :mod:`rpr3.errata` writes it) as MyST with inline math.
+    r"""Plain text (``cisbar_alpha``, ``V(I_7)``, ``g1``, as :mod:`rpr3.paper.errata` writes it) as MyST with inline math.
 
     The names of the paper become ``$...$`` math; every other Markdown
     special character is escaped, so the result is safe in a table cell.

@@ -3,7 +3,7 @@
 A polynomial ``f = f_re + i f_im`` in ``Q(i)[t]`` is held as the pair of its
 real and imaginary parts, two ``flint.fmpq_poly``; every product, sum and
 remainder then runs in FLINT's C code, which is what makes the closed-form
-route of :mod:`rpr3.fastbasis` faster than a Buchberger run in sympy.
+route of :mod:`rpr3.exact.shape` faster than a Buchberger run in sympy.
 Inversion modulo a polynomial ``m`` of degree ``n`` solves one ``2n x 2n``
 rational linear system (multiplication by ``f`` on ``Q(i)[t]/(m)``, written
 over Q), so a non-invertible ``f`` shows up as a singular matrix rather than

@@ -1,10 +1,10 @@
 """The paper, checked: every printed number against the recomputation, and its errata.
 
-The printed values are read by :mod:`rpr3.paper` from their transcription
+The printed values are read by :mod:`rpr3.paper.transcription` from their transcription
 (``book/data/paper-values.json``).
 
 :func:`check_paper` solves the paper's two examples with
-:func:`rpr3.postures.solve` (it never solves anything itself) and compares
+:func:`rpr3.exact.postures.solve` (it never solves anything itself) and compares
 every printed number with the recomputed value: the Groebner basis
 coefficients of Appendices A and B and their in-text copies, ``V(I_7)``,
 ``V(I_6)``, ``V(I)``, the sets ``S``, the subfigure captions, the points of
@@ -22,10 +22,10 @@ Exact coefficients (fractions, per real and imaginary part):
   one in one digit (a changed digit, or two neighbours exchanged).
 
 Decimals, printed at the paper's precision
-(:data:`rpr3.formatting.COMPLEX_DIGITS` decimals for a part of a complex
-number, :data:`rpr3.formatting.DEGREE_DIGITS` for an angle in degrees).  A
+(:data:`rpr3.display.formatting.COMPLEX_DIGITS` decimals for a part of a complex
+number, :data:`rpr3.display.formatting.DEGREE_DIGITS` for an angle in degrees).  A
 value agrees when it equals, as a number, the recomputed value rounded to
-that precision by :func:`rpr3.formatting.round_decimal` (so ``0.63`` for
+that precision by :func:`rpr3.display.formatting.round_decimal` (so ``0.63`` for
 ``0.630`` and ``0.01-i`` for ``0.010-1.000i`` agree: trailing zeros dropped
 are not errata).  Otherwise:
 
@@ -43,14 +43,14 @@ are not errata).  Otherwise:
 Drawings (TikZ).  Each leg is drawn at one direction, the value most of its
 strokes along the leg use; that direction, and each platform edge angle, is
 compared with the recomputed angle rounded to
-:data:`~rpr3.formatting.DEGREE_DIGITS` decimals (a ``"rounding slip"`` if it
+:data:`~rpr3.display.formatting.DEGREE_DIGITS` decimals (a ``"rounding slip"`` if it
 is one, as a decimal).  Otherwise:
 
 - ``"drawing slip"``: a stroke that does not run along its leg's drawn
   direction (plus its offset of 0 or +-90 degrees) exactly; a leg direction
   or edge angle wrong by more than a rounding slip; a drawn length that is
   not the leg or edge length; a platform vertex farther from the recomputed
-  joint than rounding the angles to :data:`~rpr3.formatting.DEGREE_DIGITS`
+  joint than rounding the angles to :data:`~rpr3.display.formatting.DEGREE_DIGITS`
   decimals explains (see :func:`vertex_tolerance`); a point of Fig. 1 or a
   marker of Fig. 2 that is not where the mathematics puts it.
 
@@ -77,15 +77,15 @@ import mpmath
 import sympy
 from sympy import I, Poly, QQ_I
 
-from .elimination import elimination_basis
-from .formatting import COMPLEX_DIGITS, DEGREE_DIGITS, format_complex, format_degrees, format_fixed, round_decimal, to_decimal
-from .geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
-from .ideal import VARIABLES, VARIABLE_NAMES, leading_variable
-from .inversion import are_harmonic_conjugates, invert_unit
-from .numbers import gaussian, gaussian_to_complex
-from .paper import max_residual, parse_printed_complex, parse_printed_polynomial, split_printed_complex
-from .polynomials import classify_roots, is_self_inversive, is_self_reciprocal
-from .postures import is_real_point, solve
+from ..exact.groebner import elimination_basis
+from ..display.formatting import COMPLEX_DIGITS, DEGREE_DIGITS, format_complex, format_degrees, format_fixed, round_decimal, to_decimal
+from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from ..core.ideal import VARIABLES, VARIABLE_NAMES, leading_variable
+from ..exact.inversion import are_harmonic_conjugates, invert_unit
+from ..core.numbers import gaussian, gaussian_to_complex
+from .transcription import max_residual, parse_printed_complex, parse_printed_polynomial, split_printed_complex
+from ..exact.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
+from ..exact.postures import is_real_point, solve
 
 __all__ = [
     "ERRATUM_KINDS",
@@ -206,7 +206,7 @@ class PaperCheck:
     checks : list of Check
         In the order of :data:`CATEGORIES`, then of the paper.
     solutions : dict
-        ``{"example1": Solution, "example2": Solution}`` from :func:`rpr3.postures.solve`.
+        ``{"example1": Solution, "example2": Solution}`` from :func:`rpr3.exact.postures.solve`.
     """
 
     checks: list[Check]
@@ -609,7 +609,7 @@ def _complex_notes(printed: str, true: Any) -> list[str]:
 
 
 def _recompute(values: Mapping[str, Any]) -> dict[str, Any]:
-    """The paper's two examples, solved by :func:`rpr3.postures.solve` with the transcribed legs."""
+    """The paper's two examples, solved by :func:`rpr3.exact.postures.solve` with the transcribed legs."""
     return {ex: solve(values[ex]["legs"], PAPER_GEOMETRY) for ex in _EXAMPLES}
 
 
@@ -1053,9 +1053,9 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
 
     Parameters
     ----------
-    values : the transcription, as :func:`rpr3.paper.load_paper_values` reads it
+    values : the transcription, as :func:`rpr3.paper.transcription.load_paper_values` reads it
     solutions : optional ``{"example1": Solution, "example2": Solution}``
-        From :func:`rpr3.postures.solve` on the paper's legs; solved here if
+        From :func:`rpr3.exact.postures.solve` on the paper's legs; solved here if
         not given.
 
     Returns

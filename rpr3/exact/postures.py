@@ -16,11 +16,11 @@ import mpmath
 import numpy as np
 import sympy
 
-from .elimination import Elimination, eliminate
-from .geometry import Geometry, PAPER_GEOMETRY, parse_legs
-from .ideal import VARIABLES, PositionIdeal, position_ideal
-from .numbers import gaussian_to_complex
-from .polynomials import self_inversive_factor
+from .groebner import Elimination, eliminate
+from ..core.geometry import Geometry, PAPER_GEOMETRY, parse_legs
+from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
+from ..core.numbers import gaussian_to_complex
+from .selfinversive import self_inversive_factor
 
 __all__ = [
     "REAL_TOL",
@@ -198,10 +198,10 @@ def solve(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY, method: s
 
     Parameters
     ----------
-    legs : three positive rationals ``(s_a, s_b, s_c)`` (see :func:`rpr3.geometry.parse_legs`)
+    legs : three positive rationals ``(s_a, s_b, s_c)`` (see :func:`rpr3.core.geometry.parse_legs`)
     geometry : Geometry, default the paper's
     method : {"fast", "sympy"}
-        Route to the reduced basis, see :func:`rpr3.elimination.reduced_basis`.
+        Route to the reduced basis, see :func:`rpr3.exact.groebner.reduced_basis`.
 
     Returns
     -------

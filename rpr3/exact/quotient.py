@@ -25,8 +25,8 @@ import sympy
 from sympy import QQ, QQ_I, Poly
 from sympy.polys.matrices import DomainMatrix
 
-from .circle_roots import sturm_count
-from .ideal import VARIABLES
+from .circle import sturm_count
+from ..core.ideal import VARIABLES
 
 __all__ = ["standard_monomials", "multiplication_matrices", "point_count", "real_point_count"]
 
@@ -127,19 +127,19 @@ def point_count(basis: sympy.GroebnerBasis) -> int:
 def real_point_count(basis: sympy.GroebnerBasis) -> int | None:
     """Number of real postures of a zero-dimensional position ideal, or ``None``.
 
-    ``basis`` must be in :data:`rpr3.ideal.VARIABLES`.  ``None`` means that
+    ``basis`` must be in :data:`rpr3.core.ideal.VARIABLES`.  ``None`` means that
     none of the real linear forms tried separated the points (never seen:
     a generic form does).
 
     Examples
     --------
-    >>> from rpr3.ideal import position_ideal
-    >>> from rpr3.elimination import reduced_basis
+    >>> from rpr3.core.ideal import position_ideal
+    >>> from rpr3.exact.groebner import reduced_basis
     >>> real_point_count(reduced_basis(position_ideal([2, "7/2", "5/2"])))
     2
     """
     if tuple(basis.gens) != VARIABLES:
-        raise ValueError("expected a basis in rpr3.ideal.VARIABLES")
+        raise ValueError("expected a basis in rpr3.core.ideal.VARIABLES")
     mons, mats = multiplication_matrices(basis)
     dom, size = basis.domain, len(mons)
     points = _trace_rank(mons, mats, dom)

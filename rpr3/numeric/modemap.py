@@ -3,8 +3,8 @@
 For a fixed ``s_a`` the plane of ``(s_b, s_c)`` splits into regions of 0, 2,
 4 or 6 real postures (roots on the unit circle come and go in pairs), whose
 borders are the singular configurations.  :func:`assembly_mode_counts`
-samples it with :func:`rpr3.batch.count_batch`; :func:`assembly_mode_map`
-draws it with :func:`rpr3.figures.assembly_mode_map_figure`.
+samples it with :func:`rpr3.numeric.batch.count_batch`; :func:`assembly_mode_map`
+draws it with :func:`rpr3.plot.figures.assembly_mode_map_figure`.
 """
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .batch import count_batch
-from .figures import assembly_mode_map_figure
-from .geometry import Geometry, PAPER_GEOMETRY
+from ..plot.figures import assembly_mode_map_figure
+from ..core.geometry import Geometry, PAPER_GEOMETRY
 
 __all__ = ["MAX_SAMPLES", "assembly_mode_counts", "assembly_mode_map"]
 
@@ -52,7 +52,7 @@ def assembly_mode_counts(geometry: Geometry, sa: float, sb_range: tuple[float, f
 
 def assembly_mode_map(geometry: Geometry = PAPER_GEOMETRY, sa: float = 2.0, sb_range: tuple[float, float] = (1.0, 8.0),
                       sc_range: tuple[float, float] = (1.0, 8.0), n: int = 400, *, title: str | None = None) -> Figure:
-    """The assembly-mode map as a figure (save it with :func:`rpr3.figures.save_svg`).
+    """The assembly-mode map as a figure (save it with :func:`rpr3.plot.figures.save_svg`).
 
     Examples
     --------

@@ -13,13 +13,13 @@ from the coordinates the paper prints:
 
 :data:`PAPER_FIGURES` maps the file names committed under ``book/figures/``
 to these builders and :func:`write_figures` saves them with
-:func:`rpr3.figures.save_svg`.
+:func:`rpr3.plot.figures.save_svg`.
 
 Examples
 --------
 >>> sorted(PAPER_FIGURES)[:2]
 ['fig1-power-of-a-point.svg', 'fig2-eliminant-roots.svg']
->>> from rpr3.formatting import format_degrees
+>>> from rpr3.display.formatting import format_degrees
 >>> [format_degrees(a) for a in postures_in_paper_order("example1")[1].angles]
 ['95.33', '163.30', '-63.17', '-19.18']
 """
@@ -32,11 +32,11 @@ from collections.abc import Callable, Sequence
 from matplotlib.figure import Figure
 
 from .errata import match_printed, posture_distance
-from .figures import postures_figure, power_of_a_point_figure, save_svg, unit_circle_roots_figure
-from .formatting import format_degrees
-from .geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from .numbers import gaussian_to_complex
-from .postures import Posture, Solution, solve
+from ..plot.figures import postures_figure, power_of_a_point_figure, save_svg, unit_circle_roots_figure
+from ..display.formatting import format_degrees
+from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from ..core.numbers import gaussian_to_complex
+from ..exact.postures import Posture, Solution, solve
 
 __all__ = [
     "PAPER_S",
@@ -72,12 +72,12 @@ EXAMPLE_NAMES: dict[str, str] = {"example1": "Example 1", "example2": "Example 2
 
 @functools.lru_cache(maxsize=None)
 def example_solution(example: str) -> Solution:
-    """:func:`rpr3.postures.solve` for one of the paper's examples, computed once per process.
+    """:func:`rpr3.exact.postures.solve` for one of the paper's examples, computed once per process.
 
     Parameters
     ----------
     example : str
-        ``"example1"`` or ``"example2"`` (a key of :data:`rpr3.geometry.PAPER_EXAMPLES`).
+        ``"example1"`` or ``"example2"`` (a key of :data:`rpr3.core.geometry.PAPER_EXAMPLES`).
 
     Raises
     ------
@@ -98,8 +98,8 @@ def postures_in_paper_order(example: str) -> list[Posture]:
     """The real postures of ``example`` in the order of the paper's ``S``.
 
     The printed tuples of :data:`PAPER_S` are paired with the recomputed
-    postures by :func:`rpr3.errata.match_printed`, scored by
-    :func:`rpr3.errata.posture_distance`, as the errata check pairs them;
+    postures by :func:`rpr3.paper.errata.match_printed`, scored by
+    :func:`rpr3.paper.errata.posture_distance`, as the errata check pairs them;
     postures the paper does not list would follow in the solver's order.
 
     Examples
@@ -132,7 +132,7 @@ def figure_power_of_a_point() -> Figure:
     """Fig. 1: ``Z = 1/2``, its inverse ``Z' = 2`` in the unit circle, and ``X, Y``.
 
     The same call as the inversion chapter's,
-    :func:`rpr3.figures.power_of_a_point_figure` with ``z = 0.5``, so both
+    :func:`rpr3.plot.figures.power_of_a_point_figure` with ``z = 0.5``, so both
     write the same bytes.
 
     Examples
@@ -147,7 +147,7 @@ def figure_eliminant_roots() -> Figure:
     """Fig. 2: the roots of both eliminants, ``V(I_7)`` of each example, and the unit circle.
 
     Example 1 (roots of ``g8``) in black circles, example 2 (roots of
-    ``h8``) in grey squares, from :attr:`rpr3.postures.Solution.roots`.
+    ``h8``) in grey squares, from :attr:`rpr3.exact.postures.Solution.roots`.
 
     Examples
     --------
@@ -163,7 +163,7 @@ def figure_eliminant_roots() -> Figure:
 def figure_postures(example: str) -> Figure:
     """Figs. 3 and 4: one panel per real posture of ``example``, in the paper's order.
 
-    Drawn by :func:`rpr3.figures.postures_figure` from the recomputed platform
+    Drawn by :func:`rpr3.plot.figures.postures_figure` from the recomputed platform
     joints, each panel captioned with the recomputed angles
     (:func:`posture_caption`).
 

@@ -1,7 +1,7 @@
 """Groebner elimination: the reduced lex basis, elimination ideals, triangular solve.
 
 The reduced basis comes from the certified closed form of
-:mod:`rpr3.fastbasis` when the last variable separates the solutions, and
+:mod:`rpr3.exact.shape` when the last variable separates the solutions, and
 from sympy's Buchberger algorithm otherwise or on request (``method``).
 
 With the lex order ``cis_a > ... > cisbar_alpha`` the reduced Groebner basis
@@ -28,9 +28,9 @@ import mpmath
 import sympy
 from sympy import Poly, QQ_I, groebner
 
-from .fastbasis import NotInShapePosition, shape_basis
-from .ideal import VARIABLES, PositionIdeal
-from .numbers import gaussian_to_mpc
+from .shape import NotInShapePosition, shape_basis
+from ..core.ideal import VARIABLES, PositionIdeal
+from ..core.numbers import gaussian_to_mpc
 
 __all__ = [
     "METHODS",
@@ -53,7 +53,7 @@ _SAME_POINT_TOL = mpmath.mpf(10) ** -12
 
 
 #: Routes to the reduced basis, the certified closed form of
-#: :mod:`rpr3.fastbasis` (falling back to sympy when it does not apply), or
+#: :mod:`rpr3.exact.shape` (falling back to sympy when it does not apply), or
 #: sympy's Buchberger algorithm throughout.
 METHODS: tuple[str, ...] = ("fast", "sympy")
 
@@ -69,14 +69,14 @@ def reduced_basis(ideal: PositionIdeal, method: str = "fast") -> sympy.GroebnerB
     ----------
     ideal : PositionIdeal
     method : {"fast", "sympy"}
-        ``"fast"``: the closed-form shape basis of :mod:`rpr3.fastbasis`,
+        ``"fast"``: the closed-form shape basis of :mod:`rpr3.exact.shape`,
         which proves itself correct or hands over to sympy; ``"sympy"``:
         ``sympy.groebner(..., order='lex', domain=QQ_I)``.  Both return the
         same object, the reduced basis being unique.
 
     Examples
     --------
-    >>> from rpr3.ideal import position_ideal
+    >>> from rpr3.core.ideal import position_ideal
     >>> G = reduced_basis(position_ideal([2, "7/2", "5/2"]))
     >>> len(G.exprs), G.exprs[-1]
     (8, cisbar_alpha**4 - 213*cisbar_alpha**3/50 + 165857*cisbar_alpha**2/25600 - 213*cisbar_alpha/50 + 1)
@@ -104,7 +104,7 @@ def elimination_basis(basis: Sequence[Poly] | sympy.GroebnerBasis, level: int) -
 
     Examples
     --------
-    >>> from rpr3.ideal import position_ideal
+    >>> from rpr3.core.ideal import position_ideal
     >>> G = reduced_basis(position_ideal([2, "7/2", "5/2"]))
     >>> [p.as_expr().free_symbols for p in elimination_basis(G, 7)]
     [{cisbar_alpha}]
@@ -240,7 +240,7 @@ def eliminate(ideal: PositionIdeal, method: str = "fast") -> Elimination:
 
     Examples
     --------
-    >>> from rpr3.ideal import position_ideal
+    >>> from rpr3.core.ideal import position_ideal
     >>> e = eliminate(position_ideal([2, "7/2", "5/2"]))
     >>> e.status, len(e.variety), [s.level for s in e.steps], e.method
     ('finite', 4, [7, 6, 5, 4, 3, 2, 1, 0], 'fast')

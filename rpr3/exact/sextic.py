@@ -10,7 +10,7 @@ after ``x y = 1`` (``f5``) and a factor ``t``, two equations *linear* in
 
 with ``P_k = conj(p_k) t - conj(d_k)``, ``q_k = p_k - d_k t`` and
 ``c_k = (s_a**2 - s_k**2) t + q_k P_k`` (``p_k, d_k`` the platform and base
-sides of :mod:`rpr3.ideal`).  Cramer's rule gives
+sides of :mod:`rpr3.core.ideal`).  Cramer's rule gives
 
     s_a x = -N_x / (t D),   s_a y = -N_y / D,
 
@@ -33,7 +33,7 @@ paper's geometry, and ``u != 1`` for a general one.
 
 Leg lengths enter only through their squares, ``S`` is quadratic in them:
 :func:`sextic_tensor` gives the coefficients once per geometry for the
-vectorised solver of :mod:`rpr3.batch`.
+vectorised solver of :mod:`rpr3.numeric.batch`.
 """
 from __future__ import annotations
 
@@ -46,8 +46,8 @@ import sympy
 from flint import fmpq
 from sympy import conjugate, expand
 
-from .gaussian_poly import GaussPoly, gaussian_parts
-from .geometry import Geometry, parse_legs
+from .gausspoly import GaussPoly, gaussian_parts
+from ..core.geometry import Geometry, parse_legs
 
 __all__ = ["SexticParts", "sextic_parts", "exact_sextic_parts", "leading_coefficient", "unimodular_factor", "sextic_tensor", "LEG_MONOMIALS"]
 
@@ -105,7 +105,7 @@ def sextic_parts(legs: Sequence[object], geometry: Geometry) -> SexticParts:
 
     Examples
     --------
-    >>> from rpr3.geometry import PAPER_GEOMETRY
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
     >>> s = sextic_parts([2, "7/2", "5/2"], PAPER_GEOMETRY).sextic
     >>> s.degree(), s.conjugate_reciprocal() == s
     (6, True)
@@ -131,7 +131,7 @@ def leading_coefficient(geometry: Geometry) -> sympy.Expr:
 
     Examples
     --------
-    >>> from rpr3.geometry import PAPER_GEOMETRY
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
     >>> leading_coefficient(PAPER_GEOMETRY)
     28800
     """
@@ -145,7 +145,7 @@ def unimodular_factor(geometry: Geometry) -> sympy.Expr:
 
     Examples
     --------
-    >>> from rpr3.geometry import PAPER_GEOMETRY, Geometry
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
     >>> unimodular_factor(PAPER_GEOMETRY)
     1
     >>> unimodular_factor(Geometry(0, 6, "-4+3*I", 0, 2, "3*I"))
@@ -174,7 +174,7 @@ def sextic_tensor(geometry: Geometry) -> np.ndarray:
 
     Examples
     --------
-    >>> from rpr3.geometry import PAPER_GEOMETRY
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
     >>> T = sextic_tensor(PAPER_GEOMETRY)
     >>> u = np.array([4.0, 49 / 4, 25 / 4])
     >>> mono = np.array([np.prod(u ** np.array(e)) for e in LEG_MONOMIALS])

@@ -73,7 +73,7 @@ def position_ideal(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) 
 
     Parameters
     ----------
-    legs : three values read by :func:`rpr3.geometry.parse_legs`
+    legs : three values read by :func:`rpr3.core.geometry.parse_legs`
     geometry : Geometry, default the paper's
 
     Examples

@@ -1,11 +1,11 @@
 """Manipulators beyond the paper's: six assembly modes, a singular pose, a non-separating case.
 
-Each entry is a :class:`~rpr3.geometry.Geometry` with a triple of legs; the
+Each entry is a :class:`~rpr3.core.geometry.Geometry` with a triple of legs; the
 claims in the comments are checked exactly in ``tests/test_gallery.py``.
 
 Examples
 --------
->>> from rpr3.counting import count_real_postures
+>>> from rpr3.exact.counting import count_real_postures
 >>> count_real_postures(SIX_MODE_LEGS, SIX_MODE_GEOMETRY).count
 6
 """
@@ -24,7 +24,7 @@ __all__ = [
 ]
 
 #: Six real assembly modes, all simple.  Found by scanning integer legs with
-#: :func:`rpr3.batch.count_batch` near the classical six-solution example of
+#: :func:`rpr3.numeric.batch.count_batch` near the classical six-solution example of
 #: Gosselin, Sefrioui and Richard (1992), rounded to integers, then checked exactly.
 SIX_MODE_GEOMETRY = Geometry(A=0, B=16, C="10*I", a=0, b=17, c="13+16*I")
 SIX_MODE_LEGS = (15, 16, 17)

@@ -12,7 +12,7 @@ to ``E(cisbar_alpha)`` gives ``conj(E)(cis_alpha)`` in ``I``, and
 ``cis_alpha = 1/t`` modulo ``f8``, so ``E*`` lies in ``I``, has the degree
 of ``E`` and is a multiple of it.)  ``u`` is ``1`` only in special
 geometries, such as the paper's, where ``E`` is then real as well;
-:func:`rpr3.sextic.unimodular_factor` gives it in closed form.
+:func:`rpr3.exact.sextic.unimodular_factor` gives it in closed form.
 
 **Real postures.**  A point of ``V(I)`` is a real posture exactly when
 ``sigma`` fixes it.  If ``cisbar_alpha`` separates the solutions (the
@@ -21,11 +21,11 @@ unit circle is sent by ``sigma`` to a point over ``1/conj(t) = t``, i.e. to
 itself: it is real.  Off-circle roots pair up as ``t, 1/conj(t)`` and give
 pairs of non-real points.  So the real assembly modes are the *distinct*
 roots of ``E`` on the circle, counted exactly by
-:func:`rpr3.circle_roots.count_circle_roots`, and a multiple root is a
+:func:`rpr3.exact.circle.count_circle_roots`, and a multiple root is a
 singular posture.  When ``cisbar_alpha`` does not separate (two postures
 with one orientation), a circle root can carry two real postures or a pair
 of non-real ones; :func:`count_real_postures` detects this and counts on the
-quotient algebra instead (:mod:`rpr3.quotient`).
+quotient algebra instead (:mod:`rpr3.exact.quotient`).
 """
 from __future__ import annotations
 
@@ -35,12 +35,12 @@ from typing import Sequence
 import sympy
 from sympy import QQ_I, Poly
 
-from .circle_roots import CircleRoot, circle_roots, count_circle_roots
-from .elimination import elimination_basis, reduced_basis
-from .fastbasis import NotInShapePosition, shape_basis
-from .geometry import Geometry, PAPER_GEOMETRY, parse_legs
-from .ideal import VARIABLES, PositionIdeal, position_ideal
-from .polynomials import self_inversive_factor
+from .circle import CircleRoot, circle_roots, count_circle_roots
+from .groebner import elimination_basis, reduced_basis
+from .shape import NotInShapePosition, shape_basis
+from ..core.geometry import Geometry, PAPER_GEOMETRY, parse_legs
+from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
+from .selfinversive import self_inversive_factor
 from .quotient import real_point_count
 
 __all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "is_shape_basis"]
@@ -190,7 +190,7 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
     >>> c = count_real_postures([2, "7/2", "5/2"])
     >>> c.count, c.separating, c.multiplicities, c.self_inversive_factor
     (2, True, [1, 1], 1)
-    >>> from rpr3.geometry import Geometry
+    >>> from rpr3.core.geometry import Geometry
     >>> singular = Geometry(-3, "-3-4*I", "-4*I", 1, "6/5+8/5*I", "2*I")
     >>> c = count_real_postures([4, 7, 6], singular)
     >>> c.count, c.multiplicities, c.singular

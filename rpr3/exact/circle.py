@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import sympy
 from sympy import QQ, QQ_I, I, Poly, Rational
 
-from .polynomials import self_inversive_factor
+from .selfinversive import self_inversive_factor
 
 __all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
 

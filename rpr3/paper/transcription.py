@@ -9,7 +9,7 @@ recomputed one, coefficient by coefficient (:func:`compare_polynomials`) and
 by its values on the recomputed variety (:func:`max_residual`).
 
 Every other printed number, and the classification of each disagreement, is
-the business of :mod:`rpr3.errata`.
+the business of :mod:`rpr3.paper.errata`.
 """
 from __future__ import annotations
 
@@ -23,11 +23,11 @@ import mpmath
 import sympy
 from sympy import I, Poly
 
-from .ideal import VARIABLES, VARIABLE_NAMES, as_poly, leading_variable
-from .numbers import gaussian_to_mpc
+from ..core.ideal import VARIABLES, VARIABLE_NAMES, as_poly, leading_variable
+from ..core.numbers import gaussian_to_mpc
 
 if TYPE_CHECKING:
-    from .elimination import Elimination
+    from ..exact.groebner import Elimination
 
 __all__ = [
     "load_paper_values",
@@ -143,7 +143,7 @@ def max_residual(poly: Poly, points: Sequence[Sequence[Any]]) -> float:
     """Largest ``|poly(point)|`` over ``points`` (coordinates in lex order).
 
     Evaluated in mpmath, so points from
-    :attr:`rpr3.elimination.Elimination.variety_mp` keep their 60 digits.
+    :attr:`rpr3.exact.groebner.Elimination.variety_mp` keep their 60 digits.
     """
     worst = mpmath.mpf(0)
     with mpmath.workdps(60):
@@ -199,8 +199,8 @@ def compare_basis(printed: Mapping[str, str], elimination: "Elimination") -> lis
 
     Examples
     --------
-    >>> from rpr3.elimination import eliminate
-    >>> from rpr3.ideal import position_ideal
+    >>> from rpr3.exact.groebner import eliminate
+    >>> from rpr3.core.ideal import position_ideal
     >>> e = eliminate(position_ideal([2, "7/2", "5/2"]))
     >>> ours = {f"g{k}": str(g) for k, g in enumerate(e.basis.exprs, 1)}
     >>> [(c.name, len(c.mismatches)) for c in compare_basis(ours, e)][-2:]

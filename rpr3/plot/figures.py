@@ -37,7 +37,7 @@ from matplotlib.patches import Circle, PathPatch, Polygon
 from matplotlib.path import Path
 from matplotlib.transforms import Affine2D
 
-from .inversion import invert_unit
+from ..exact.inversion import invert_unit
 
 __all__ = [
     "PAPER_STYLE",

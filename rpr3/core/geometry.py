@@ -45,7 +45,7 @@ class Geometry:
 
     Parameters
     ----------
-    A, B, C, a, b, c : anything :func:`rpr3.numbers.gaussian` reads
+    A, B, C, a, b, c : anything :func:`rpr3.core.numbers.gaussian` reads
         Joint positions; the platform's in its own frame.
 
     Raises

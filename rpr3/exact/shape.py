@@ -1,6 +1,6 @@
 """The reduced lex basis in shape form, computed and certified without Buchberger.
 
-:mod:`rpr3.sextic` gives an element ``S(t)`` of the position ideal ``I``
+:mod:`rpr3.exact.sextic` gives an element ``S(t)`` of the position ideal ``I``
 (``t = cisbar_alpha``) and, where ``D(t)`` is invertible, every other
 coordinate as a rational function of ``t``.  Split ``S = S1 * S2`` with ``S2``
 collecting the roots of ``D`` (with their multiplicity in ``S``) and ``S1``
@@ -28,7 +28,7 @@ When either certificate fails (``D`` and ``N_x``, ``N_y`` share a root of
 ``S``: two solutions with the same orientation, or a curve of them) the
 ideal is not in shape position with respect to ``cisbar_alpha`` and
 :func:`shape_basis` raises :class:`NotInShapePosition`;
-:func:`rpr3.elimination.reduced_basis` then runs sympy's Buchberger instead.
+:func:`rpr3.exact.groebner.reduced_basis` then runs sympy's Buchberger instead.
 """
 from __future__ import annotations
 
@@ -41,8 +41,8 @@ from sympy import QQ_I, Poly
 from sympy.polys import polyoptions
 from sympy.polys.polyclasses import DMP
 
-from .gaussian_poly import GaussPoly
-from .ideal import VARIABLES, PositionIdeal
+from .gausspoly import GaussPoly
+from ..core.ideal import VARIABLES, PositionIdeal
 from .sextic import SexticParts, exact_sextic_parts
 
 __all__ = ["NotInShapePosition", "ShapeBasis", "shape_basis", "split_spurious"]
@@ -87,7 +87,7 @@ class ShapeBasis:
         The monic ``E`` in ``t = cisbar_alpha``; the constant ``1`` when the
         equations have no complex solution.
     coordinates : tuple of GaussPoly
-        ``h_x`` for the first seven variables of :data:`rpr3.ideal.VARIABLES`,
+        ``h_x`` for the first seven variables of :data:`rpr3.core.ideal.VARIABLES`,
         each of degree below ``deg E``; empty when inconsistent.
     spurious : GaussPoly
         ``S2``: the factor of ``S`` over which no solution lies.
@@ -137,7 +137,7 @@ def shape_basis(ideal: PositionIdeal) -> ShapeBasis:
 
     Examples
     --------
-    >>> from rpr3.ideal import position_ideal
+    >>> from rpr3.core.ideal import position_ideal
     >>> B = shape_basis(position_ideal([2, "7/2", "5/2"]))
     >>> B.eliminant
     GaussPoly(t**4 - 213*t**3/50 + 165857*t**2/25600 - 213*t/50 + 1)

@@ -1,7 +1,7 @@
 """Numeric forward kinematics for many leg triples of one geometry, at speed.
 
 Only *real* postures are wanted, and they are the roots on the unit circle
-of the sextic ``S`` of :mod:`rpr3.sextic`.  On ``t = cisbar_alpha =
+of the sextic ``S`` of :mod:`rpr3.exact.sextic`.  On ``t = cisbar_alpha =
 exp(i theta)`` the self-inversive ``S`` (``S* = S``) makes
 ``F(theta) = t**-3 S(t)`` a real trigonometric polynomial of degree three,
 
@@ -41,7 +41,7 @@ are ill-conditioned a few Newton steps on all three legs follow.  A posture
 is kept only if its loop-closure residual ``max_k | |O_k - K| - s_k | / s_k``
 is at most ``1e-10`` (a root of ``F`` with no posture flags the triple).
 
-The per-triple work is a compiled kernel (:mod:`rpr3.batch_kernel`).
+The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`).
 """
 from __future__ import annotations
 
@@ -52,10 +52,10 @@ from functools import lru_cache
 import numba
 import numpy as np
 
-from .batch_kernel import solve_kernel
-from .geometry import Geometry, PAPER_GEOMETRY
-from .numbers import gaussian_to_complex
-from .sextic import LEG_MONOMIALS, sextic_tensor
+from .kernel import solve_kernel
+from ..core.geometry import Geometry, PAPER_GEOMETRY
+from ..core.numbers import gaussian_to_complex
+from ..exact.sextic import LEG_MONOMIALS, sextic_tensor
 
 __all__ = ["GRID", "SUBDIVIDE", "MAX_DEPTH", "MAX_POSTURES", "BatchSolution", "solve_batch", "count_batch"]
 
@@ -142,7 +142,7 @@ class BatchSolution:
         Booleans, shape ``(N,)``: triples whose count rests on a decision at rounding level (near a
         singular configuration, see above): the count is the best floating
         point can do.  Re-solve them exactly
-        (:func:`rpr3.counting.count_real_postures`) if they matter.
+        (:func:`rpr3.exact.counting.count_real_postures`) if they matter.
     """
 
     legs: np.ndarray

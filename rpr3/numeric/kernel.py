@@ -1,7 +1,7 @@
-"""The compiled per-triple kernel of :mod:`rpr3.batch` (numba).
+"""The compiled per-triple kernel of :mod:`rpr3.numeric.batch` (numba).
 
 One call handles a whole batch in parallel; for each leg triple it finds the
-roots of ``F(theta)`` on certified cells of a grid (see :mod:`rpr3.batch`
+roots of ``F(theta)`` on certified cells of a grid (see :mod:`rpr3.numeric.batch`
 for the mathematics), polishes them with a bracketed Halley iteration, and
 turns each into a posture by the closed-form back-substitution, refined by
 Newton's method where Cramer's rule is ill-conditioned.  Written as scalar
@@ -13,7 +13,7 @@ core (the interpreter lock); this kernel does neither.
 
 Examples
 --------
->>> from rpr3.batch import solve_batch   # the way in: it prepares the arguments
+>>> from rpr3.numeric.batch import solve_batch   # the way in: it prepares the arguments
 >>> solve_batch([[2, 3.5, 2.5]]).count.tolist()
 [2]
 """
