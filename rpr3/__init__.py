@@ -1,66 +1,80 @@
 """rpr3: the forward position problem of the 3-RPR planar manipulator in the Gauss plane.
 
-The modules follow the paper:
+The package is layered; imports flow one way, top to bottom:
 
-- :mod:`rpr3.core.numbers`: exact Gaussian rationals and the parsing of input;
-- :mod:`rpr3.core.geometry`: base, platform and legs of a 3-RPR;
-- :mod:`rpr3.exact.inversion`: inversion in a circle (Theorem 1, Corollary 1, Proposition 1);
-- :mod:`rpr3.exact.selfinversive`: conjugate reciprocal, self-inversive and self-reciprocal polynomials;
-- :mod:`rpr3.core.ideal`: the position ideal ``I = <f1, ..., f8>`` over Q(i);
-- :mod:`rpr3.exact.groebner`: reduced lex Groebner basis, elimination ideals, triangular solve;
-- :mod:`rpr3.exact.postures`: real postures, in degrees, and the platform joints;
+- :mod:`rpr3.core`: exact Gaussian rationals and their grammar, designs, the
+  position ideal, and the one place that converts representations;
+- :mod:`rpr3.exact`: Groebner bases (closed form and Buchberger), the
+  self-inversive eliminant, inversion, certified roots, exact counts and the
+  certified solve;
+- :mod:`rpr3.numeric`: the compiled batch solver and assembly-mode maps;
+- :mod:`rpr3.plot`: figures, as byte-stable SVG;
+- :mod:`rpr3.paper`: the paper's printed values, their check, its figures;
+- :mod:`rpr3.display`: LaTeX and Markdown for the book;
 - :mod:`rpr3.cli`: the command line ``python -m rpr3``.
 
-and go beyond it (chapter "Beyond the paper"):
-
-- :mod:`rpr3.exact.sextic`, :mod:`rpr3.exact.gausspoly`, :mod:`rpr3.exact.shape`: the
-  eliminant in closed form and the reduced basis without Buchberger;
-- :mod:`rpr3.exact.circle`, :mod:`rpr3.exact.quotient`, :mod:`rpr3.exact.counting`: the
-  exact number of real assembly modes;
-- :mod:`rpr3.numeric.batch` (with :mod:`rpr3.numeric.kernel`) and :mod:`rpr3.numeric.modemap`:
-  numeric postures of many leg triples at once, and assembly-mode maps (import
-  them explicitly: they load a compiled kernel);
-- :mod:`rpr3.core.designs`: manipulators with six modes, a singular pose, and more.
+The names below are the public API.  They load on first use, so that
+``import rpr3`` and the ``solve`` command import neither sympy nor numba nor
+matplotlib.
 
 Examples
 --------
 >>> import rpr3
 >>> sol = rpr3.solve(["7/2", 6, "15/2"])
->>> len(sol.postures), sol.self_inversive_factor
-(4, 1)
+>>> len(sol.postures), sol.certified, sol.self_inversive_factor
+(4, True, QI('1'))
 """
-from .exact.groebner import Elimination, ExtensionStep, NumericalFailure, eliminate, elimination_basis, reduced_basis
-from .core.geometry import GEOMETRIES, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
-from .core.ideal import VARIABLE_NAMES, VARIABLES, PositionIdeal, position_ideal
-from .exact.inversion import are_harmonic_conjugates, harmonic_ratios, inversion_relation, invert, invert_unit
-from .core.numbers import InputError, gaussian, positive_rational
-from .exact.selfinversive import (
-    RootClassification,
-    classify_roots,
-    conjugate_reciprocal,
-    is_self_inversive,
-    is_self_reciprocal,
-    reciprocal,
-    self_inversive_factor,
-)
-from .exact.counting import ModeCount, count_real_postures
-from .exact.postures import Posture, Solution, is_real_point, pose_legs, solve
+from __future__ import annotations
 
-__all__ = [
-    # numbers and geometry
-    "InputError", "gaussian", "positive_rational",
-    "Geometry", "PAPER_GEOMETRY", "PAPER_EXAMPLES", "GEOMETRIES",
-    "geometry_from_dict", "load_geometry", "parse_legs",
-    # inversion
-    "invert", "invert_unit", "inversion_relation", "harmonic_ratios", "are_harmonic_conjugates",
-    # polynomials
-    "conjugate_reciprocal", "reciprocal", "self_inversive_factor", "is_self_inversive",
-    "is_self_reciprocal", "RootClassification", "classify_roots",
-    # the ideal and its elimination
-    "VARIABLE_NAMES", "VARIABLES", "PositionIdeal", "position_ideal",
-    "reduced_basis", "elimination_basis", "eliminate", "Elimination", "ExtensionStep", "NumericalFailure",
-    # postures
-    "solve", "Solution", "Posture", "is_real_point", "pose_legs",
-    # beyond the paper
-    "count_real_postures", "ModeCount",
-]
+import importlib
+from typing import Any
+
+from ._version import __version__
+
+#: Public name -> the module that defines it.
+_EXPORTS: dict[str, str] = {
+    # errors
+    "Rpr3Error": "rpr3.errors", "InputError": "rpr3.errors", "CertificationError": "rpr3.errors",
+    "NumericalFailure": "rpr3.errors",
+    # numbers and designs
+    "QI": "rpr3.core.numbers", "gaussian": "rpr3.core.numbers", "positive_rational": "rpr3.core.numbers",
+    "Geometry": "rpr3.core.geometry", "PAPER_GEOMETRY": "rpr3.core.geometry", "PAPER_EXAMPLES": "rpr3.core.geometry",
+    "GEOMETRIES": "rpr3.core.geometry", "geometry_from_dict": "rpr3.core.geometry",
+    "load_geometry": "rpr3.core.geometry", "parse_legs": "rpr3.core.geometry",
+    # the ideal
+    "VARIABLE_NAMES": "rpr3.core.ideal", "VARIABLES": "rpr3.core.ideal", "PositionIdeal": "rpr3.core.ideal",
+    "position_ideal": "rpr3.core.ideal",
+    # inversion and self-inversive polynomials
+    "invert": "rpr3.exact.inversion", "invert_unit": "rpr3.exact.inversion",
+    "inversion_relation": "rpr3.exact.inversion", "harmonic_ratios": "rpr3.exact.inversion",
+    "are_harmonic_conjugates": "rpr3.exact.inversion",
+    "conjugate_reciprocal": "rpr3.exact.selfinversive", "reciprocal": "rpr3.exact.selfinversive",
+    "self_inversive_factor": "rpr3.exact.selfinversive", "is_self_inversive": "rpr3.exact.selfinversive",
+    "is_self_reciprocal": "rpr3.exact.selfinversive", "RootClassification": "rpr3.exact.selfinversive",
+    "classify_roots": "rpr3.exact.selfinversive",
+    # elimination
+    "reduced_basis": "rpr3.exact.groebner", "elimination_basis": "rpr3.exact.groebner",
+    "eliminate": "rpr3.exact.groebner", "Elimination": "rpr3.exact.groebner",
+    "ExtensionStep": "rpr3.exact.groebner",
+    # the certified solve and the exact count
+    "solve": "rpr3.exact.postures", "Solution": "rpr3.exact.postures", "Posture": "rpr3.exact.postures",
+    "is_real_point": "rpr3.exact.postures", "pose_legs": "rpr3.exact.postures",
+    "count_real_postures": "rpr3.exact.counting", "ModeCount": "rpr3.exact.counting",
+    # many leg triples at once (loads the compiled kernel)
+    "count_batch": "rpr3.numeric.batch", "solve_batch": "rpr3.numeric.batch",
+}
+
+__all__ = ["__version__", *_EXPORTS]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'rpr3' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -75,7 +75,6 @@ def test_positive_dimensional_exits_zero(tmp_path, capsys):
 BAD_GEOMETRIES = [
     "not json",
     '{"base": {"A": "0", "B": "6", "C": "8*I"}}',
-    '{"base": {"A": "0", "B": "6", "C": "12"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
     '{"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "0", "c": "4*I"}}',
     '{"base": {"A": "0", "B": "os.system(1)", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
     '{"base": {"A": "0", "B": "' + "7" * 10000 + '", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',

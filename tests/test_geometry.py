@@ -29,16 +29,18 @@ def test_json_floats_are_read_from_their_text(tmp_path):
     assert load_geometry(str(path)).B == Rational(61, 10)
 
 
-@pytest.mark.parametrize("points, message", [
-    ((0, 6, 12), "collinear"),
-    ((0, 0, "8*I"), "coincide"),
-    ((1 + I, 2 + 2 * I, 3 + 3 * I), "collinear"),
-])
-def test_degenerate_base_or_platform(points, message):
-    with pytest.raises(InputError, match=message):
+@pytest.mark.parametrize("points", [(0, 0, "8*I"), ("1+I", 2, "1+I"), (5, "8*I", "8*I")])
+def test_coincident_joints_are_refused(points):
+    with pytest.raises(InputError, match="coincide"):
         Geometry(*points, 0, 3, 4 * I)
-    with pytest.raises(InputError, match=message):
+    with pytest.raises(InputError, match="coincide"):
         Geometry(0, 6, 8 * I, *points)
+
+
+@pytest.mark.parametrize("points", [(0, 6, 12), (1 + I, 2 + 2 * I, 3 + 3 * I), ("-1", "5/2", "1e3")])
+def test_collinear_joints_are_a_valid_design(points):
+    assert Geometry(*points, 0, 3, 4 * I).is_collinear() == (True, False)
+    assert Geometry(0, 6, 8 * I, *points).is_collinear() == (False, True)
 
 
 @pytest.mark.parametrize("data", [

@@ -10,12 +10,11 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any, Mapping, Sequence
 
-import sympy
-from sympy import I, Rational, conjugate, expand
-
-from .numbers import InputError, MAX_DIGITS, gaussian, positive_rational
+from ..errors import InputError
+from .numbers import MAX_DIGITS, QI, gaussian, positive_rational
 
 __all__ = [
     "Geometry",
@@ -23,6 +22,7 @@ __all__ = [
     "PAPER_EXAMPLES",
     "GEOMETRIES",
     "geometry_by_name",
+    "as_geometry",
     "geometry_from_dict",
     "load_geometry",
     "parse_legs",
@@ -32,11 +32,6 @@ _BASE_KEYS = ("A", "B", "C")
 _PLATFORM_KEYS = ("a", "b", "c")
 #: Refuse geometry files larger than this before parsing them.
 MAX_GEOMETRY_FILE_BYTES = 4096
-
-
-def _cross(u: sympy.Expr, v: sympy.Expr) -> sympy.Expr:
-    """Imaginary part of ``conj(u) * v``: zero iff ``u`` and ``v`` are parallel."""
-    return sympy.im(expand(conjugate(u) * v))
 
 
 @dataclass(frozen=True)
@@ -51,60 +46,74 @@ class Geometry:
     Raises
     ------
     InputError
-        If the three base joints, or the three platform joints, coincide or
-        are collinear (the position equations then lose their meaning).
+        If two base joints, or two platform joints, coincide (the position
+        equations then lose their meaning).  Collinear joints are a valid
+        manipulator and are accepted.
 
     Examples
     --------
     >>> g = Geometry(0, 6, "8*I", 0, 3, "4*I")
     >>> g.d_ab, g.p_ab
-    (6, 3)
+    (QI('6'), QI('3'))
+    >>> Geometry(0, 1, 2, 0, 1, 3).is_collinear()
+    (True, True)
     """
 
-    A: Any
-    B: Any
-    C: Any
-    a: Any
-    b: Any
-    c: Any
+    A: QI
+    B: QI
+    C: QI
+    a: QI
+    b: QI
+    c: QI
 
     def __post_init__(self) -> None:
         for name in _BASE_KEYS + _PLATFORM_KEYS:
-            object.__setattr__(self, name, gaussian(getattr(self, name)))
+            try:
+                object.__setattr__(self, name, gaussian(getattr(self, name)))
+            except InputError as err:
+                raise InputError(f"joint {name}: {err}") from None
         for label, (p, q, r) in (("base", (self.A, self.B, self.C)),
                                  ("platform", (self.a, self.b, self.c))):
             if p == q or q == r or p == r:
                 raise InputError(f"two {label} joints coincide")
-            if _cross(q - p, r - p) == 0:
-                raise InputError(f"the three {label} joints are collinear")
+
+    def is_collinear(self) -> tuple[bool, bool]:
+        """Whether the base joints, and the platform joints, lie on one line (exactly)."""
+        return tuple(((q - p).conjugate() * (r - p)).im == 0  # type: ignore[return-value]
+                     for p, q, r in (self.base, self.platform))
 
     @property
-    def d_ab(self) -> sympy.Expr:
+    def d_ab(self) -> QI:
         """``B - A``, the paper's ``d_ab``."""
-        return expand(self.B - self.A)
+        return self.B - self.A
 
     @property
-    def d_ac(self) -> sympy.Expr:
+    def d_ac(self) -> QI:
         """``C - A``, the paper's ``d_ac``."""
-        return expand(self.C - self.A)
+        return self.C - self.A
 
     @property
-    def p_ab(self) -> sympy.Expr:
+    def p_ab(self) -> QI:
         """``b - a``, the paper's ``l_ab`` (times ``cis`` of its direction)."""
-        return expand(self.b - self.a)
+        return self.b - self.a
 
     @property
-    def p_ac(self) -> sympy.Expr:
+    def p_ac(self) -> QI:
         """``c - a``, the paper's ``l_ac cis_beta``."""
-        return expand(self.c - self.a)
+        return self.c - self.a
 
     @property
-    def base(self) -> tuple[sympy.Expr, sympy.Expr, sympy.Expr]:
+    def base(self) -> tuple[QI, QI, QI]:
         return (self.A, self.B, self.C)
 
     @property
-    def platform(self) -> tuple[sympy.Expr, sympy.Expr, sympy.Expr]:
+    def platform(self) -> tuple[QI, QI, QI]:
         return (self.a, self.b, self.c)
+
+    def scaled(self, factor: object) -> "Geometry":
+        """The same design with every length multiplied by the positive rational ``factor``."""
+        k = positive_rational(factor, "scale factor")
+        return Geometry(*(z * k for z in self.base + self.platform))
 
     def is_similar(self) -> bool:
         """Whether platform and base are directly similar triangles.
@@ -112,7 +121,7 @@ class Geometry:
         This is the paper's case (both right triangles with legs 3:4): the
         ratio ``(c-a)/(b-a)`` equals ``(C-A)/(B-A)``.
         """
-        return expand(self.p_ac * self.d_ab - self.d_ac * self.p_ab) == 0
+        return self.p_ac * self.d_ab - self.d_ac * self.p_ab == 0
 
     def to_dict(self) -> dict[str, dict[str, str]]:
         """The JSON form read by :func:`geometry_from_dict`."""
@@ -124,24 +133,49 @@ class Geometry:
 
 #: The paper's manipulator, right triangles A=0, B=6, C=8i and a=0, b=3, c=4i,
 #: so l_ab = 3, l_ac = 4, cis_beta = i, d_ab = 6, d_ac = 8i.
-PAPER_GEOMETRY = Geometry(A=0, B=6, C=8 * I, a=0, b=3, c=4 * I)
+PAPER_GEOMETRY = Geometry(A=0, B=6, C=QI(0, 8), a=0, b=3, c=QI(0, 4))
 
 #: The leg lengths (s_a, s_b, s_c) of the paper's two examples.
-PAPER_EXAMPLES: dict[str, tuple[sympy.Rational, sympy.Rational, sympy.Rational]] = {
-    "example1": (Rational(2), Rational(7, 2), Rational(5, 2)),
-    "example2": (Rational(7, 2), Rational(6), Rational(15, 2)),
+PAPER_EXAMPLES: dict[str, tuple[Fraction, Fraction, Fraction]] = {
+    "example1": (Fraction(2), Fraction(7, 2), Fraction(5, 2)),
+    "example2": (Fraction(7, 2), Fraction(6), Fraction(15, 2)),
 }
 
-#: Named geometries available to the command line and the book.
-GEOMETRIES: dict[str, Geometry] = {"paper": PAPER_GEOMETRY}
+#: The six-mode design of Gosselin, Sefrioui and Richard (1992), as the
+#: literature quotes it (metres): base 0, 15.91, 10i; platform 0, 17.04,
+#: 13.236375+16.096707i.  With legs 14.98, 15.38, 12 it has six real postures.
+GSR_GEOMETRY = Geometry(A=0, B="15.91", C="10*I", a=0, b="17.04", c="13.236375+16.096707*I")
+
+#: Named geometries available to the command line and the book; more designs
+#: (six modes with integer data, a singular pose, ...) are in :mod:`rpr3.core.designs`.
+GEOMETRIES: dict[str, Geometry] = {"paper": PAPER_GEOMETRY, "gsr": GSR_GEOMETRY}
 
 
 def geometry_by_name(name: str) -> Geometry:
     """One of :data:`GEOMETRIES`, e.g. ``"paper"``."""
     try:
         return GEOMETRIES[name]
-    except KeyError:
-        raise InputError(f"unknown geometry {name!r}; known: {', '.join(GEOMETRIES)}") from None
+    except (KeyError, TypeError):
+        raise InputError(f"unknown geometry {name!r:.60}; known: {', '.join(GEOMETRIES)}") from None
+
+
+def as_geometry(value: object) -> Geometry:
+    """A :class:`Geometry` from itself, a name of :data:`GEOMETRIES`, or the JSON-file dict.
+
+    Examples
+    --------
+    >>> as_geometry("paper") is PAPER_GEOMETRY
+    True
+    >>> as_geometry({"base": {"A": 0, "B": 6, "C": "8*I"}, "platform": {"a": 0, "b": 3, "c": "4*I"}}) == PAPER_GEOMETRY
+    True
+    """
+    if isinstance(value, Geometry):
+        return value
+    if isinstance(value, str):
+        return geometry_by_name(value)
+    if isinstance(value, Mapping):
+        return geometry_from_dict(value)
+    raise InputError(f"geometry must be a Geometry, a name ({', '.join(GEOMETRIES)}) or a dict, got {type(value).__name__}")
 
 
 def geometry_from_dict(data: object) -> Geometry:
@@ -155,7 +189,7 @@ def geometry_from_dict(data: object) -> Geometry:
     --------
     >>> geometry_from_dict({"base": {"A": "0", "B": "6", "C": "8*I"},
     ...                     "platform": {"a": "0", "b": "3", "c": "4*I"}}).C
-    8*I
+    QI('8*I')
     """
     if not isinstance(data, Mapping):
         raise InputError("geometry must be a JSON object with keys 'base' and 'platform'")
@@ -183,14 +217,30 @@ def load_geometry(path: str) -> Geometry:
         with open(path, "rb") as fh:
             raw = fh.read(MAX_GEOMETRY_FILE_BYTES + 1)
     except OSError as err:
-        raise InputError(f"cannot read geometry file {path!r}: {err.strerror}") from None
+        raise InputError(f"cannot read geometry file {path!r}: {err.strerror or err}") from None
+    return geometry_from_json(raw, repr(path))
+
+
+def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:
+    """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`)."""
     if len(raw) > MAX_GEOMETRY_FILE_BYTES:
-        raise InputError(f"geometry file {path!r} is larger than {MAX_GEOMETRY_FILE_BYTES} bytes")
+        raise InputError(f"{source} is larger than {MAX_GEOMETRY_FILE_BYTES} bytes")
     try:
-        data = json.loads(raw.decode("utf-8"), parse_int=_bounded_int, parse_float=str)
+        text = raw.decode("utf-8") if isinstance(raw, bytes) else raw
+        data = json.loads(text, parse_int=_bounded_int, parse_float=str, parse_constant=_no_constant)
     except (UnicodeDecodeError, json.JSONDecodeError, InputError) as err:
-        raise InputError(f"geometry file {path!r} is not valid JSON: {err}") from None
+        raise InputError(f"{source} is not valid JSON: {_one_line(err)}") from None
+    except RecursionError:
+        raise InputError(f"{source} is nested too deeply") from None
     return geometry_from_dict(data)
+
+
+def _one_line(err: Exception) -> str:
+    return str(err).encode("unicode_escape").decode("ascii")[:200]
+
+
+def _no_constant(name: str) -> object:
+    raise InputError(f"{name} is not a number")
 
 
 def _bounded_int(text: str) -> int:
@@ -199,14 +249,19 @@ def _bounded_int(text: str) -> int:
     return int(text)
 
 
-def parse_legs(values: Sequence[object]) -> tuple[sympy.Rational, sympy.Rational, sympy.Rational]:
+def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:
     """Three positive rational leg lengths ``(s_a, s_b, s_c)``.
+
+    Any ordered sequence of three numbers is accepted (a list, a tuple, a
+    numpy array); an unordered collection such as a set is refused.
 
     Examples
     --------
     >>> parse_legs(["2", "7/2", 2.5])
-    (2, 7/2, 5/2)
+    (Fraction(2, 1), Fraction(7, 2), Fraction(5, 2))
     """
-    if isinstance(values, (str, bytes)) or len(values) != 3:
-        raise InputError(f"expected three leg lengths s_a s_b s_c, got {len(values) if not isinstance(values, (str, bytes)) else 1}")
+    if isinstance(values, (str, bytes, set, frozenset, Mapping)) or not hasattr(values, "__len__"):
+        raise InputError(f"expected a sequence of three leg lengths s_a s_b s_c, got {type(values).__name__}")
+    if getattr(values, "ndim", 1) != 1 or len(values) != 3:
+        raise InputError(f"expected three leg lengths s_a s_b s_c, got {len(values) if getattr(values, 'ndim', 1) == 1 else 'an array'}")
     return tuple(positive_rational(v, f"leg s_{k}") for v, k in zip(values, "abc"))  # type: ignore[return-value]

@@ -1,58 +1,195 @@
-"""Exact numbers in the Gaussian rationals Q(i), and the parsing of user input.
+"""Exact Gaussian rationals Q(i) and the grammar that reads them from outside.
 
-Every geometric datum of a 3-RPR (joint positions, leg lengths) is held as a
-sympy expression ``p + q*I`` with ``p, q`` sympy ``Rational``.  Floats never
-enter the exact computation: a Python ``float`` is read through its shortest
-decimal ``repr`` (so ``0.1`` means ``1/10``, not the binary double nearest to
-it), and strings are parsed by a small grammar here rather than by
-``sympify``, which would evaluate arbitrary code.
+Every geometric datum of a 3-RPR (joint positions, leg lengths) is held exactly:
+a Gaussian rational is a :class:`QI`, a pair of :class:`fractions.Fraction`, and
+a leg length a positive ``Fraction``.  Floats never enter the exact
+computation: a Python ``float`` is read through its shortest decimal ``repr``
+(so ``0.1`` means ``1/10``, not the binary double nearest to it), and strings
+are parsed by the small grammar here, never by ``eval`` or ``sympify``.  Only
+the ASCII digits ``0-9`` count as digits.
+
+This module imports neither sympy nor mpmath: the solve path stays light.
+:class:`QI` still works inside sympy expressions through ``_sympy_``.
 """
 from __future__ import annotations
 
 import math
 import re
+from decimal import Decimal
 from fractions import Fraction
 from numbers import Rational as _RationalABC
+from typing import Union
 
-import mpmath
-import sympy
-from sympy import I, Rational
+from ..errors import InputError
 
 __all__ = [
     "InputError",
     "MAX_DIGITS",
+    "QI",
     "gaussian",
     "positive_rational",
     "gaussian_to_complex",
-    "gaussian_to_mpc",
-    "format_gaussian",
 ]
 
 #: Longest number string accepted; longer input is refused, not truncated.
 MAX_DIGITS = 120
 _MAX_EXPONENT = 60
 
-
-class InputError(ValueError):
-    """A user-supplied value that is not a valid datum of a 3-RPR."""
+_Number = Union["QI", int, Fraction]
 
 
-_NUM = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+class QI:
+    """An exact element ``re + im*i`` of the Gaussian rationals.
+
+    Immutable and hashable; equal to the ``int`` or ``Fraction`` it equals.
+
+    Examples
+    --------
+    >>> z = QI(Fraction(3, 2), -7)
+    >>> z, str(z), z.conjugate() * z
+    (QI('3/2 - 7*I'), '3/2 - 7*I', QI('205/4'))
+    >>> QI(1, 2) / QI(0, 1) == QI(2, -1)
+    True
+    """
+
+    __slots__ = ("re", "im")
+    re: Fraction
+    im: Fraction
+
+    def __init__(self, re: int | Fraction = 0, im: int | Fraction = 0) -> None:
+        object.__setattr__(self, "re", Fraction(re))
+        object.__setattr__(self, "im", Fraction(im))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("QI is immutable")
+
+    @staticmethod
+    def _lift(other: object) -> QI | None:
+        if isinstance(other, QI):
+            return other
+        if isinstance(other, (int, Fraction)) and not isinstance(other, bool):
+            return QI(other)
+        return None
+
+    def __add__(self, other: object) -> QI:
+        o = self._lift(other)
+        return NotImplemented if o is None else QI(self.re + o.re, self.im + o.im)
+
+    __radd__ = __add__
+
+    def __sub__(self, other: object) -> QI:
+        o = self._lift(other)
+        return NotImplemented if o is None else QI(self.re - o.re, self.im - o.im)
+
+    def __rsub__(self, other: object) -> QI:
+        o = self._lift(other)
+        return NotImplemented if o is None else o - self
+
+    def __mul__(self, other: object) -> QI:
+        o = self._lift(other)
+        if o is None:
+            return NotImplemented
+        return QI(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: object) -> QI:
+        o = self._lift(other)
+        if o is None:
+            return NotImplemented
+        n = o.abs2()
+        if n == 0:
+            raise ZeroDivisionError("division by zero in Q(i)")
+        return self * QI(o.re / n, -o.im / n)
+
+    def __rtruediv__(self, other: object) -> QI:
+        o = self._lift(other)
+        return NotImplemented if o is None else o / self
+
+    def __neg__(self) -> QI:
+        return QI(-self.re, -self.im)
+
+    def __pos__(self) -> QI:
+        return self
+
+    def __pow__(self, k: int) -> QI:
+        if not isinstance(k, int) or isinstance(k, bool):
+            return NotImplemented
+        base, out = (self, QI(1)) if k >= 0 else (1 / self, QI(1))
+        for _ in range(abs(k)):
+            out = out * base
+        return out
+
+    def conjugate(self) -> QI:
+        """``re - im*i``."""
+        return QI(self.re, -self.im)
+
+    def abs2(self) -> Fraction:
+        """``|z|**2 = re**2 + im**2``, exactly."""
+        return self.re * self.re + self.im * self.im
+
+    @property
+    def real(self) -> Fraction:
+        return self.re
+
+    @property
+    def imag(self) -> Fraction:
+        return self.im
+
+    @property
+    def is_real(self) -> bool:
+        return self.im == 0
+
+    def __eq__(self, other: object) -> bool:
+        o = self._lift(other)
+        if o is None:
+            return NotImplemented
+        return self.re == o.re and self.im == o.im
+
+    def __hash__(self) -> int:
+        return hash(self.re) if self.im == 0 else hash((self.re, self.im))
+
+    def __bool__(self) -> bool:
+        return bool(self.re or self.im)
+
+    def __complex__(self) -> complex:
+        return complex(float(self.re), float(self.im))
+
+    def __str__(self) -> str:
+        # sympy's spelling ("3/2 - 7*I", "3*I/4"), which both sympy and gaussian() read back.
+        if self.im == 0:
+            return str(self.re)
+        b = abs(self.im)
+        imag = "I" if b == 1 else (f"{b.numerator}*I" if b.denominator == 1 else
+                                   (f"I/{b.denominator}" if b.numerator == 1 else f"{b.numerator}*I/{b.denominator}"))
+        if self.re == 0:
+            return imag if self.im > 0 else "-" + imag
+        return f"{self.re} {'+' if self.im > 0 else '-'} {imag}"
+
+    def __repr__(self) -> str:
+        return f"QI({str(self)!r})"
+
+    def __reduce__(self) -> tuple[type, tuple[Fraction, Fraction]]:
+        return (QI, (self.re, self.im))
+
+    def _sympy_(self):  # noqa: ANN202 -- sympy's hook; imports sympy only when sympy asks
+        from .convert import qi_to_sympy
+
+        return qi_to_sympy(self)
+
+
+_NUM = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
 _REAL = rf"{_NUM}(?:/{_NUM})?"
 _TERM = re.compile(
-    rf"""\s*(?P<sign>[+-])\s*
+    rf"""[ \t]*(?P<sign>[+-])[ \t]*
         (?:
-          [iIjJ]\s*\*\s*(?P<imag2>{_REAL})          # I*3
-        | (?P<imag1>{_REAL})?\s*\*?\s*[iIjJ]        # 3*I, 3I, I, 3/4*I
-          (?:\s*/\s*(?P<imag_den>{_NUM}))?          # 3*I/4, I/2 (as sympy prints)
-        | (?P<real>{_REAL})                          # 3, 7/2, 1.5e3
-        )\s*""",
-    re.VERBOSE,
+          [iIjJ][ \t]*\*[ \t]*(?P<imag2>{_REAL})          # I*3
+        | (?P<imag1>{_REAL})?[ \t]*\*?[ \t]*[iIjJ]        # 3*I, 3I, I, 3/4*I
+          (?:[ \t]*/[ \t]*(?P<imag_den>{_NUM}))?          # 3*I/4, I/2 (as sympy prints)
+        | (?P<real>{_REAL})                                # 3, 7/2, 1.5e3
+        )[ \t]*""",
+    re.VERBOSE | re.ASCII,
 )
-
-
-def _zero_division(text: str) -> Fraction:
-    raise InputError(f"division by zero in {text!r}")
 
 
 def _decimal_to_fraction(text: str) -> Fraction:
@@ -62,140 +199,169 @@ def _decimal_to_fraction(text: str) -> Fraction:
     return Fraction(mantissa) * Fraction(10) ** int(exponent or 0)
 
 
-def _real_to_fraction(text: str) -> Fraction:
+def _real_to_fraction(text: str, whole: str) -> Fraction:
     num, _, den = text.partition("/")
     value = _decimal_to_fraction(num)
     if den:
         d = _decimal_to_fraction(den)
         if d == 0:
-            raise InputError(f"division by zero in {text!r}")
+            raise InputError(f"division by zero in {whole!r}")
         value /= d
     return value
 
 
-def _parse_string(text: str) -> tuple[Fraction, Fraction]:
-    s = text.strip()
+def _parse_string(text: str) -> QI:
+    s = text.strip(" \t")
     if not s:
         raise InputError("empty number")
     if len(s) > MAX_DIGITS:
         raise InputError(f"number too long ({len(s)} characters, at most {MAX_DIGITS})")
+    if not s.isascii() or not s.isprintable():
+        raise InputError(f"not a Gaussian rational: {text!r}")
     if s[0] not in "+-":
         s = "+" + s
-    re_part, im_part, pos = Fraction(0), Fraction(0), 0
-    terms = 0
+    re_part, im_part, pos, terms = Fraction(0), Fraction(0), 0, 0
     while pos < len(s):
         m = _TERM.match(s, pos)
         if not m or m.end() == pos:
             raise InputError(f"not a Gaussian rational: {text!r}")
         sign = -1 if m["sign"] == "-" else 1
         if m["real"] is not None:
-            re_part += sign * _real_to_fraction(m["real"])
+            re_part += sign * _real_to_fraction(m["real"], text)
         else:
             coeff = m["imag1"] or m["imag2"]
-            value = _real_to_fraction(coeff) if coeff else Fraction(1)
+            value = _real_to_fraction(coeff, text) if coeff else Fraction(1)
             if m["imag_den"]:
-                value /= _real_to_fraction(m["imag_den"]) or _zero_division(text)
+                den = _real_to_fraction(m["imag_den"], text)
+                if den == 0:
+                    raise InputError(f"division by zero in {text!r}")
+                value /= den
             im_part += sign * value
         pos = m.end()
         terms += 1
     if terms > 2:
         raise InputError(f"not a Gaussian rational: {text!r}")
-    return re_part, im_part
+    return QI(re_part, im_part)
 
 
-def _to_fractions(value: object) -> tuple[Fraction, Fraction]:
-    if isinstance(value, bool):
-        raise InputError(f"not a number: {value!r}")
-    if isinstance(value, (int, Fraction, _RationalABC)):
-        return Fraction(value), Fraction(0)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            raise InputError(f"not a finite number: {value!r}")
-        return _parse_string(repr(value))
-    if isinstance(value, complex):
-        return _to_fractions(value.real)[0], _to_fractions(value.imag)[0]
-    if isinstance(value, str):
-        return _parse_string(value)
-    if isinstance(value, sympy.Expr):
-        re_part, im_part = value.as_real_imag()
-        if re_part.is_Rational and im_part.is_Rational:
-            return Fraction(int(re_part.p), int(re_part.q)), Fraction(int(im_part.p), int(im_part.q))
-        raise InputError(f"not a Gaussian rational: {value}")
-    raise InputError(f"not a number: {value!r}")
+def _finite_float(value: float) -> QI:
+    if not math.isfinite(value):
+        raise InputError(f"not a finite number: {value!r}")
+    return _parse_string(repr(float(value)))
 
 
-def gaussian(value: object) -> sympy.Expr:
-    """Read ``value`` as an exact element ``p + q*I`` of Q(i).
+def gaussian(value: object) -> QI:
+    """Read ``value`` as an exact element of Q(i).
 
     Parameters
     ----------
-    value : int, Fraction, float, complex, str or sympy expression
+    value : int, Fraction, Decimal, float, complex, str, QI, numpy scalar or sympy number
         Strings may be ``"7/2"``, ``"15.91"``, ``"3+7*I"``, ``"-2.5i"`` or
-        ``"1e-3 - 4/3*I"``.  A float is read by its decimal ``repr``.
+        ``"1e-3 - 4/3*I"``.  A float is read by its decimal ``repr`` (a numpy
+        float by its own shortest ``str``).
 
     Returns
     -------
-    sympy.Expr
-        ``Rational(p) + Rational(q)*I``.
+    QI
 
     Raises
     ------
     InputError
-        For NaN, infinities, malformed or over-long strings and non-numbers.
+        For NaN, infinities, malformed or over-long strings, non-ASCII digits
+        and non-numbers (``bool``, containers, ...).
 
     Examples
     --------
     >>> gaussian("3+7*I")
-    3 + 7*I
+    QI('3 + 7*I')
     >>> gaussian(0.1)
-    1/10
+    QI('1/10')
+    >>> gaussian("٣")
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: not a Gaussian rational: '٣'
     """
-    p, q = _to_fractions(value)
-    return Rational(p.numerator, p.denominator) + Rational(q.numerator, q.denominator) * I
+    if isinstance(value, bool):
+        raise InputError(f"not a number: {value!r}")
+    if isinstance(value, QI):
+        return value
+    if isinstance(value, (int, Fraction)):
+        return QI(value)
+    if isinstance(value, float):
+        return _finite_float(value)
+    if isinstance(value, complex):
+        return QI(_finite_float(value.real).re, _finite_float(value.imag).re)
+    if isinstance(value, str):
+        return _parse_string(value)
+    if isinstance(value, Decimal):
+        if not value.is_finite():
+            raise InputError(f"not a finite number: {value!r}")
+        return _parse_string(str(value)) if len(str(value)) <= MAX_DIGITS else _too_long(value)
+    module = type(value).__module__.split(".")[0]
+    if module == "numpy":
+        return _numpy_scalar(value)
+    if module == "sympy":
+        from .convert import qi_from_sympy
+
+        return qi_from_sympy(value)
+    if isinstance(value, _RationalABC):
+        return QI(Fraction(int(value.numerator), int(value.denominator)))
+    raise InputError(f"not a number: {_short(value)}")
 
 
-def positive_rational(value: object, name: str = "value") -> sympy.Rational:
+def _too_long(value: object) -> QI:
+    raise InputError(f"number too long ({len(str(value))} characters, at most {MAX_DIGITS})")
+
+
+def _numpy_scalar(value: object) -> QI:
+    kind = getattr(getattr(value, "dtype", None), "kind", None)
+    if getattr(value, "ndim", 1) != 0 or kind is None:
+        raise InputError(f"not a number: {_short(value)}")
+    if kind in "iu":
+        return QI(int(value))  # type: ignore[call-overload]
+    if kind == "f":
+        if not math.isfinite(float(value)):  # type: ignore[arg-type]
+            raise InputError(f"not a finite number: {value}")
+        return _parse_string(str(value))
+    if kind == "c":
+        return gaussian(complex(value))  # type: ignore[arg-type]
+    raise InputError(f"not a number: {_short(value)}")
+
+
+def _short(value: object) -> str:
+    """A bounded, escaped rendering of foreign input for an error message."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def positive_rational(value: object, name: str = "value") -> Fraction:
     """Read ``value`` as an exact positive rational (a leg length).
 
     Examples
     --------
     >>> positive_rational("7/2")
-    7/2
+    Fraction(7, 2)
     """
     try:
         z = gaussian(value)
     except InputError as err:
         raise InputError(f"{name}: {err}") from None
-    if not z.is_Rational:
+    if not z.is_real:
         raise InputError(f"{name} must be real, got {z}")
-    if z <= 0:
+    if z.re <= 0:
         raise InputError(f"{name} must be positive, got {z}")
-    return z
+    return z.re
 
 
-def gaussian_to_complex(z: sympy.Expr) -> complex:
-    """Nearest double-precision complex number of an exact element of Q(i)."""
-    return complex(sympy.re(z).evalf(17), sympy.im(z).evalf(17))
+def gaussian_to_complex(z: object) -> complex:
+    """Nearest double-precision complex number of an exact element of Q(i).
 
-
-def gaussian_to_mpc(z: sympy.Expr) -> "mpmath.mpc":
-    """``z`` in Q(i) as an mpmath complex at the current working precision.
+    Each part is rounded correctly (``Fraction.__float__``).
 
     Examples
     --------
-    >>> gaussian_to_mpc(gaussian("1/3+I"))
-    mpc(real='0.33333333333333331', imag='1.0')
+    >>> gaussian_to_complex(QI(Fraction(1, 3), 2))
+    (0.3333333333333333+2j)
     """
-    re_part, im_part = z.as_real_imag()
-    return mpmath.mpc(mpmath.mpf(int(re_part.p)) / int(re_part.q), mpmath.mpf(int(im_part.p)) / int(im_part.q))
-
-
-def format_gaussian(z: sympy.Expr) -> str:
-    """String of ``z`` that :func:`gaussian` and ``sympify`` both read back.
-
-    Examples
-    --------
-    >>> format_gaussian(gaussian("3/2-7*I"))
-    '3/2 - 7*I'
-    """
-    return str(z)
+    q = gaussian(z)
+    return complex(float(q.re), float(q.im))

@@ -11,29 +11,30 @@ as a wrong answer.
 """
 from __future__ import annotations
 
-from typing import Union
+from typing import Any, Union
 
-import sympy
 from flint import fmpq, fmpq_mat, fmpq_poly
-from sympy import QQ_I
+
+from ..core.convert import fmpq_pair_to_qq_i, qi_to_fmpq
+from ..core.numbers import QI, gaussian
 
 __all__ = ["GaussPoly", "gaussian_parts"]
 
 Scalar = Union[int, fmpq]
 
 
-def gaussian_parts(z: sympy.Expr) -> tuple[fmpq, fmpq]:
-    """Real and imaginary parts of an exact ``p + q*I`` as ``fmpq``.
+def gaussian_parts(z: object) -> tuple[fmpq, fmpq]:
+    """Real and imaginary parts of an exact Gaussian rational as ``fmpq``.
+
+    ``z`` is anything :func:`rpr3.core.numbers.gaussian` reads; strings go
+    through the package's grammar, never through ``sympify``.
 
     Examples
     --------
-    >>> gaussian_parts(sympy.Rational(3, 2) - 4*sympy.I)
+    >>> gaussian_parts("3/2 - 4*I")
     (3/2, -4)
     """
-    re, im = sympy.sympify(z).as_real_imag()
-    if not (re.is_Rational and im.is_Rational):
-        raise ValueError(f"not a Gaussian rational: {z}")
-    return fmpq(int(re.p), int(re.q)), fmpq(int(im.p), int(im.q))
+    return qi_to_fmpq(gaussian(z))
 
 
 class GaussPoly:
@@ -42,7 +43,7 @@ class GaussPoly:
     Examples
     --------
     >>> t = GaussPoly.gen()
-    >>> f = (t - GaussPoly.const(sympy.I)) * (t + 1)
+    >>> f = (t - GaussPoly.const(QI(0, 1))) * (t + 1)
     >>> f
     GaussPoly(t**2 + t*(1 - I) - I)
     >>> f.degree(), f.coeff(1)
@@ -56,11 +57,11 @@ class GaussPoly:
         self.im = fmpq_poly(0) if im is None else im
 
     @classmethod
-    def const(cls, z: sympy.Expr | Scalar | tuple[Scalar, Scalar]) -> "GaussPoly":
+    def const(cls, z: object) -> "GaussPoly":
         """The constant polynomial ``z`` (a Gaussian rational, or its parts)."""
         if isinstance(z, tuple):
             a, b = z
-        elif isinstance(z, (int, fmpq)):
+        elif isinstance(z, (int, fmpq)) and not isinstance(z, bool):
             a, b = z, 0
         else:
             a, b = gaussian_parts(z)
@@ -79,7 +80,7 @@ class GaussPoly:
     # -- ring operations ---------------------------------------------------
     @staticmethod
     def _lift(other: "GaussPoly | Scalar") -> "GaussPoly":
-        return other if isinstance(other, GaussPoly) else GaussPoly(fmpq_poly([other]))
+        return other if isinstance(other, GaussPoly) else GaussPoly.const(other)
 
     def __add__(self, other: "GaussPoly | Scalar") -> "GaussPoly":
         o = self._lift(other)
@@ -182,7 +183,7 @@ class GaussPoly:
         Examples
         --------
         >>> t = GaussPoly.gen()
-        >>> i = GaussPoly.const(sympy.I)
+        >>> i = GaussPoly.const(QI(0, 1))
         >>> ((t - i) * (t + 1)).gcd((t - i) * (t - 2))
         GaussPoly(t - I)
         """
@@ -204,7 +205,7 @@ class GaussPoly:
         >>> m = t * t + 1
         >>> (t + 1).invmod(m).mulmod(t + 1, m) == GaussPoly.const(1)
         True
-        >>> (t - GaussPoly.const(sympy.I)).invmod(m) is None
+        >>> (t - GaussPoly.const(QI(0, 1))).invmod(m) is None
         True
         """
         quotients = self.divmod_many([GaussPoly.const(1)], m)
@@ -249,14 +250,61 @@ class GaussPoly:
         return [GaussPoly(fmpq_poly(col[:n]), fmpq_poly(col[n:])) for col in cols]
 
     # -- conversion --------------------------------------------------------
-    def to_qq_i(self) -> list:
+    def to_qq_i(self) -> list[Any]:
         """Coefficients as sympy ``QQ_I`` elements, lowest degree first."""
-        return [QQ_I.new(a, b) for a, b in self.coeffs()]
+        return fmpq_pair_to_qq_i(self.coeffs())
 
-    def as_expr(self, t: sympy.Symbol | None = None) -> sympy.Expr:
-        """The sympy expression in ``t`` (default the symbol ``t``)."""
+    def as_expr(self, t: Any = None) -> Any:
+        """The sympy expression in ``t`` (default the symbol ``t``); imports sympy."""
+        import sympy
+
         t = sympy.Symbol("t") if t is None else t
-        return sympy.Poly.from_list(list(reversed(self.to_qq_i())), t, domain=QQ_I).as_expr()
+        return sympy.Poly.from_list(list(reversed(self.to_qq_i())), t, domain=sympy.QQ_I).as_expr()
+
+    def derivative(self) -> "GaussPoly":
+        """``d/dt`` of ``self``."""
+        return GaussPoly(self.re.derivative(), self.im.derivative())
+
+    def exquo(self, other: "GaussPoly") -> "GaussPoly":
+        """``self / other`` for a divisor ``other`` (not necessarily monic)."""
+        a, b = other.coeff(other.degree())
+        norm = a * a + b * b
+        q, r = self.divrem(other.monic())
+        if not r.is_zero():
+            raise ArithmeticError("not an exact division")
+        return q.scale(a / norm, -b / norm)
+
+    def squarefree_factors(self) -> list[tuple["GaussPoly", int]]:
+        """Yun's square-free factorisation over Q(i): ``[(F_k, k)]`` with ``self ~ prod F_k**k``.
+
+        Each ``F_k`` is monic, square-free and coprime to the others; the
+        roots of ``F_k`` are exactly the roots of ``self`` of multiplicity
+        ``k``.  Exact: multiplicities come from gcds over Q(i), not from
+        distances between numbers.
+
+        Examples
+        --------
+        >>> t = GaussPoly.gen()
+        >>> [(f, k) for f, k in ((t - 1) * (t - 1) * (t + QI(0, 1))).squarefree_factors()]
+        [(GaussPoly(t + I), 1), (GaussPoly(t - 1), 2)]
+        """
+        if self.degree() <= 0:
+            return []
+        f = self.monic()
+        d = f.derivative()
+        a = f.gcd(d)
+        b = f.exquo(a)
+        c = d.exquo(a) - b.derivative()
+        out, k = [], 1
+        while b.degree() > 0:
+            g = b.gcd(c)
+            if g.degree() > 0:
+                out.append((g, k))
+            b_next = b.exquo(g)
+            c = c.exquo(g) - b_next.derivative()
+            b = b_next
+            k += 1
+        return out
 
     def __repr__(self) -> str:
         return f"GaussPoly({self.as_expr()})"

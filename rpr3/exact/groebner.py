@@ -28,9 +28,10 @@ import mpmath
 import sympy
 from sympy import Poly, QQ_I, groebner
 
-from .shape import NotInShapePosition, shape_basis
+from ..core.convert import qi_from_sympy, qi_to_mpc
 from ..core.ideal import VARIABLES, PositionIdeal
-from ..core.numbers import gaussian_to_mpc
+from ..errors import NotInShapePosition, NumericalFailure
+from .shape import shape_basis
 
 __all__ = [
     "METHODS",
@@ -56,10 +57,6 @@ _SAME_POINT_TOL = mpmath.mpf(10) ** -12
 #: :mod:`rpr3.exact.shape` (falling back to sympy when it does not apply), or
 #: sympy's Buchberger algorithm throughout.
 METHODS: tuple[str, ...] = ("fast", "sympy")
-
-
-class NumericalFailure(RuntimeError):
-    """The numeric root step could not extend a partial solution."""
 
 
 def reduced_basis(ideal: PositionIdeal, method: str = "fast") -> sympy.GroebnerBasis:
@@ -141,7 +138,7 @@ def _specialise(poly: Poly, level: int, values: tuple[mpmath.mpc, ...]) -> list[
     degree = poly.degree(VARIABLES[level])
     out = [mpmath.mpc(0)] * (degree + 1)
     for monom, coeff in zip(poly.monoms(), poly.coeffs()):
-        term = gaussian_to_mpc(coeff)
+        term = qi_to_mpc(qi_from_sympy(coeff))
         for exp, v in zip(monom[level + 1:], values):
             if exp:
                 term *= v**exp

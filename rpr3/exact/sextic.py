@@ -42,12 +42,12 @@ from functools import lru_cache
 from typing import Any, Sequence
 
 import numpy as np
-import sympy
 from flint import fmpq
-from sympy import conjugate, expand
 
-from .gausspoly import GaussPoly, gaussian_parts
+from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry, parse_legs
+from ..core.numbers import QI
+from .gausspoly import GaussPoly, gaussian_parts
 
 __all__ = ["SexticParts", "sextic_parts", "exact_sextic_parts", "leading_coefficient", "unimodular_factor", "sextic_tensor", "LEG_MONOMIALS"]
 
@@ -110,7 +110,7 @@ def sextic_parts(legs: Sequence[object], geometry: Geometry) -> SexticParts:
     >>> s.degree(), s.conjugate_reciprocal() == s
     (6, True)
     """
-    return exact_sextic_parts(tuple(fmpq(int(v.p), int(v.q)) for v in parse_legs(legs)), geometry)
+    return exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in parse_legs(legs)), geometry)
 
 
 def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> SexticParts:
@@ -126,33 +126,33 @@ def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> Sextic
     return SexticParts(sextic=S, n_x=Nx, n_y=Ny, d=D, legs=s, p=p, d_base=d)  # type: ignore[arg-type]
 
 
-def leading_coefficient(geometry: Geometry) -> sympy.Expr:
+def leading_coefficient(geometry: Geometry) -> QI:
     """``L = d_b d_c conj(p_b p_c) (conj(p_b) - conj(p_c)) (d_b - d_c)``, the ``t**6`` coefficient of ``S``.
 
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
     >>> leading_coefficient(PAPER_GEOMETRY)
-    28800
+    QI('28800')
     """
     g = geometry
     pb, pc, db, dc = g.p_ab, g.p_ac, g.d_ab, g.d_ac
-    return expand(db * dc * conjugate(pb * pc) * (conjugate(pb) - conjugate(pc)) * (db - dc))
+    return db * dc * (pb * pc).conjugate() * (pb.conjugate() - pc.conjugate()) * (db - dc)
 
 
-def unimodular_factor(geometry: Geometry) -> sympy.Expr:
+def unimodular_factor(geometry: Geometry) -> QI:
     """``u = L / conj(L)``: ``(S/L)* = u (S/L)`` for every choice of legs.
 
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
     >>> unimodular_factor(PAPER_GEOMETRY)
-    1
+    QI('1')
     >>> unimodular_factor(Geometry(0, 6, "-4+3*I", 0, 2, "3*I"))
-    -35263/35425 - 3384*I/35425
+    QI('-35263/35425 - 3384*I/35425')
     """
     L = leading_coefficient(geometry)
-    return expand(L**2 / expand(L * conjugate(L)))
+    return L / L.conjugate()
 
 
 #: Exponents of ``(s_a**2, s_b**2, s_c**2)`` in the monomials of :func:`sextic_tensor`.
@@ -182,11 +182,14 @@ def sextic_tensor(geometry: Geometry) -> np.ndarray:
     >>> bool(np.allclose(mono @ T, [complex(float(a), float(b)) for a, b in S.coeffs()]))
     True
     """
+    import sympy  # only the batch route builds the tensor, once per geometry
+
     t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
     g = geometry
-    p, d = (g.p_ab, g.p_ac), (g.d_ab, g.d_ac)
-    S = _parts(t, p, d, tuple(conjugate(z) for z in p), tuple(conjugate(z) for z in d), ua, ub, uc)[0]
-    poly = sympy.Poly(expand(S), t, ua, ub, uc)
+    p = tuple(sympy.sympify(z) for z in (g.p_ab, g.p_ac))
+    d = tuple(sympy.sympify(z) for z in (g.d_ab, g.d_ac))
+    S = _parts(t, p, d, tuple(sympy.conjugate(z) for z in p), tuple(sympy.conjugate(z) for z in d), ua, ub, uc)[0]
+    poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
     out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
     for (k, i, j, l), coeff in poly.terms():

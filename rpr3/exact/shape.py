@@ -35,21 +35,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-import sympy
-from flint import fmpq
-from sympy import QQ_I, Poly
-from sympy.polys import polyoptions
-from sympy.polys.polyclasses import DMP
+from typing import Any, Sequence
 
+from ..core.convert import fraction_to_fmpq
+from ..core.geometry import Geometry
+from ..errors import NotInShapePosition
 from .gausspoly import GaussPoly
-from ..core.ideal import VARIABLES, PositionIdeal
 from .sextic import SexticParts, exact_sextic_parts
 
-__all__ = ["NotInShapePosition", "ShapeBasis", "shape_basis", "split_spurious"]
-
-
-class NotInShapePosition(Exception):
-    """The closed-form route cannot certify a shape basis; ``str(err)`` says why."""
+__all__ = ["NotInShapePosition", "ShapeBasis", "shape_basis", "shape_basis_of", "split_spurious"]
 
 
 def split_spurious(S: GaussPoly, D: GaussPoly) -> tuple[GaussPoly, GaussPoly]:
@@ -71,9 +65,14 @@ def split_spurious(S: GaussPoly, D: GaussPoly) -> tuple[GaussPoly, GaussPoly]:
 
 
 @lru_cache(maxsize=1)
-def _options() -> polyoptions.Options:
+def _options() -> Any:
     # The options sympy's groebner() attaches to its result, so that the two
     # GroebnerBasis objects compare equal.
+    from sympy import QQ_I
+    from sympy.polys import polyoptions
+
+    from ..core.ideal import VARIABLES
+
     return polyoptions.build_options(VARIABLES, {"domain": QQ_I, "order": "lex", "polys": False})
 
 
@@ -103,10 +102,15 @@ class ShapeBasis:
     def is_consistent(self) -> bool:
         return self.eliminant.degree() > 0
 
-    def groebner(self) -> sympy.GroebnerBasis:
-        """The same ``sympy.GroebnerBasis`` object that ``sympy.groebner`` returns."""
+    def groebner(self) -> Any:
+        """The same ``sympy.GroebnerBasis`` object that ``sympy.groebner`` returns (imports sympy)."""
+        import sympy
+        from sympy import QQ_I, Poly
+        from sympy.polys.polyclasses import DMP
+
         opt = _options()
-        gens, n = opt.gens, len(VARIABLES)
+        gens = opt.gens
+        n = len(gens)
         if not self.is_consistent:
             return sympy.GroebnerBasis._new([Poly.new(DMP(_nest([QQ_I.one], n - 1), QQ_I, n - 1), *gens)], opt)
         # sympy's dense recursive representation, built directly: going
@@ -132,8 +136,8 @@ def _nest(rep: list, levels: int) -> list:
     return rep
 
 
-def shape_basis(ideal: PositionIdeal) -> ShapeBasis:
-    """Certified shape basis of ``ideal``, or :class:`NotInShapePosition`.
+def shape_basis(ideal: Any) -> ShapeBasis:
+    """Certified shape basis of a :class:`~rpr3.core.ideal.PositionIdeal`, or :class:`NotInShapePosition`.
 
     Examples
     --------
@@ -144,7 +148,12 @@ def shape_basis(ideal: PositionIdeal) -> ShapeBasis:
     >>> B.spurious
     GaussPoly(t**2 - 5*t/2 + 1)
     """
-    parts = exact_sextic_parts(tuple(fmpq(int(v.p), int(v.q)) for v in ideal.legs), ideal.geometry)
+    return shape_basis_of(ideal.legs, ideal.geometry)
+
+
+def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
+    """:func:`shape_basis` from already-parsed legs (``Fraction``) and a geometry, without sympy."""
+    parts = exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in legs), geometry)
     S, Nx, Ny, D = parts.sextic, parts.n_x, parts.n_y, parts.d
     t = GaussPoly.gen()
     # One exact solve divides N_x, t N_y and D by t D modulo E:

@@ -24,7 +24,7 @@ import sympy
 from sympy import I, Poly
 
 from ..core.ideal import VARIABLES, VARIABLE_NAMES, as_poly, leading_variable
-from ..core.numbers import gaussian_to_mpc
+from ..core.convert import qi_from_sympy, qi_to_mpc
 
 if TYPE_CHECKING:
     from ..exact.groebner import Elimination
@@ -147,7 +147,7 @@ def max_residual(poly: Poly, points: Sequence[Sequence[Any]]) -> float:
     """
     worst = mpmath.mpf(0)
     with mpmath.workdps(60):
-        terms = [([int(e) for e in monom], gaussian_to_mpc(c)) for monom, c in poly.terms()]
+        terms = [([int(e) for e in monom], qi_to_mpc(qi_from_sympy(c))) for monom, c in poly.terms()]
         for point in points:
             value = mpmath.mpc(0)
             for exps, c in terms:

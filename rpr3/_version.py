@@ -1,0 +1,3 @@
+"""The version of rpr3, in one place (read by pyproject.toml and ``rpr3 --version``)."""
+
+__version__ = "0.2.0"

@@ -1,0 +1,120 @@
+"""The one boundary where exact numbers change representation.
+
+The package holds Gaussian rationals as :class:`~rpr3.core.numbers.QI`
+(``Fraction`` parts), univariate polynomials over Q(i) as
+:class:`~rpr3.exact.gausspoly.GaussPoly` (two ``flint.fmpq_poly``), and hands
+sympy (``QQ_I``, ``Rational``), python-flint (``fmpq``, ``acb``) and mpmath
+values to the libraries that need them.  Every conversion between these lives
+here, and sympy and mpmath are imported only inside the functions that
+produce or read their objects, so that importing this module stays cheap.
+
+Examples
+--------
+>>> from rpr3.core.numbers import QI
+>>> qi_to_fmpq(QI(1, -2))
+(1, -2)
+>>> qi_from_fmpq(*qi_to_fmpq(QI(1, -2)))
+QI('1 - 2*I')
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any, Sequence
+
+from flint import acb, arb, fmpq
+
+from ..errors import InputError
+from .numbers import QI
+
+if TYPE_CHECKING:  # pragma: no cover
+    import sympy
+
+__all__ = [
+    "fraction_to_fmpq",
+    "fmpq_to_fraction",
+    "qi_to_fmpq",
+    "qi_from_fmpq",
+    "qi_to_acb",
+    "qi_to_sympy",
+    "qi_from_sympy",
+    "qi_to_mpc",
+    "fmpq_pair_to_qq_i",
+    "qq_i_to_fmpq_pair",
+]
+
+
+def fraction_to_fmpq(x: Fraction | int) -> fmpq:
+    """``Fraction`` (or ``int``) to ``flint.fmpq``, exactly."""
+    x = Fraction(x)
+    return fmpq(x.numerator, x.denominator)
+
+
+def fmpq_to_fraction(x: fmpq) -> Fraction:
+    """``flint.fmpq`` to ``Fraction``, exactly."""
+    return Fraction(int(x.p), int(x.q))
+
+
+def qi_to_fmpq(z: QI) -> tuple[fmpq, fmpq]:
+    """Real and imaginary parts of ``z`` as ``fmpq``."""
+    return fraction_to_fmpq(z.re), fraction_to_fmpq(z.im)
+
+
+def qi_from_fmpq(re: fmpq, im: fmpq) -> QI:
+    """The :class:`QI` with parts ``re``, ``im`` (``fmpq``)."""
+    return QI(fmpq_to_fraction(re), fmpq_to_fraction(im))
+
+
+def qi_to_acb(z: QI | tuple[fmpq, fmpq]) -> acb:
+    """A ball containing ``z`` at the current ``flint.ctx.prec``."""
+    re, im = qi_to_fmpq(z) if isinstance(z, QI) else z
+    return acb(arb(re), arb(im))
+
+
+def qi_to_sympy(z: QI) -> "sympy.Expr":
+    """``z`` as the sympy number ``Rational(re) + Rational(im)*I``."""
+    from sympy import I, Rational
+
+    return Rational(z.re.numerator, z.re.denominator) + Rational(z.im.numerator, z.im.denominator) * I
+
+
+def qi_from_sympy(value: Any) -> QI:
+    """A sympy number ``p + q*I`` with rational ``p, q`` as :class:`QI`.
+
+    Raises
+    ------
+    InputError
+        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, ...).
+    """
+    import sympy
+
+    expr = sympy.sympify(value) if not isinstance(value, sympy.Basic) else value
+    if not isinstance(expr, sympy.Expr) or expr.free_symbols:
+        raise InputError(f"not a Gaussian rational: {value}")
+    re_part, im_part = expr.as_real_imag()
+    if not (re_part.is_Rational and im_part.is_Rational):
+        raise InputError(f"not a Gaussian rational: {value}")
+    return QI(Fraction(int(re_part.p), int(re_part.q)), Fraction(int(im_part.p), int(im_part.q)))
+
+
+def qi_to_mpc(z: QI) -> Any:
+    """``z`` as an mpmath complex at the current working precision."""
+    import mpmath
+
+    return mpmath.mpc(mpmath.mpf(z.re.numerator) / z.re.denominator, mpmath.mpf(z.im.numerator) / z.im.denominator)
+
+
+def fmpq_pair_to_qq_i(pairs: Sequence[tuple[fmpq, fmpq]]) -> list[Any]:
+    """``(re, im)`` pairs as sympy ``QQ_I`` elements, in the same order."""
+    from sympy import QQ_I
+
+    return [QQ_I.new(a, b) for a, b in pairs]
+
+
+def qq_i_to_fmpq_pair(value: Any) -> tuple[fmpq, fmpq]:
+    """A sympy ``QQ_I`` element (or any Gaussian-rational sympy number) as ``(re, im)``."""
+    from sympy import QQ_I
+
+    if hasattr(value, "x") and hasattr(value, "y"):  # a QQ_I element
+        re, im = value.x, value.y
+        return fmpq(int(re.numerator), int(re.denominator)), fmpq(int(im.numerator), int(im.denominator))
+    return qi_to_fmpq(qi_from_sympy(QQ_I.to_sympy(QQ_I.convert(value))))
