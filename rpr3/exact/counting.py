@@ -43,7 +43,7 @@ from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
 from .selfinversive import self_inversive_factor
 from .quotient import real_point_count
 
-__all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "is_shape_basis"]
+__all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "exact_count", "is_shape_basis"]
 
 
 def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
@@ -221,3 +221,14 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
     else:
         count, method = real_point_count(basis), "quotient algebra"
     return ModeCount("finite", count, roots, separating, method, eliminant, u)
+
+
+def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
+    """The exact number of real postures, ``None`` for infinitely many (see :func:`count_real_postures`).
+
+    Examples
+    --------
+    >>> exact_count([2, "7/2", "5/2"])
+    2
+    """
+    return count_real_postures(legs, geometry).count

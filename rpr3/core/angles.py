@@ -1,0 +1,28 @@
+"""Angles in degrees, in one convention: ``(-180, 180]``.
+
+Examples
+--------
+>>> degrees_of(-1 + 0j), degrees_of(1j), degrees_of(-1 - 1e-300j)
+(180.0, 90.0, 180.0)
+"""
+from __future__ import annotations
+
+import cmath
+import math
+
+__all__ = ["degrees_of", "normalize_degrees"]
+
+
+def normalize_degrees(angle: float) -> float:
+    """``angle`` (degrees) moved into ``(-180, 180]``; ``-0.0`` becomes ``0.0``."""
+    a = math.fmod(angle, 360.0)
+    if a <= -180.0:
+        a += 360.0
+    elif a > 180.0:
+        a -= 360.0
+    return a + 0.0
+
+
+def degrees_of(z: complex) -> float:
+    """``arg z`` in degrees, in ``(-180, 180]``."""
+    return normalize_degrees(math.degrees(cmath.phase(z)))
