@@ -226,9 +226,21 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
 def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
     """The exact number of real postures, ``None`` for infinitely many (see :func:`count_real_postures`).
 
+    The fast route, for the batch solver's re-solves: the closed-form
+    eliminant and the Cayley count on python-flint, with no sympy; only when
+    ``cisbar_alpha`` does not separate the solutions does it hand over to
+    :func:`count_real_postures`.
+
     Examples
     --------
     >>> exact_count([2, "7/2", "5/2"])
     2
     """
-    return count_real_postures(legs, geometry).count
+    from .roots import circle_root_count
+    from .separating import circle_eliminant
+
+    parsed = parse_legs(legs)
+    eliminant = circle_eliminant(parsed, geometry)
+    if eliminant is None:
+        return count_real_postures(parsed, geometry).count
+    return circle_root_count(eliminant) if eliminant.degree() > 0 else 0
