@@ -24,6 +24,10 @@ def test_count_equals_the_real_postures_of_solve(case) -> None:
     geometry, legs = case
     count = count_real_postures(legs, geometry)
     solution = solve(legs, geometry)
+    assert count.status == solution.status
+    if count.count is None:
+        assert solution.status == "positive-dimensional" and not solution.postures
+        return
     assert count.count == len(solution.postures)
     if count.separating:
         assert count.count == len(count.circle_roots)

@@ -92,7 +92,7 @@ def test_methods_give_the_same_solution() -> None:
     assert METHODS == ("fast", "sympy")
     geometry, legs = CASES["paper example 2"]
     fast, slow = solve(legs, geometry), solve(legs, geometry, method="sympy")
-    assert fast.elimination.method == "fast" and slow.elimination.method == "sympy"
+    assert fast.shape.method == "closed form" and slow.shape.method.startswith("buchberger")
     flat = [a for p in fast.postures for a in p.angles]
     assert flat == pytest.approx([a for p in slow.postures for a in p.angles], abs=1e-9)
     with pytest.raises(ValueError):

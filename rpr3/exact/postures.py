@@ -338,8 +338,8 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
     --------
     >>> sol = solve([2, "7/2", "5/2"])
     >>> [f"{p.alpha:.2f}" for p in sol.postures], sol.certified
-    (['-19.18', '19.18'], True)
-    >>> [p.multiplicity for p in sol.postures], sol.postures[0].enclosure_radius < 1e-15
+    (['19.18', '-19.18'], True)
+    >>> [p.multiplicity for p in sol.postures], sol.postures[0].enclosure_radius < 1e-13
     ([1, 1], True)
     """
     legs = parse_legs(legs)

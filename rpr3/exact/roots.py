@@ -166,14 +166,53 @@ def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, 
             a0, b0 = F.coeff(0)
             out.append((acb(arb(-a0), arb(-b0)), k, index, (-a0, -b0)))
             continue
-        # Refined to about the working precision: isolation alone leaves wide balls.
-        for z in _to_acb_poly(F).roots(tol=arb(2) ** (16 - ctx.prec), maxprec=ctx.prec):
-            out.append((z, k, index, None))
+        poly = _to_acb_poly(F)
+        slope = poly.derivative()
+        # maxprec lets Arb iterate longer from its own previous approximations (hard clusters).
+        for z in poly.roots(maxprec=8 * ctx.prec):
+            out.append((_newton(poly, slope, z), k, index, None))
     for i, (z, *_) in enumerate(out):
         for w, *_ in out[i + 1:]:
             if z.overlaps(w):
                 raise ValueError("root balls of different factors overlap")
     return out
+
+
+def _newton(f: acb_poly, df: acb_poly, ball: acb) -> acb:
+    """Shrink an isolating ``ball`` of a simple root to about the working precision, with proof.
+
+    Plain Newton steps on the midpoint give an approximation ``m``; a small
+    box ``B`` around it is then checked with the Krawczyk operator
+    ``K = m - f(m)/c + (1 - f'(B)/c)(B - m)``, ``c = f'(m)``: if ``K`` lies
+    in the interior of ``B``, then ``B`` holds exactly one root (Krawczyk's
+    theorem; ``f(z) - f(m)`` is ``(z - m)`` times the mean of ``f'`` on the
+    segment, which lies in the convex box ``f'(B)``).  As ``B`` sits inside
+    the isolating ``ball``, that root is ours, and ``K`` encloses it.  If the
+    check fails the isolating ball is returned unchanged (still correct).
+    """
+    m = ball.mid()
+    for _ in range(2 * ctx.prec):
+        slope = df(m)
+        if slope.contains(0):
+            return ball
+        nxt = (m - f(m) / slope).mid()
+        if not ball.contains(nxt):
+            return ball
+        done = (nxt - m).abs_upper() <= arb(2) ** (8 - ctx.prec) * (1 + m.abs_upper())
+        m = nxt
+        if done:
+            break
+    c = df(m)
+    radius = 4 * (f(m) / c).abs_upper() + arb(2) ** (4 - ctx.prec) * (1 + m.abs_upper())
+    for _ in range(8):
+        box = m + acb(arb(0, radius), arb(0, radius))
+        if not ball.contains(box):
+            return ball
+        k = m - f(m) / c + (1 - df(box) / c) * (box - m)
+        if box.contains_interior(k):
+            return k
+        radius *= 4
+    return ball
 
 
 def _circle_flags(balls: list[acb]) -> list[bool] | None:
