@@ -4,11 +4,15 @@
 #               or cell error)
 #   make test   make book, then pytest over tests/ and strict nbval over book/
 #   make bench  run benchmarks/bench.py
+#   make lint   ruff check and mypy (installed into .venv on first use; not
+#               part of `make test`)
 #   make clean  remove _build
 #
-# Every target creates .venv first (Python 3.11) and installs requirements.txt
-# and the rpr3 package (editable) into it; it re-installs when
-# requirements.txt or pyproject.toml change.
+# Every target creates .venv first (Python 3.11, 3.12 or 3.13) and installs
+# requirements.txt and the rpr3 package (editable) into it; it re-installs
+# when requirements.txt or pyproject.toml change. The interpreter is the first
+# of python3.11, python3.13, python3.12, python3 that is 3.11-3.13, unless
+# PYTHON names one (`make test PYTHON=python3.12`; CI sets it per job).
 
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
@@ -29,17 +33,30 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 JB_FLAGS := --builder html -W -n --keep-going --all
 
-.PHONY: book test bench clean venv
+.PHONY: book test bench lint clean venv
 
 venv: $(STAMP)
 
+# A supported interpreter exits 0 from this check.
+PY_OK := import sys; sys.exit(not (3, 11) <= sys.version_info[:2] <= (3, 13))
+
 $(STAMP): requirements.txt pyproject.toml
 	@if [ ! -x $(PY) ]; then \
-	  if command -v python3.11 >/dev/null 2>&1; then base=python3.11; else base=python3; fi; \
-	  if ! $$base -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))'; then \
-	    echo "error: need Python 3.11 ($$base is $$($$base -V 2>&1))" >&2; exit 1; \
+	  base="$(PYTHON)"; \
+	  if [ -z "$$base" ]; then \
+	    for cand in python3.11 python3.13 python3.12 python3; do \
+	      if command -v $$cand >/dev/null 2>&1 && $$cand -c '$(PY_OK)' 2>/dev/null; then \
+	        base=$$cand; break; \
+	      fi; \
+	    done; \
 	  fi; \
-	  echo "creating $(VENV) with $$base"; \
+	  if [ -z "$$base" ]; then \
+	    echo "error: need Python 3.11, 3.12 or 3.13 (none of python3.11, python3.13, python3.12, python3 is)" >&2; exit 1; \
+	  fi; \
+	  if ! $$base -c '$(PY_OK)'; then \
+	    echo "error: need Python 3.11, 3.12 or 3.13 ($$base is $$($$base -V 2>&1))" >&2; exit 1; \
+	  fi; \
+	  echo "creating $(VENV) with $$base ($$($$base -V 2>&1))"; \
 	  $$base -m venv $(VENV); \
 	fi
 	$(PY) -m pip install --disable-pip-version-check -q -r requirements.txt
@@ -61,6 +78,17 @@ test: book
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench.py
+
+# Lint tools are installed into .venv on demand (not pinned in
+# requirements.txt, so `make test` does not need them). Configuration is in
+# pyproject.toml; mypy checks rpr3/ (its `files` setting).
+lint: $(STAMP)
+	@$(PY) -c 'import ruff, mypy' 2>/dev/null || \
+	  $(PY) -m pip install --disable-pip-version-check -q ruff mypy
+	@rc=0; \
+	$(PY) -m ruff check . || rc=1; \
+	$(PY) -m mypy || rc=1; \
+	exit $$rc
 
 clean:
 	rm -rf _build
