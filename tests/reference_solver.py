@@ -1,0 +1,457 @@
+"""Independent exact reference solver for the planar 3-RPR forward position problem.
+
+This module is used only by the tests.  It deliberately shares no code with the
+``rpr3`` solving routines: it uses the classical tan-half-angle formulation over
+Q instead of the paper's Gauss-plane formulation, so that agreement between the
+two is evidence that both are right.
+
+Formulation
+-----------
+A pose is the orientation ``alpha`` and the point ``O_a``; platform joint ``k``
+sits at ``O_k = O_a + (k - a) e`` with ``e = cis(alpha)``.  Put ``q = O_a - A``
+and ``u_k = (k - a) e + (A - K)``, so that ``O_k - K = q + u_k``.  The legs give
+
+    |q|^2 = s_a^2,    |q + u_k|^2 = s_k^2   (k = b, c).
+
+Subtracting the first equation from the others leaves two equations that are
+linear in ``q = (X, Y)``:
+
+    2 Re(conj(q) u_k) = s_k^2 - s_a^2 - |u_k|^2.
+
+With ``w = tan(alpha/2)``, ``e = ((1 - w^2) + 2 w i) / (1 + w^2)``; multiplying
+by ``1 + w^2`` makes every coefficient a polynomial of nominal degree 2 in
+``w``.  Cramer's rule gives ``X = N_x / D``, ``Y = N_y / D`` and substituting
+into ``|q|^2 = s_a^2`` gives
+
+    R(w) = N_x^2 + N_y^2 - s_a^2 D^2       (nominal degree 8).
+
+Every real root ``w0`` of ``R`` with ``D(w0) != 0`` is exactly one real posture
+(``X``, ``Y`` are then real and unique).  The real roots of ``D`` are the
+orientations at which the linear system degenerates; there the system is solved
+exactly in the number field ``Q(w0)`` (line-circle intersection, with the sign
+of the discriminant decided exactly).  ``alpha = 180`` degrees (``w`` infinite)
+is handled by the same exact routine in the chart ``v = 1/w`` at ``v = 0``.
+The factor ``1 + w^2`` (roots ``w = +-i``, the circular points) never carries a
+real posture and is divided out.
+
+All decisions (how many postures, which roots carry one) are exact: they use
+factorisation over Q, divisibility, and Sturm-type real root counting/isolation
+from sympy.  Floating point (mpmath, 60 digits) is used only to print the
+angles of postures that have already been decided to exist.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import NamedTuple
+
+import mpmath
+from sympy import QQ, Poly, Rational, symbols
+
+GaussQ = tuple[Fraction, Fraction]
+"""A Gaussian rational ``re + im*i`` as a pair of Fractions."""
+
+Triple = tuple[GaussQ, GaussQ, GaussQ]
+
+_W = symbols("w")
+_DPS = 60
+_NOMINAL_DEGREE = 8
+
+
+class ReferencePosture(NamedTuple):
+    """One real posture (assembly mode).
+
+    Attributes
+    ----------
+    theta_a, theta_b, theta_c : float
+        Leg angles ``arg(O_k - K)`` in degrees, in (-180, 180].
+    alpha : float
+        Platform orientation in degrees, in (-180, 180].
+    multiplicity : int or None
+        Multiplicity of ``w = tan(alpha/2)`` as a root of ``R`` (of its
+        homogenisation for ``alpha = 180``).  ``> 1`` signals a singular
+        posture when ``shared`` is False.  None for designs whose linear
+        system is identically degenerate (``D == 0``), where ``R`` vanishes
+        identically and carries no information.
+    shared : bool
+        True when the posture lies at an orientation where ``D`` vanishes.
+        Several postures (real or complex) can then share the same ``w``, and
+        ``multiplicity`` counts all of them together.
+    """
+
+    theta_a: float
+    theta_b: float
+    theta_c: float
+    alpha: float
+    multiplicity: int | None
+    shared: bool
+
+
+def _rat(x: Fraction | int) -> Rational:
+    """Exact sympy Rational from a Fraction or int (never via strings)."""
+    f = Fraction(x)
+    return Rational(f.numerator, f.denominator)
+
+
+def _cpoly(coeffs: list[Fraction]) -> Poly:
+    """Poly in the chart variable over QQ from Fraction coefficients (high first)."""
+    return Poly([_rat(c) for c in coeffs], _W, domain=QQ)
+
+
+@dataclass(frozen=True)
+class _Design:
+    """A design with exact rational data, validated."""
+
+    base: tuple[tuple[Fraction, Fraction], ...]
+    platform: tuple[tuple[Fraction, Fraction], ...]
+    legs: tuple[Fraction, Fraction, Fraction]
+
+
+def _design(base: Triple, platform: Triple, legs: tuple) -> _Design:
+    """Convert inputs to Fractions and reject invalid designs.
+
+    Raises
+    ------
+    ValueError
+        If two base joints or two platform joints coincide, or a leg is not
+        positive.
+    """
+    b = tuple((Fraction(p[0]), Fraction(p[1])) for p in base)
+    p = tuple((Fraction(q[0]), Fraction(q[1])) for q in platform)
+    s = tuple(Fraction(x) for x in legs)
+    if len(b) != 3 or len(p) != 3 or len(s) != 3:
+        raise ValueError("need three base joints, three platform joints, three legs")
+    for pts, what in ((b, "base"), (p, "platform")):
+        if len(set(pts)) != 3:
+            raise ValueError(f"coincident {what} joints")
+    if min(s) <= 0:
+        raise ValueError("legs must be positive")
+    return _Design(b, p, s)  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True)
+class _System:
+    """The linear system ``Ux_k X + Uy_k Y = r_k`` (k = b, c) in one chart.
+
+    In the chart ``w`` the polynomials are those of the module docstring; in
+    the chart ``v = 1/w`` each polynomial ``P`` of nominal degree ``n`` is
+    replaced by ``v^n P(1/v)``.  ``ere``, ``eim`` and ``den`` give
+    ``e = (ere + i eim) / den``.
+    """
+
+    ux: tuple[Poly, Poly]
+    uy: tuple[Poly, Poly]
+    r: tuple[Poly, Poly]
+    ere: Poly
+    eim: Poly
+    den: Poly
+    sa2: Rational
+
+    @property
+    def det(self) -> Poly:
+        """Cramer determinant ``D``."""
+        return self.ux[0] * self.uy[1] - self.uy[0] * self.ux[1]
+
+    @property
+    def nx(self) -> Poly:
+        """Cramer numerator of ``X``."""
+        return self.r[0] * self.uy[1] - self.uy[0] * self.r[1]
+
+    @property
+    def ny(self) -> Poly:
+        """Cramer numerator of ``Y``."""
+        return self.ux[0] * self.r[1] - self.r[0] * self.ux[1]
+
+    @property
+    def resultant(self) -> Poly:
+        """``R = N_x^2 + N_y^2 - s_a^2 D^2``."""
+        d = self.det
+        return self.nx**2 + self.ny**2 - d * d * self.sa2
+
+
+def _system(d: _Design, chart: str) -> _System:
+    """Build the linear system of ``d`` in chart ``"w"`` or ``"v"`` (= 1/w)."""
+    one = Fraction(1)
+    if chart == "w":
+        ere, eim, den = [-one, 0, one], [2 * one, 0], [one, 0, one]
+    else:
+        ere, eim, den = [one, 0, -one], [2 * one, 0], [one, 0, one]
+    ere_p, eim_p, den_p = _cpoly(ere), _cpoly(eim), _cpoly(den)
+    (Ar, Ai), (ar, ai) = d.base[0], d.platform[0]
+    sa2 = d.legs[0] ** 2
+    ux, uy, r = [], [], []
+    for j in (1, 2):
+        (Kr, Ki), (kr, ki) = d.base[j], d.platform[j]
+        dr, di = kr - ar, ki - ai  # k - a
+        gr, gi = Ar - Kr, Ai - Ki  # A - K
+        # m = (k - a) conj(A - K); |u|^2 (1 + w^2) = (|d|^2+|g|^2) den + 2 Re(m e) den
+        mr, mi = dr * gr + di * gi, di * gr - dr * gi
+        ux.append(ere_p * _rat(dr) - eim_p * _rat(di) + den_p * _rat(gr))
+        uy.append(eim_p * _rat(dr) + ere_p * _rat(di) + den_p * _rat(gi))
+        const = (d.legs[j] ** 2 - sa2 - dr * dr - di * di - gr * gr - gi * gi) / 2
+        r.append(den_p * _rat(const) - ere_p * _rat(mr) + eim_p * _rat(mi))
+    return _System(
+        (ux[0], ux[1]), (uy[0], uy[1]), (r[0], r[1]), ere_p, eim_p, den_p, _rat(sa2)
+    )
+
+
+def _divides(g: Poly, h: Poly) -> bool:
+    """True iff ``h`` vanishes at the roots of the irreducible ``g``."""
+    return h.is_zero or h.rem(g).is_zero
+
+
+def _sign_at(h: Poly, g: Poly, interval: tuple[Rational, Rational]) -> int:
+    """Exact sign of ``h(w0)``, ``w0`` the root of irreducible ``g`` in ``interval``.
+
+    The isolating interval is refined until ``h`` has no root in it; then the
+    sign of ``h`` on the interval is constant and read off at a rational point.
+    """
+    if _divides(g, h):
+        return 0
+    lo, hi = interval
+    while h.count_roots(lo, hi) > 0:
+        lo, hi = g.refine_root(lo, hi, eps=(hi - lo) / 16)
+    val = h.eval((lo + hi) / 2)
+    return 1 if val > 0 else -1
+
+
+@dataclass(frozen=True)
+class _Exact:
+    """An exactly decided real posture, before numerical evaluation.
+
+    ``kind`` is ``"cramer"`` (unique solution of the linear system) or
+    ``"line"`` (degenerate orientation: point ``branch`` in {-1, 0, 1} of the
+    intersection of the line ``n . q = rhs`` with the circle ``|q| = s_a``;
+    ``row`` says which equation gives the line).
+    """
+
+    chart: str
+    g: Poly
+    interval: tuple[Rational, Rational]
+    kind: str
+    row: int
+    branch: int
+    multiplicity: int | None
+    shared: bool
+
+
+class _Infinite(Exception):
+    """Raised internally when a one-parameter family of real postures is found."""
+
+
+def _solve_at_root(
+    sys: _System,
+    chart: str,
+    g: Poly,
+    interval: tuple[Rational, Rational],
+    multiplicity: int | None,
+) -> list[_Exact]:
+    """All real postures at the orientation given by a real root of ``g``.
+
+    The coefficients of the linear system are reduced modulo the irreducible
+    ``g`` (arithmetic in ``Q(w0)``), so every rank and consistency test is
+    exact.
+
+    Raises
+    ------
+    _Infinite
+        If the system has rank 0 and is consistent (a whole circle of
+        translations at this orientation).
+    """
+    if not _divides(g, sys.det):
+        if _divides(g, sys.resultant):
+            return [_Exact(chart, g, interval, "cramer", 0, 0, multiplicity, False)]
+        return []
+    rows = [j for j in (0, 1) if not (_divides(g, sys.ux[j]) and _divides(g, sys.uy[j]))]
+    if not rows:
+        if _divides(g, sys.r[0]) and _divides(g, sys.r[1]):
+            raise _Infinite
+        return []
+    if not (_divides(g, sys.nx) and _divides(g, sys.ny)):
+        return []  # inconsistent: parallel lines
+    j = rows[0]
+    disc = (sys.ux[j] ** 2 + sys.uy[j] ** 2) * sys.sa2 - sys.r[j] ** 2
+    sign = _sign_at(disc, g, interval)
+    branches = {1: [-1, 1], 0: [0], -1: []}[sign]
+    return [_Exact(chart, g, interval, "line", j, br, multiplicity, True) for br in branches]
+
+
+def _real_root_intervals(g: Poly) -> list[tuple[Rational, Rational]]:
+    """Isolating intervals of the real roots of the square-free ``g``."""
+    return [iv for iv, _ in g.intervals()]
+
+
+def _strip_circular(p: Poly) -> Poly:
+    """Divide out every factor ``1 + w^2`` (it has no real roots)."""
+    circ = _cpoly([Fraction(1), Fraction(0), Fraction(1)])
+    while True:
+        q, rem = p.div(circ)
+        if not rem.is_zero:
+            return p
+        p = q
+
+
+def _positive_somewhere(f: Poly) -> bool:
+    """Exactly decide whether the real polynomial ``f`` is positive at some real point."""
+    if f.LC() > 0:
+        return True
+    # Negative at +infinity: positive somewhere iff f changes sign, i.e. has a
+    # real root of odd multiplicity.
+    return any(m % 2 == 1 and g.count_roots() > 0 for g, m in f.sqf_list()[1])
+
+
+def _finite_postures(sys: _System) -> list[_Exact]:
+    """Exactly decided real postures with ``alpha != 180`` (chart ``w``).
+
+    Raises
+    ------
+    _Infinite
+        If there are infinitely many real postures.
+    """
+    det = sys.det
+    out: list[_Exact] = []
+    if not det.is_zero:
+        res = sys.resultant
+        if res.is_zero:
+            # Every real w with D(w) != 0 carries a real posture.
+            raise _Infinite
+        for g, m in _strip_circular(res).factor_list()[1]:
+            for iv in _real_root_intervals(g):
+                out.extend(_solve_at_root(sys, "w", g, iv, m))
+        return out
+    # D == 0 identically: the two linear equations are parallel for every w.
+    nx, ny = sys.nx, sys.ny
+    if not (nx.is_zero and ny.is_zero):
+        # Generically inconsistent; solutions only where all minors vanish.
+        candidates = nx.gcd(ny)
+    else:
+        j = 0 if not (sys.ux[0].is_zero and sys.uy[0].is_zero) else 1
+        n2 = sys.ux[j] ** 2 + sys.uy[j] ** 2
+        disc = n2 * sys.sa2 - sys.r[j] ** 2
+        if disc.is_zero or _positive_somewhere(disc):
+            # The line meets the circle for a whole interval of w.
+            raise _Infinite
+        candidates = disc * sys.ux[j].gcd(sys.uy[j])
+    if candidates.degree() <= 0:
+        return out
+    for g, _ in candidates.factor_list()[1]:
+        for iv in _real_root_intervals(g):
+            out.extend(_solve_at_root(sys, "w", g, iv, None))
+    return out
+
+
+def _analyse(d: _Design) -> tuple[list[_Exact], dict[str, _System]] | None:
+    """All real postures of ``d``, exactly decided; None if infinitely many."""
+    systems = {"w": _system(d, "w"), "v": _system(d, "v")}
+    try:
+        postures = _finite_postures(systems["w"])
+        sw = systems["w"]
+        if sw.det.is_zero:
+            mult_inf = None
+        else:
+            mult_inf = _NOMINAL_DEGREE - sw.resultant.degree()
+        v_root = _cpoly([Fraction(1), Fraction(0)])
+        zero = Rational(0)
+        postures += _solve_at_root(systems["v"], "v", v_root, (zero, zero), mult_inf)
+    except _Infinite:
+        return None
+    return postures, systems
+
+
+def reference_count(base: Triple, platform: Triple, legs: tuple) -> int | None:
+    """Exact number of real postures of a 3-RPR design.
+
+    Parameters
+    ----------
+    base : tuple of three (Fraction, Fraction)
+        Base joints A, B, C as (re, im) pairs.
+    platform : tuple of three (Fraction, Fraction)
+        Platform joints a, b, c in the platform frame as (re, im) pairs.
+    legs : tuple of three Fraction
+        Leg lengths s_a, s_b, s_c (> 0).
+
+    Returns
+    -------
+    int or None
+        The number of real postures (0..6), or None if there are infinitely
+        many.  Decided with exact arithmetic only.
+    """
+    result = _analyse(_design(base, platform, legs))
+    return None if result is None else len(result[0])
+
+
+def _root_value(ex: _Exact) -> mpmath.mpf:
+    """The chart coordinate of ``ex`` to about ``_DPS`` digits."""
+    lo, hi = ex.interval
+    if lo != hi:
+        lo, hi = ex.g.refine_root(lo, hi, eps=Rational(1, 10 ** (_DPS - 5)))
+    mid = (lo + hi) / 2
+    return mpmath.mpf(int(mid.p)) / int(mid.q)
+
+
+def _ev(p: Poly, x: mpmath.mpf) -> mpmath.mpf:
+    """Evaluate a Poly with rational coefficients at an mpf by Horner's rule."""
+    acc = mpmath.mpf(0)
+    for c in p.all_coeffs():
+        acc = acc * x + mpmath.mpf(int(c.p)) / int(c.q)
+    return acc
+
+
+def _numeric(ex: _Exact, sys: _System, d: _Design) -> ReferencePosture:
+    """Angles of an exactly decided posture, evaluated with mpmath."""
+    x = _root_value(ex)
+    if ex.kind == "cramer":
+        det = _ev(sys.det, x)
+        X, Y = _ev(sys.nx, x) / det, _ev(sys.ny, x) / det
+    else:
+        nx, ny, rhs = (_ev(p[ex.row], x) for p in (sys.ux, sys.uy, sys.r))
+        n2 = nx * nx + ny * ny
+        t = ex.branch * mpmath.sqrt(max(n2 * sys.sa2 - rhs * rhs, 0)) / n2
+        X, Y = rhs * nx / n2 - t * ny, rhs * ny / n2 + t * nx
+    den = _ev(sys.den, x)
+    e = mpmath.mpc(_ev(sys.ere, x), _ev(sys.eim, x)) / den
+    (Ar, Ai), (ar, ai) = d.base[0], d.platform[0]
+    oa = mpmath.mpc(X, Y) + mpmath.mpc(_mpq(Ar), _mpq(Ai))
+    thetas = []
+    for (Kr, Ki), (kr, ki) in zip(d.base, d.platform):
+        ok = oa + mpmath.mpc(_mpq(kr - ar), _mpq(ki - ai)) * e
+        vec = ok - mpmath.mpc(_mpq(Kr), _mpq(Ki))
+        thetas.append(float(mpmath.degrees(mpmath.atan2(vec.imag, vec.real))))
+    if ex.chart == "v":
+        alpha = 180.0
+    else:
+        alpha = float(mpmath.degrees(2 * mpmath.atan(x)))
+    return ReferencePosture(*thetas, alpha, ex.multiplicity, ex.shared)
+
+
+def _mpq(f: Fraction) -> mpmath.mpf:
+    """Fraction to mpf at the working precision."""
+    return mpmath.mpf(f.numerator) / f.denominator
+
+
+def reference_postures(
+    base: Triple, platform: Triple, legs: tuple
+) -> list[ReferencePosture] | None:
+    """The real postures of a 3-RPR design, sorted by ``alpha``.
+
+    Parameters
+    ----------
+    base, platform, legs
+        As for :func:`reference_count`.
+
+    Returns
+    -------
+    list of ReferencePosture or None
+        One entry per real posture (existence decided exactly; angles
+        evaluated with 60-digit mpmath from exactly refined root intervals,
+        accurate far beyond 1e-12), or None if there are infinitely many.
+    """
+    d = _design(base, platform, legs)
+    result = _analyse(d)
+    if result is None:
+        return None
+    postures, systems = result
+    with mpmath.workdps(_DPS):
+        out = [_numeric(ex, systems[ex.chart], d) for ex in postures]
+    return sorted(out, key=lambda p: (p.alpha, p.theta_a))
