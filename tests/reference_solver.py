@@ -455,3 +455,201 @@ def reference_postures(
     with mpmath.workdps(_DPS):
         out = [_numeric(ex, systems[ex.chart], d) for ex in postures]
     return sorted(out, key=lambda p: (p.alpha, p.theta_a))
+
+
+class DegenerateFormulation(ValueError):
+    """The leg-angle cross-check formulation degenerates for this design."""
+
+
+class CrossCheckPosture(NamedTuple):
+    """A real posture found by :func:`crosscheck_postures`.
+
+    Attributes
+    ----------
+    theta_a, alpha : float
+        Leg angle of leg a and orientation, in degrees.
+    multiplicity : int
+        Multiplicity of ``t = tan(theta_a/2)`` as a root of ``T``.
+    """
+
+    theta_a: float
+    alpha: float
+    multiplicity: int
+
+
+def _leg_angle_system(d: _Design, chart: str) -> tuple[Poly, Poly, Poly, Poly]:
+    """Rows ``a_k c + b_k s = r_k`` (k = b, c) in ``t = tan(theta_a/2)``.
+
+    ``q = O_a - A = s_a ((1 - t^2) + 2 t i)/(1 + t^2)`` parametrises leg a, and
+    ``e = c + s i`` is unknown.  With ``z_k = q + (A - K)`` and ``d_k = k - a``
+    leg k reads ``2 Re(conj(z_k) d_k e) = s_k^2 - s_a^2 - |d_k|^2 - |A-K|^2 -
+    2 Re(conj(q)(A - K))``, linear in ``(c, s)``.  Everything is multiplied by
+    ``1 + t^2``; chart ``"v"`` is ``v = 1/t`` as for :func:`_system`.
+
+    Returns
+    -------
+    tuple of Poly
+        ``(Delta, C, S, T)``: the Cramer determinant, the numerators of ``c``
+        and ``s``, and ``T = C^2 + S^2 - Delta^2`` (nominal degree 8).
+    """
+    one = Fraction(1)
+    if chart == "w":
+        qre, qim, den = [-one, 0, one], [2 * one, 0], [one, 0, one]
+    else:
+        qre, qim, den = [one, 0, -one], [2 * one, 0], [one, 0, one]
+    sa = d.legs[0]
+    Qr, Qi = _cpoly(qre) * _rat(sa), _cpoly(qim) * _rat(sa)
+    den_p = _cpoly(den)
+    (Ar, Ai), (ar, ai) = d.base[0], d.platform[0]
+    rows = []
+    for j in (1, 2):
+        (Kr, Ki), (kr, ki) = d.base[j], d.platform[j]
+        dr, di = _rat(kr - ar), _rat(ki - ai)
+        gr, gi = _rat(Ar - Kr), _rat(Ai - Ki)
+        Zr, Zi = Qr + den_p * gr, Qi + den_p * gi
+        # m = conj(Z) d ; Re(m e) = m_r c - m_i s
+        mr, mi = Zr * dr + Zi * di, Zr * di - Zi * dr
+        const = _rat((d.legs[j] ** 2 - sa**2 - (kr - ar) ** 2 - (ki - ai) ** 2
+                      - (Ar - Kr) ** 2 - (Ai - Ki) ** 2) / 2)
+        rhs = den_p * const - (Qr * gr + Qi * gi)
+        rows.append((mr, -mi, rhs))
+    (a1, b1, r1), (a2, b2, r2) = rows
+    delta = a1 * b2 - b1 * a2
+    cnum = r1 * b2 - b1 * r2
+    snum = a1 * r2 - r1 * a2
+    return delta, cnum, snum, cnum**2 + snum**2 - delta**2
+
+
+def crosscheck_postures(
+    base: Triple, platform: Triple, legs: tuple
+) -> list[CrossCheckPosture]:
+    """Real postures by a second, leg-angle formulation (generic designs only).
+
+    Instead of the orientation, the unknown is ``t = tan(theta_a/2)``: leg a's
+    direction.  The other two legs are then linear in ``(cos alpha, sin
+    alpha)``, solved by Cramer, and ``cos^2 + sin^2 = 1`` gives ``T(t)``.
+    Each real root of ``T`` off the zeros of the determinant is one posture.
+
+    Parameters
+    ----------
+    base, platform, legs
+        As for :func:`reference_count`.
+
+    Returns
+    -------
+    list of CrossCheckPosture
+        Sorted by ``alpha``.  Existence is decided exactly.
+
+    Raises
+    ------
+    DegenerateFormulation
+        If a real root of ``T`` (or ``theta_a = 180``) is a zero of the
+        determinant, or ``T`` vanishes identically; this check then has no
+        verdict.
+    """
+    d = _design(base, platform, legs)
+    delta, cnum, snum, T = _leg_angle_system(d, "w")
+    if delta.is_zero or T.is_zero:
+        raise DegenerateFormulation("identically degenerate")
+    found: list[tuple[mpmath.mpf | None, Poly, Poly, Poly, Poly, int]] = []
+    with mpmath.workdps(_DPS):
+        for g, m in _strip_circular(T).factor_list()[1]:
+            for lo, hi in _real_root_intervals(g):
+                if _divides(g, delta):
+                    raise DegenerateFormulation("real root of T on the determinant")
+                if lo != hi:
+                    lo, hi = g.refine_root(lo, hi, eps=Rational(1, 10 ** (_DPS - 5)))
+                mid = (lo + hi) / 2
+                found.append((mpmath.mpf(int(mid.p)) / int(mid.q), delta, cnum, snum, m))
+        dv, cv, sv, tv = _leg_angle_system(d, "v")
+        if tv.eval(0) == 0:
+            if dv.eval(0) == 0:
+                raise DegenerateFormulation("theta_a = 180 on the determinant")
+            found.append((None, dv, cv, sv, _NOMINAL_DEGREE - T.degree()))
+        out = []
+        for t0, dl, cn, sn, m in found:
+            x = mpmath.mpf(0) if t0 is None else t0
+            alpha = mpmath.atan2(_ev(sn, x) / _ev(dl, x), _ev(cn, x) / _ev(dl, x))
+            theta = mpmath.pi if t0 is None else 2 * mpmath.atan(t0)
+            out.append(CrossCheckPosture(float(mpmath.degrees(theta)),
+                                         float(mpmath.degrees(alpha)), m))
+    return sorted(out, key=lambda p: (p.alpha, p.theta_a))
+
+
+def _g(re: Fraction | int | str, im: Fraction | int | str = 0) -> GaussQ:
+    """Gaussian rational from exact decimal strings or ints (Fraction parses them)."""
+    return (Fraction(re), Fraction(im))
+
+
+def _legs(*xs: Fraction | int | str) -> tuple[Fraction, Fraction, Fraction]:
+    """Three exact legs."""
+    return tuple(Fraction(x) for x in xs)  # type: ignore[return-value]
+
+
+def _scaled(base: Triple, platform: Triple, legs: tuple, k: Fraction) -> tuple:
+    """Every coordinate and leg multiplied by ``k`` (same postures' angles)."""
+    sc = lambda pts: tuple((x * k, y * k) for x, y in pts)  # noqa: E731
+    return sc(base), sc(platform), tuple(s * k for s in legs)
+
+
+class ReferenceCase(NamedTuple):
+    """A hard design with the count found by this module's exact solver.
+
+    ``count`` is None for infinitely many real postures.
+    """
+
+    name: str
+    base: Triple
+    platform: Triple
+    legs: tuple[Fraction, Fraction, Fraction]
+    count: int | None
+
+
+_PAPER = ((_g(0), _g(6), _g(0, 8)), (_g(0), _g(3), _g(0, 4)))
+_CONGRUENT = ((_g(0), _g(6), _g(0, 8)), (_g(0), _g(6), _g(0, 8)))
+_NONSEP = ((_g(0), _g(6), _g(-4, 3)), (_g(0), _g(2), _g(0, 3)))
+_SIX = ((_g(0), _g(16), _g(0, 10)), (_g(0), _g(17), _g(13, 16)))
+_GSR = (
+    (_g(0), _g("15.91"), _g(0, 10)),
+    (_g(0), _g("17.04"), _g("13.236375", "16.096707")),
+)
+_SINGULAR = (
+    (_g(-3), _g(-3, -4), _g(0, -4)),
+    (_g(1), _g(Fraction(6, 5), Fraction(8, 5)), _g(0, 2)),
+)
+_COLLINEAR_PLATFORM = ((_g(0), _g(6), _g(0, 8)), (_g(0), _g(1), _g(2)))
+_COLLINEAR_BASE = ((_g(0), _g(4), _g(8)), (_g(0), _g(3), _g(0, 4)))
+# Base and platform collinear with the same ratio: D vanishes identically.
+_COLLINEAR_BOTH = ((_g(0), _g(4), _g(8)), (_g(0), _g(1), _g(2)))
+
+_UNSCALED: list[ReferenceCase] = [
+    ReferenceCase("paper-2", *_PAPER, _legs(2, "3.5", "2.5"), 2),
+    ReferenceCase("paper-4", *_PAPER, _legs("3.5", 6, "7.5"), 4),
+    ReferenceCase("paper-near-singular", *_PAPER,
+                  _legs("2.5", "2.5", "2.49999999999999999999"), 0),
+    ReferenceCase("congruent-translation", *_CONGRUENT, _legs(5, 5, 5), None),
+    ReferenceCase("congruent-perturbed", *_CONGRUENT, _legs(5, 5, "5.0000000000001"), 4),
+    # Two of the four share alpha = 0, where the Cramer determinant vanishes.
+    ReferenceCase("non-separating", *_NONSEP, _legs(3, 5, 5), 4),
+    ReferenceCase("non-separating-perturbed", *_NONSEP,
+                  _legs(3, 5, 5 + Fraction(1, 10**30)), 4),
+    ReferenceCase("six-modes", *_SIX, _legs(15, 16, 17), 6),
+    ReferenceCase("gosselin-sefrioui-richard", *_GSR, _legs("14.98", "15.38", 12), 6),
+    ReferenceCase("collinear-platform", *_COLLINEAR_PLATFORM, _legs(5, 5, 5), 2),
+    ReferenceCase("collinear-base", *_COLLINEAR_BASE, _legs(5, 5, 5), 4),
+    ReferenceCase("collinear-both-tangent", *_COLLINEAR_BOTH, _legs(5, 4, 5), 2),
+    ReferenceCase("collinear-both-perturbed", *_COLLINEAR_BOTH, _legs(5, 4, "5.001"), 4),
+    # One double root at alpha = 0: a singular posture.
+    ReferenceCase("singular", *_SINGULAR, _legs(4, 7, 6), 3),
+    # Same, platform frame turned by 180 degrees: the double root is at w = infinity.
+    ReferenceCase("singular-at-180", _SINGULAR[0],
+                  tuple((-x, -y) for x, y in _SINGULAR[1]), _legs(4, 7, 6), 3),
+]
+
+REFERENCE_CASES: list[ReferenceCase] = _UNSCALED + [
+    ReferenceCase(f"{c.name}-x{label}", *_scaled(c.base, c.platform, c.legs, k), c.count)
+    for c in _UNSCALED
+    if c.name in {"paper-4", "six-modes", "non-separating", "singular", "congruent-translation"}
+    for label, k in (("1e-40", Fraction(1, 10**40)), ("1e6", Fraction(10**6)))
+]
+"""Hard designs with the exact count found by :func:`reference_count`."""
