@@ -42,6 +42,7 @@ angles of postures that have already been decided to exist.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import NamedTuple
@@ -201,6 +202,44 @@ def _divides(g: Poly, h: Poly) -> bool:
     return h.is_zero or h.rem(g).is_zero
 
 
+def _bisect(
+    g: Poly, interval: tuple[Rational, Rational], width: Rational
+) -> tuple[Rational, Rational]:
+    """Shrink an isolating interval of a real root of the irreducible ``g``.
+
+    sympy's continued-fraction refinement is very slow on the huge-coefficient
+    polynomials of nearly degenerate designs.  Exact bisection costs one
+    integer Horner evaluation per halving: the sign of ``g(N/M)`` (``M > 0``)
+    is that of ``sum c_i N^i M^(n-i)``.
+    """
+    coeffs = [Fraction(int(c.p), int(c.q)) for c in g.all_coeffs()]
+    if len(coeffs) == 2:
+        root = -coeffs[1] / coeffs[0]
+        exact = Rational(root.numerator, root.denominator)
+        return exact, exact
+    common = math.lcm(*(c.denominator for c in coeffs))
+    ints = [int(c * common) for c in coeffs]
+
+    def positive(x: Fraction) -> bool:
+        num, den = x.numerator, x.denominator
+        acc, power = ints[0], 1
+        for c in ints[1:]:
+            power *= den
+            acc = acc * num + c * power
+        return acc > 0
+
+    lo, hi = (Fraction(int(v.p), int(v.q)) for v in interval)
+    target = Fraction(int(width.p), int(width.q))
+    s_lo = positive(lo)
+    while hi - lo > target:
+        mid = (lo + hi) / 2
+        if positive(mid) == s_lo:
+            lo = mid
+        else:
+            hi = mid
+    return Rational(lo.numerator, lo.denominator), Rational(hi.numerator, hi.denominator)
+
+
 def _sign_at(h: Poly, g: Poly, interval: tuple[Rational, Rational]) -> int:
     """Exact sign of ``h(w0)``, ``w0`` the root of irreducible ``g`` in ``interval``.
 
@@ -211,7 +250,7 @@ def _sign_at(h: Poly, g: Poly, interval: tuple[Rational, Rational]) -> int:
         return 0
     lo, hi = interval
     while h.count_roots(lo, hi) > 0:
-        lo, hi = g.refine_root(lo, hi, eps=(hi - lo) / 16)
+        lo, hi = _bisect(g, (lo, hi), (hi - lo) / 16)
     val = h.eval((lo + hi) / 2)
     return 1 if val > 0 else -1
 
@@ -384,8 +423,7 @@ def reference_count(base: Triple, platform: Triple, legs: tuple) -> int | None:
 def _root_value(ex: _Exact) -> mpmath.mpf:
     """The chart coordinate of ``ex`` to about ``_DPS`` digits."""
     lo, hi = ex.interval
-    if lo != hi:
-        lo, hi = ex.g.refine_root(lo, hi, eps=Rational(1, 10 ** (_DPS - 5)))
+    lo, hi = _bisect(ex.g, (lo, hi), Rational(1, 10 ** (_DPS - 5)))
     mid = (lo + hi) / 2
     return mpmath.mpf(int(mid.p)) / int(mid.q)
 
@@ -557,8 +595,7 @@ def crosscheck_postures(
             for lo, hi in _real_root_intervals(g):
                 if _divides(g, delta):
                     raise DegenerateFormulation("real root of T on the determinant")
-                if lo != hi:
-                    lo, hi = g.refine_root(lo, hi, eps=Rational(1, 10 ** (_DPS - 5)))
+                lo, hi = _bisect(g, (lo, hi), Rational(1, 10 ** (_DPS - 5)))
                 mid = (lo + hi) / 2
                 found.append((mpmath.mpf(int(mid.p)) / int(mid.q), delta, cnum, snum, m))
         dv, cv, sv, tv = _leg_angle_system(d, "v")
