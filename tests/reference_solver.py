@@ -589,7 +589,7 @@ def crosscheck_postures(
     delta, cnum, snum, T = _leg_angle_system(d, "w")
     if delta.is_zero or T.is_zero:
         raise DegenerateFormulation("identically degenerate")
-    found: list[tuple[mpmath.mpf | None, Poly, Poly, Poly, Poly, int]] = []
+    found: list[tuple[mpmath.mpf | None, Poly, Poly, Poly, int]] = []
     with mpmath.workdps(_DPS):
         for g, m in _strip_circular(T).factor_list()[1]:
             for lo, hi in _real_root_intervals(g):

@@ -214,7 +214,6 @@ def test_scale_invariance(design, legs, k):
 
 def test_rigid_motion_of_base_shifts_angles():
     """Rotating the base by phi (rational cis) and translating it adds phi to every angle."""
-    rot = complex(3, 4) / 5
     phi = math.degrees(math.atan2(4, 3))
     r = (F(3, 5), F(4, 5))
     move = lambda p: (p[0] * r[0] - p[1] * r[1] + 7, p[0] * r[1] + p[1] * r[0] - 2)  # noqa: E731
@@ -222,7 +221,6 @@ def test_rigid_motion_of_base_shifts_angles():
     base, platform = (g(0), g(16), g(0, 10)), (g(0), g(17), g(13, 16))
     ref = reference_postures(base, platform, legs)
     moved = reference_postures(tuple(map(move, base)), platform, legs)
-    assert abs(rot) == pytest.approx(1)
     wrap = lambda x: (x + 180) % 360 - 180  # noqa: E731
     for p, q in zip(sorted(ref, key=lambda p: wrap(p.alpha + phi)), moved):
         for x, y in zip((p.theta_a, p.theta_b, p.theta_c, p.alpha), q[:4]):
