@@ -1,7 +1,7 @@
-"""Tests of rpr3.plot.figures: what each figure draws, and byte-stable SVG output.
+"""Tests of the figure builders of rpr3.plot: what each figure draws, and byte-stable SVG output.
 
 Figures are checked through their artists (labelled as documented in
-rpr3.plot.figures), never against committed figure files.
+rpr3.plot.circle, rpr3.plot.postures, rpr3.plot.modemap_figure), never against committed figure files.
 """
 from __future__ import annotations
 
@@ -20,15 +20,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from matplotlib.figure import Figure
 
-from rpr3.plot.figures import (
-    COUNT_COLORS,
-    assembly_mode_map_figure,
-    posture_axes,
-    postures_figure,
-    power_of_a_point_figure,
-    save_svg,
-    unit_circle_roots_figure,
-)
+from rpr3.plot.circle import power_of_a_point_figure, unit_circle_roots_figure
+from rpr3.plot.modemap_figure import COUNT_COLORS, assembly_mode_map_figure
+from rpr3.plot.postures import posture_axes, postures_figure
+from rpr3.plot.style import save_svg
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 

@@ -4,7 +4,7 @@ from pathlib import Path
 import pytest
 
 from rpr3 import PAPER_EXAMPLES, solve
-from rpr3.plot.figures import save_svg
+from rpr3.plot.style import save_svg
 from rpr3.paper.figures import (
     PAPER_FIGURES,
     PAPER_S,
@@ -56,7 +56,7 @@ def test_one_panel_per_real_posture(example, panels):
 
 
 def test_fig1_is_the_inversion_chapters_call(tmp_path):
-    from rpr3.plot.figures import power_of_a_point_figure
+    from rpr3.plot.circle import power_of_a_point_figure
 
     a = save_svg(power_of_a_point_figure(0.5), tmp_path / "a.svg").read_bytes()
     b = save_svg(PAPER_FIGURES["fig1-power-of-a-point.svg"](), tmp_path / "b.svg").read_bytes()

@@ -13,7 +13,7 @@ from the coordinates the paper prints:
 
 :data:`PAPER_FIGURES` maps the file names committed under ``book/figures/``
 to these builders and :func:`write_figures` saves them with
-:func:`rpr3.plot.figures.save_svg`.
+:func:`rpr3.plot.style.save_svg`.
 
 Examples
 --------
@@ -32,7 +32,9 @@ from collections.abc import Callable, Sequence
 from matplotlib.figure import Figure
 
 from .errata import match_printed, posture_distance
-from ..plot.figures import postures_figure, power_of_a_point_figure, save_svg, unit_circle_roots_figure
+from ..plot.circle import power_of_a_point_figure, unit_circle_roots_figure
+from ..plot.postures import postures_figure
+from ..plot.style import save_svg
 from ..display.formatting import format_degrees
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.numbers import gaussian_to_complex
@@ -132,7 +134,7 @@ def figure_power_of_a_point() -> Figure:
     """Fig. 1: ``Z = 1/2``, its inverse ``Z' = 2`` in the unit circle, and ``X, Y``.
 
     The same call as the inversion chapter's,
-    :func:`rpr3.plot.figures.power_of_a_point_figure` with ``z = 0.5``, so both
+    :func:`rpr3.plot.circle.power_of_a_point_figure` with ``z = 0.5``, so both
     write the same bytes.
 
     Examples
@@ -163,7 +165,7 @@ def figure_eliminant_roots() -> Figure:
 def figure_postures(example: str) -> Figure:
     """Figs. 3 and 4: one panel per real posture of ``example``, in the paper's order.
 
-    Drawn by :func:`rpr3.plot.figures.postures_figure` from the recomputed platform
+    Drawn by :func:`rpr3.plot.postures.postures_figure` from the recomputed platform
     joints, each panel captioned with the recomputed angles
     (:func:`posture_caption`).
 
