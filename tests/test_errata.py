@@ -1,4 +1,4 @@
-"""The errata machinery of rpr3.paper.errata: every printed number against the recomputation."""
+"""The errata machinery of rpr3.paper (errata and the modules it draws on): every printed number against the recomputation."""
 import json
 from pathlib import Path
 from types import SimpleNamespace
@@ -7,26 +7,20 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from sympy import Rational
 
-from rpr3.paper.errata import (
-    CATEGORIES,
+from rpr3.paper.conclusions import check_conclusions
+from rpr3.paper.errata import check_paper, errata_to_json, load_errata, write_errata
+from rpr3.paper.errata_records import CATEGORIES, Erratum
+from rpr3.paper.errata_rules import (
     ERRATUM_KINDS,
-    Erratum,
-    check_conclusions,
-    check_paper,
     classify_coefficient,
     classify_complex,
     classify_decimal,
     classify_drawn_angle,
     classify_fraction,
     classify_pair,
-    drawn_platform,
-    errata_to_json,
-    load_errata,
-    match_printed,
-    posture_distance,
-    vertex_tolerance,
-    write_errata,
 )
+from rpr3.paper.matching import match_printed, posture_distance
+from rpr3.paper.tikz import drawn_platform, vertex_tolerance
 from rpr3.display.formatting import DEGREE_DIGITS, format_complex
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.numbers import gaussian

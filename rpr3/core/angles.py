@@ -10,7 +10,7 @@ from __future__ import annotations
 import cmath
 import math
 
-__all__ = ["degrees_of", "normalize_degrees"]
+__all__ = ["degrees_of", "normalize_degrees", "angle_gap"]
 
 
 def normalize_degrees(angle: float) -> float:
@@ -26,3 +26,14 @@ def normalize_degrees(angle: float) -> float:
 def degrees_of(z: complex) -> float:
     """``arg z`` in degrees, in ``(-180, 180]``."""
     return normalize_degrees(math.degrees(cmath.phase(z)))
+
+
+def angle_gap(a: float | str, b: float | str) -> float:
+    """``a - b`` (degrees, or decimal strings of degrees) reduced to ``(-180, 180]``.
+
+    Examples
+    --------
+    >>> angle_gap("-379.18", -19.18), angle_gap(170, -170), angle_gap(-170, 10)
+    (0.0, -20.0, 180.0)
+    """
+    return normalize_degrees(float(a) - float(b))

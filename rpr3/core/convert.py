@@ -40,6 +40,7 @@ __all__ = [
     "qi_to_mpc",
     "fmpq_pair_to_qq_i",
     "qq_i_to_fmpq_pair",
+    "rational_to_fraction",
 ]
 
 
@@ -118,3 +119,17 @@ def qq_i_to_fmpq_pair(value: Any) -> tuple[fmpq, fmpq]:
         re, im = value.x, value.y
         return fmpq(int(re.numerator), int(re.denominator)), fmpq(int(im.numerator), int(im.denominator))
     return qi_to_fmpq(qi_from_sympy(QQ_I.to_sympy(QQ_I.convert(value))))
+
+
+def rational_to_fraction(value: Any) -> Fraction:
+    """A rational number in any form sympy reads (``"3/7"``, ``"0.5"``, ``int``, sympy ``Rational``) as ``Fraction``.
+
+    Examples
+    --------
+    >>> rational_to_fraction("-254163/8063"), rational_to_fraction("0.5")
+    (Fraction(-254163, 8063), Fraction(1, 2))
+    """
+    import sympy
+
+    x = sympy.Rational(value)
+    return Fraction(int(x.p), int(x.q))

@@ -31,7 +31,6 @@ from collections.abc import Callable, Sequence
 
 from matplotlib.figure import Figure
 
-from .errata import match_printed, posture_distance
 from ..plot.circle import power_of_a_point_figure, unit_circle_roots_figure
 from ..plot.postures import postures_figure
 from ..plot.style import save_svg
@@ -39,6 +38,8 @@ from ..display.formatting import format_degrees
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.numbers import gaussian_to_complex
 from ..exact.postures import Posture, Solution, solve
+from .matching import match_printed, posture_distance
+from .transcription import load_paper_values, printed_solution_sets
 
 __all__ = [
     "PAPER_S",
@@ -55,16 +56,10 @@ __all__ = [
 
 #: The solution sets ``S`` as the paper prints them, ``(theta_a, theta_b,
 #: theta_c, alpha)`` in degrees, slips included (95.32 and -63.16 in example
-#: 1).  Used only to put the recomputed postures in the paper's order.
-PAPER_S: dict[str, tuple[tuple[float, float, float, float], ...]] = {
-    "example1": ((60.75, 128.72, -97.75, 19.18), (95.32, 163.3, -63.16, -19.18)),
-    "example2": (
-        (29.7, 129.98, -95.95, 107.36),
-        (74.8, 175.08, -50.85, -107.36),
-        (-140.94, -167.48, -121.54, 17.55),
-        (-108.79, -135.33, -89.4, -17.55),
-    ),
-}
+#: 1), read from the transcription by
+#: :func:`rpr3.paper.transcription.printed_solution_sets`.  Used only to put the
+#: recomputed postures in the paper's order.
+PAPER_S: dict[str, tuple[tuple[float, ...], ...]] = printed_solution_sets(load_paper_values())
 
 #: The legend names of the two examples in Fig. 2.
 EXAMPLE_NAMES: dict[str, str] = {"example1": "Example 1", "example2": "Example 2"}
@@ -100,8 +95,8 @@ def postures_in_paper_order(example: str) -> list[Posture]:
     """The real postures of ``example`` in the order of the paper's ``S``.
 
     The printed tuples of :data:`PAPER_S` are paired with the recomputed
-    postures by :func:`rpr3.paper.errata.match_printed`, scored by
-    :func:`rpr3.paper.errata.posture_distance`, as the errata check pairs them;
+    postures by :func:`rpr3.paper.matching.match_printed`, scored by
+    :func:`rpr3.paper.matching.posture_distance`, as the errata check pairs them;
     postures the paper does not list would follow in the solver's order.
 
     Examples

@@ -30,7 +30,9 @@ if TYPE_CHECKING:
     from ..exact.groebner import Elimination
 
 __all__ = [
+    "PAPER_VALUES_PATH",
     "load_paper_values",
+    "printed_solution_sets",
     "parse_printed_polynomial",
     "parse_printed_complex",
     "split_printed_complex",
@@ -44,10 +46,29 @@ __all__ = [
 _LOCALS = {name: sym for name, sym in zip(VARIABLE_NAMES, VARIABLES)} | {"I": I}
 
 
-def load_paper_values(path: str | Path) -> dict[str, Any]:
-    """Read the transcription of the paper's printed values."""
+#: The transcription in a checkout of the repository: ``book/data/paper-values.json``.
+PAPER_VALUES_PATH = Path(__file__).resolve().parents[2] / "book" / "data" / "paper-values.json"
+
+
+def load_paper_values(path: str | Path = PAPER_VALUES_PATH) -> dict[str, Any]:
+    """Read the transcription of the paper's printed values (the book's, by default)."""
     with open(path, encoding="utf-8") as fh:
         return json.load(fh)
+
+
+def printed_solution_sets(values: Mapping[str, Any]) -> dict[str, tuple[tuple[float, ...], ...]]:
+    """The solution sets ``S`` as the paper prints them, slips included, per example.
+
+    Each posture is ``(theta_a, theta_b, theta_c, alpha)`` in degrees, read
+    from the transcription ``values`` (:func:`load_paper_values`).
+
+    Examples
+    --------
+    >>> printed_solution_sets(load_paper_values())["example1"]
+    ((60.75, 128.72, -97.75, 19.18), (95.32, 163.3, -63.16, -19.18))
+    """
+    return {ex: tuple(tuple(float(a) for a in row) for row in values[ex]["S"])
+            for ex in ("example1", "example2")}
 
 
 def parse_printed_polynomial(text: str) -> Poly:

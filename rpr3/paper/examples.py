@@ -1,0 +1,48 @@
+"""The paper's two examples: where the paper prints their values, and their recomputation.
+
+Examples
+--------
+>>> [SECTION[ex] for ex in EXAMPLES]
+['Sec. 3.1.1', 'Sec. 3.1.2']
+"""
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from ..core.geometry import PAPER_GEOMETRY
+from ..exact.postures import solve
+
+__all__ = ["EXAMPLES", "SECTION", "APPENDIX", "V_I_EQ", "S_EQ", "V_I7_EQ", "FIGURE", "ANGLE_NAMES", "LEGS",
+           "recompute"]
+
+EXAMPLES = ("example1", "example2")
+
+
+SECTION = {"example1": "Sec. 3.1.1", "example2": "Sec. 3.1.2"}
+
+
+APPENDIX = {"example1": "Appendix A", "example2": "Appendix B"}
+
+
+V_I_EQ = {"example1": "Eq. (10)", "example2": "Eq. (13)"}
+
+
+S_EQ = {"example1": "Eq. (11)", "example2": "Eq. (14)"}
+
+
+V_I7_EQ = {"example1": "", "example2": "Eq. (12), "}
+
+
+FIGURE = {"example1": 3, "example2": 4}
+
+
+ANGLE_NAMES = ("theta_a", "theta_b", "theta_c", "alpha")
+
+
+LEGS = "abc"
+
+
+def recompute(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The paper's two examples, solved by :func:`rpr3.exact.postures.solve` with the transcribed legs."""
+    return {ex: solve(values[ex]["legs"], PAPER_GEOMETRY) for ex in EXAMPLES}
+
