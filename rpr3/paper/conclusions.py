@@ -38,6 +38,16 @@ def check_conclusions(values: Mapping[str, Any], solutions: Mapping[str, Any] | 
         ``g8``, ``h8``; self reciprocal), the roots of ``V(I_7)`` (on the
         unit circle, or a real inversive pair that is harmonic with respect
         to -1 and 1), the elimination ideals ``I_7``, ``I_6``, and Fig. 1.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> claims = check_conclusions(values, sols)
+    >>> len(claims), all(c.confirmed for c in claims)
+    (12, True)
     """
     sols = dict(solutions) if solutions is not None else recompute(values)
     x = VARIABLES[-1]

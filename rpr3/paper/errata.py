@@ -32,8 +32,10 @@ import from it (:data:`ERRATUM_KINDS`, :func:`classify_decimal`,
 
 Examples
 --------
+>>> import pathlib, tempfile
 >>> e = Erratum("Eq. (11), S", "95.32", "95.33", "rounding slip", "", "S")
->>> load_errata(write_errata([e], __import__("tempfile").mktemp())) == [e]
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "errata.json"
+>>> load_errata(write_errata([e], path)) == [e]
 True
 """
 from __future__ import annotations
@@ -88,6 +90,16 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
     -------
     PaperCheck
         Every :class:`Check` in the order of :data:`CATEGORIES`.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> report = check_paper(values, sols)
+    >>> len(report.checks), len(report.errata), report.kinds()["unexplained"]
+    (613, 22, 0)
     """
     sols = dict(solutions) if solutions is not None else recompute(values)
     out: list[Check] = []
@@ -107,12 +119,37 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
 
 
 def find_errata(values: Mapping[str, Any], solutions: Mapping[str, Any] | None = None) -> list[Erratum]:
-    """Every printed value that disagrees with the recomputation (see :func:`check_paper`)."""
+    """Every printed value that disagrees with the recomputation (see :func:`check_paper`).
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> len(find_errata(values, sols))
+    22
+    """
     return check_paper(values, solutions).errata
 
 
 def errata_to_json(errata: Sequence[Erratum]) -> str:
-    """The byte-stable JSON text of ``errata``: a list of objects, keys sorted, indent 2, final newline."""
+    """The byte-stable JSON text of ``errata``: a list of objects, keys sorted, indent 2, final newline.
+
+    Examples
+    --------
+    >>> print(errata_to_json([Erratum("Eq. (11)", "95.32", "95.33", "rounding slip", "", "S")]), end="")
+    [
+      {
+        "category": "S",
+        "evidence": "",
+        "kind": "rounding slip",
+        "printed": "95.32",
+        "recomputed": "95.33",
+        "where": "Eq. (11)"
+      }
+    ]
+    """
     return json.dumps([e.to_dict() for e in errata], indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 

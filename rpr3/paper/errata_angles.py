@@ -38,6 +38,21 @@ def _angle_evidence(values: Mapping[str, Any], ex: str, j: int, a: int, text: st
 
 
 def check_S(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the printed solution sets ``S``, angle by angle.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per angle to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_S(values, sols, out)
+    >>> [c.printed for c in out if c.kind]
+    ['95.32', '-63.16']
+    """
     cat = "S"
     for ex in EXAMPLES:
         postures = sols[ex].postures
@@ -60,6 +75,21 @@ def _caption_entries(text: str) -> list[tuple[str, bool, str]]:
 
 
 def check_captions(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the angles printed in the captions of the subfigures of Figs. 3 and 4.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per caption angle to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_captions(values, sols, out)
+    >>> len(out)
+    24
+    """
     cat = "subfigure captions"
     for ex in EXAMPLES:
         postures = sols[ex].postures

@@ -27,6 +27,19 @@ _EXACT_RESIDUAL = 1e-40
 
 
 def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the input data of Sec. 3: the geometry's lengths and angle, and each example's legs.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per printed datum to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> values = load_paper_values()
+    >>> out = []
+    >>> check_data(values, out)
+    >>> all(c.agrees for c in out)
+    True
+    """
     cat = "input data"
     g = PAPER_GEOMETRY
     p_ab, p_ac = g.p_ab, g.p_ac
@@ -49,6 +62,21 @@ def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
 
 
 def check_counts(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the counts the paper states in words (real postures, roots, basis size).
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per stated count to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_counts(values, sols, out)
+    >>> out[0].where, out[0].printed, out[0].recomputed
+    ('Sec. 1, last paragraph, real postures of example 1', '2', '2')
+    """
     cat = "counts stated in words"
     for claim in values.get("claims", []):
         cid, where = claim["id"], claim["where"]
@@ -88,6 +116,22 @@ def _monomial_name(monom: Sequence[int]) -> str:
 
 
 def check_basis(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check every coefficient of the printed Groebner bases (Appendices A, B and in-text copies).
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per coefficient to ``out``.  A wrong coefficient's evidence is the residual the
+    printed polynomial leaves on the recomputed ``V(I)``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_basis(values, sols, out)
+    >>> sorted({c.kind for c in out if c.kind})
+    ['typo']
+    """
     cat = "basis coefficients"
     for ex in EXAMPLES:
         elim = sols[ex].elimination

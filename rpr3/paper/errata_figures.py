@@ -35,6 +35,18 @@ from .tikz import LEG_STROKES, direction_of, mod360_degrees, polar, same_angle, 
 __all__ = ["check_figure1", "check_figure2", "check_tikz"]
 
 def check_figure1(values: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the points and the circle of Fig. 1 against the inversion in the unit circle.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per point to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> out = []
+    >>> check_figure1(load_paper_values(), out)
+    >>> out[-1].where, out[-1].agrees
+    ("Fig. 1, point Z'", True)
+    """
     cat = "Fig. 1 points"
     fig = values["figure1"]
     pts = {k: sympy.Rational(x) + sympy.Rational(y) * I for k, (x, y) in fig["points"].items()}
@@ -59,6 +71,21 @@ def check_figure1(values: Mapping[str, Any], out: list[Check]) -> None:
 
 
 def check_figure2(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the root markers of Fig. 2 against the roots of the eliminants.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per marker to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_figure2(values, sols, out)
+    >>> len(out)
+    8
+    """
     cat = "Fig. 2 markers"
     for n, ex in enumerate(EXAMPLES, start=1):
         markers = values[ex]["roots_figure"]
@@ -76,6 +103,22 @@ def check_figure2(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[
 
 
 def check_tikz(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the TikZ of Figs. 3 and 4: leg directions and strokes, lengths and joints, platforms.
+
+    Appends :class:`~rpr3.paper.errata_records.Check` records of the five ``"TikZ ..."``
+    categories to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_tikz(values, sols, out)
+    >>> sorted({c.kind for c in out if c.kind})
+    ['drawing slip', 'rounding slip']
+    """
     g = PAPER_GEOMETRY
     base = [gaussian_to_complex(k) for k in g.base]
     for ex in EXAMPLES:

@@ -62,7 +62,14 @@ class Erratum:
 
 @dataclass(frozen=True)
 class Check:
-    """One printed value compared with its recomputation (``kind`` is None when they agree)."""
+    """One printed value compared with its recomputation (``kind`` is None when they agree).
+
+    Examples
+    --------
+    >>> c = Check("S", "Eq. (11), theta_a", "95.32", "95.33", "rounding slip")
+    >>> c.agrees, c.erratum().kind
+    (False, 'rounding slip')
+    """
 
     category: str
     where: str

@@ -117,6 +117,13 @@ def classify_decimal(printed: str, true: Any, digits: int) -> str | None:
 
 
 def worst_kind(kinds: Iterable[str | None]) -> str | None:
+    """The most severe of ``kinds`` (None entries ignored); None if all are None.
+
+    Examples
+    --------
+    >>> worst_kind([None, "rounding slip", "typo"]), worst_kind([None])
+    ('typo', None)
+    """
     found = [k for k in kinds if k is not None]
     return max(found, key=_SEVERITY.__getitem__) if found else None
 
@@ -246,7 +253,13 @@ def classify_drawn_angle(drawn: str, true: Any, digits: int = DEGREE_DIGITS) -> 
 
 
 def part_note(label: str, printed: str, true: Any, digits: int) -> str:
-    """Why a printed decimal is a rounding slip / typo: the recomputed digits."""
+    """Why a printed decimal is a rounding slip, typo or sign slip: the recomputed digits (``""`` otherwise).
+
+    Examples
+    --------
+    >>> part_note("real part", "95.32", 95.33193, 2)
+    'real part 95.33193 rounds to 95.33; 95.32 is one unit off in the last digit'
+    """
     r = format_fixed(true, digits)
     kind = classify_decimal(printed, true, digits)
     if kind == "rounding slip":
@@ -261,6 +274,13 @@ def part_note(label: str, printed: str, true: Any, digits: int) -> str:
 
 
 def complex_notes(printed: str, true: Any) -> list[str]:
+    """The :func:`part_note` of each part of a printed complex number that disagrees.
+
+    Examples
+    --------
+    >>> complex_notes("0.954+0.302i", complex(0.95346, 0.30153))
+    ['real part 0.953460 rounds to 0.953; 0.954 is one unit off in the last digit']
+    """
     z = mpmath.mpc(true)
     try:
         real, imag = split_printed_complex(printed)

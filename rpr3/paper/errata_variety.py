@@ -19,6 +19,13 @@ from .matching import lenient_complex, match_printed, point_score
 __all__ = ["unit_evidence", "real_points", "check_V_I7", "check_V_I6", "check_V_I"]
 
 def unit_evidence(printed: str, true: Any) -> str:
+    """Modulus and argument of a printed coordinate against the recomputed one (both cis values).
+
+    Examples
+    --------
+    >>> unit_evidence("-0.298-0.954", complex(-0.29846, -0.95442))
+    '|printed| = 0.999; arg(printed) = -107.35, arg(recomputed) = -107.37'
+    """
     w = lenient_complex(printed)
     if w is None:
         return ""
@@ -29,6 +36,21 @@ def unit_evidence(printed: str, true: Any) -> str:
 
 
 def check_V_I7(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the printed roots of the eliminant, ``V(I_7)``.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per root to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_V_I7(values, sols, out)
+    >>> len(out), all(c.agrees for c in out)
+    (8, True)
+    """
     cat = "V(I_7)"
     for ex in EXAMPLES:
         printed = values[ex]["V_I7"]
@@ -43,6 +65,21 @@ def check_V_I7(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Che
 
 
 def check_V_I6(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the printed pairs ``(cisbar_c, cisbar_alpha)`` of ``V(I_6)``.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per pair to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_V_I6(values, sols, out)
+    >>> sorted({c.kind for c in out if c.kind})
+    ['swapped pair']
+    """
     cat = "V(I_6)"
     for ex in EXAMPLES:
         printed = values[ex].get("V_I6")
@@ -71,7 +108,17 @@ def check_V_I6(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Che
 
 
 def real_points(sol: Any) -> list[tuple[Any, ...]]:
-    """The 60-digit points of V(I) of the real postures, in the order of ``sol.postures``."""
+    """The 60-digit points of V(I) of the real postures, in the order of ``sol.postures``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> len(real_points(sols["example2"]))
+    4
+    """
     out = []
     for p in sol.postures:
         out.append(min(sol.elimination.variety_mp, key=lambda q: abs(complex(q[0]) - p.point[0])
@@ -80,6 +127,21 @@ def real_points(sol: Any) -> list[tuple[Any, ...]]:
 
 
 def check_V_I(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
+    """Check the 8 printed coordinates of each real solution in ``V(I)``.
+
+    Append one :class:`~rpr3.paper.errata_records.Check` per coordinate to ``out``.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> out = []
+    >>> check_V_I(values, sols, out)
+    >>> len(out)
+    48
+    """
     cat = "V(I)"
     for ex in EXAMPLES:
         printed = values[ex]["V_I"]

@@ -43,6 +43,13 @@ LEGS = "abc"
 
 
 def recompute(values: Mapping[str, Any]) -> dict[str, Any]:
-    """The paper's two examples, solved by :func:`rpr3.exact.postures.solve` with the transcribed legs."""
+    """The paper's two examples, solved by :func:`rpr3.exact.postures.solve` with the transcribed legs.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> [len(s.postures) for s in recompute(load_paper_values()).values()]
+    [2, 4]
+    """
     return {ex: solve(values[ex]["legs"], PAPER_GEOMETRY) for ex in EXAMPLES}
 

@@ -17,7 +17,13 @@ from .transcription import parse_printed_complex
 __all__ = ["lenient_complex", "point_score", "posture_distance", "match_printed"]
 
 def lenient_complex(text: str) -> complex | None:
-    """A printed complex number, read with its ``i`` put back if it lost it; None if unreadable."""
+    """A printed complex number, read with its ``i`` put back if it lost it; None if unreadable.
+
+    Examples
+    --------
+    >>> lenient_complex("-0.298-0.954"), lenient_complex("x")
+    ((-0.298-0.954j), None)
+    """
     for t in (text, text + "i"):
         try:
             return parse_printed_complex(t)
@@ -27,7 +33,16 @@ def lenient_complex(text: str) -> complex | None:
 
 
 def point_score(printed: Sequence[str], point: Sequence[Any]) -> tuple[int, float]:
-    """Fewer disagreeing coordinates first, then the smaller distance."""
+    """Fewer disagreeing coordinates first, then the smaller distance.
+
+    The default score of :func:`match_printed`.
+
+    Examples
+    --------
+    >>> bad, dist = point_score(["1.000", "0.500"], [1 + 0j, 0.6 + 0j])
+    >>> bad, round(dist, 6)
+    (1, 0.1)
+    """
     bad, dist = 0, 0.0
     for text, z in zip(printed, point):
         bad += classify_complex(text, z) is not None

@@ -78,7 +78,18 @@ def drawn_platform(theta_a: Any, alpha: Any, legs: Sequence[Any],
 
 
 def polar(text: str) -> tuple[str, str, str | None]:
-    """``"(128.72:3.5) shifted (6,0)"`` -> ``("128.72", "3.5", "(6,0)")``."""
+    """``"(128.72:3.5) shifted (6,0)"`` -> ``("128.72", "3.5", "(6,0)")``.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not a TikZ polar point.
+
+    Examples
+    --------
+    >>> polar("(128.72:3.5) shifted (6,0)"), polar("(60.75:2)")
+    (('128.72', '3.5', '(6,0)'), ('60.75', '2', None))
+    """
     m = re.match(r"^\((-?[\d.]+):([\d.]+)\)(?:\s+shifted\s+(\(-?[\d.]+,-?[\d.]+\)))?$", text.strip())
     if not m:
         raise ValueError(f"not a TikZ polar point: {text!r}")
@@ -86,22 +97,51 @@ def polar(text: str) -> tuple[str, str, str | None]:
 
 
 def mod360_degrees(printed: str, true: float) -> float:
-    """``true`` moved by a multiple of 360 to the branch of ``printed``."""
+    """``true`` moved by a multiple of 360 to the branch of ``printed``.
+
+    Examples
+    --------
+    >>> mod360_degrees("-187.75", 172.25)
+    -187.75
+    """
     return true + 360 * round((float(printed) - true) / 360)
 
 
 def same_angle(a: str, b: Decimal) -> bool:
+    """Whether the decimal ``a`` and ``b`` are the same angle, exactly, modulo 360.
+
+    Examples
+    --------
+    >>> same_angle("-187.75", Decimal("172.25")), same_angle("90", Decimal("90.01"))
+    (True, False)
+    """
     return (Decimal(a) - b) % 360 == 0
 
 
 def direction_of(drawn: Sequence[str]) -> str:
-    """The direction a leg is drawn at: the most common of its strokes along the leg."""
+    """The direction a leg is drawn at: the most common of its strokes along the leg.
+
+    Examples
+    --------
+    >>> direction_of(["10"] + ["10", "100", "10"] * 2 + ["10", "11"] + ["10", "100"] * 2)
+    '10'
+    """
     along = [d for d, (_, off) in zip(drawn, LEG_STROKES) if off == 0]
     return max(dict.fromkeys(along), key=lambda d: sum(Decimal(x) == Decimal(d) for x in along))
 
 
 def subfigure_posture(fig: Mapping[str, Any], postures: Sequence[Any]) -> int:
-    """The recomputed posture a TikZ subfigure draws, by its drawn leg and edge angles."""
+    """The recomputed posture a TikZ subfigure draws, by its drawn leg and edge angles.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import load_paper_values
+    >>> from rpr3.paper.examples import recompute
+    >>> values = load_paper_values()
+    >>> sols = recompute(values)
+    >>> subfigure_posture(values["example1"]["figure_tikz"][1], sols["example1"].postures)
+    1
+    """
     drawn = [fig["leg_angles"][k][0] for k in LEGS] + [fig["platform_edges"][0][0]]
     return min(range(len(postures)), key=lambda j: posture_distance(drawn, postures[j]))
 

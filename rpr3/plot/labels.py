@@ -41,6 +41,11 @@ def widest_gap_direction(center: complex, others: Sequence[complex]) -> complex:
     """Unit vector bisecting the widest angle between segments from ``center``.
 
     A label placed there touches none of the lines meeting at ``center``.
+    Examples
+    --------
+    >>> d = widest_gap_direction(0j, [1 + 0j, 1j])
+    >>> round(d.real, 6), round(d.imag, 6)
+    (-0.707107, -0.707107)
     """
     angles = sorted(
         math.atan2((p - center).imag, (p - center).real) % (2 * math.pi)
@@ -67,8 +72,19 @@ def text_size(text: str, fontsize: float, scale_in: float) -> tuple[float, float
 
 
 def point_label(ax: Axes, text: str, at: complex, direction: complex, *, offset_pt: float = 3.5,
-                 fontsize: float = LABEL_FONTSIZE, **kwargs: Any) -> None:
-    # Offset in points like TikZ's inner sep, so the gap does not scale with data.
+                fontsize: float = LABEL_FONTSIZE, **kwargs: Any) -> None:
+    """Write ``text`` next to the point ``at``, on the side ``direction`` points to.
+
+    The gap is ``offset_pt`` points, like TikZ's inner sep, so it does not scale with the data.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()
+    >>> point_label(ax, "$Z$", 0.5 + 0j, -1j)
+    >>> ax.texts[0].get_text(), ax.texts[0].get_va()
+    ('$Z$', 'top')
+    """
     ax.annotate(
         text, xy=(at.real, at.imag), xytext=(offset_pt * direction.real, offset_pt * direction.imag),
         textcoords="offset points", fontsize=fontsize, zorder=5, **anchor(direction), **kwargs,
@@ -76,6 +92,13 @@ def point_label(ax: Axes, text: str, at: complex, direction: complex, *, offset_
 
 
 def text_box(at: complex, ha: str, va: str, size: tuple[float, float]) -> Box:
+    """The box ``(x0, y0, x1, y1)`` of a text of ``size`` anchored at ``at`` with alignment ``ha``, ``va``.
+
+    Examples
+    --------
+    >>> text_box(1 + 1j, "right", "top", (2.0, 0.5))
+    (-1.0, 0.5, 1.0, 1.0)
+    """
     w, h = size
     x0 = {"left": at.real, "right": at.real - w, "center": at.real - w / 2}[ha]
     y0 = {"bottom": at.imag, "top": at.imag - h, "center": at.imag - h / 2}[va]
@@ -83,11 +106,24 @@ def text_box(at: complex, ha: str, va: str, size: tuple[float, float]) -> Box:
 
 
 def boxes_overlap(a: Box, b: Box) -> bool:
+    """Whether two boxes ``(x0, y0, x1, y1)`` share interior points.
+
+    Examples
+    --------
+    >>> boxes_overlap((0, 0, 1, 1), (1, 0, 2, 1))
+    False
+    """
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def segment_hits_box(p: complex, q: complex, box: Box) -> bool:
-    """Liang-Barsky: whether the segment ``pq`` meets the box."""
+    """Liang-Barsky: whether the segment ``pq`` meets the box.
+
+    Examples
+    --------
+    >>> segment_hits_box(0j, 2 + 2j, (0.5, 0.5, 1, 1)), segment_hits_box(0j, 2 + 0j, (0.5, 0.5, 1, 1))
+    (True, False)
+    """
     t0, t1 = 0.0, 1.0
     d = q - p
     for delta, lo, hi, start in ((d.real, box[0], box[2], p.real), (d.imag, box[1], box[3], p.imag)):
@@ -103,6 +139,13 @@ def segment_hits_box(p: complex, q: complex, box: Box) -> bool:
 
 
 def inside_triangle(p: complex, tri: Sequence[complex]) -> bool:
+    """Whether ``p`` lies strictly inside the triangle ``tri`` (either orientation).
+
+    Examples
+    --------
+    >>> inside_triangle(0.2 + 0.2j, [0j, 1 + 0j, 1j]), inside_triangle(1 + 1j, [0j, 1 + 0j, 1j])
+    (True, False)
+    """
     signs = [((tri[(i + 1) % 3] - tri[i]).conjugate() * (p - tri[i])).imag for i in range(3)]
     return all(v > 0 for v in signs) or all(v < 0 for v in signs)
 
@@ -114,6 +157,11 @@ class LabelPlacer:
     ground blocks, labels already placed); a box whose centre falls inside the
     platform counts as a hit too.  Sizes are estimated at
     ``rpr3.plot.postures.POSTURE_SCALE_IN``, so the choice does not depend on the renderer.
+    Examples
+    --------
+    >>> placer = LabelPlacer([0j, 4 + 0j, 4j])
+    >>> placer.place([(2 + 1j, "center", "center", 0.0), (10 + 10j, "left", "bottom", 0.5)], (0.5, 0.5))[:3]
+    ((10+10j), 'left', 'bottom')
     """
 
     def __init__(self, platform: Sequence[complex]) -> None:

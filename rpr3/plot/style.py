@@ -124,6 +124,18 @@ def save_svg(fig: Figure, path: str | pathlib.Path) -> pathlib.Path:
 
 
 def as_points(values: Sequence[complex], name: str, count: int | None = None) -> list[complex]:
+    """``values`` as a list of finite complex numbers, ``count`` of them if given.
+
+    Raises
+    ------
+    ValueError
+        If a value is not a complex number, is not finite, or the count is wrong.
+
+    Examples
+    --------
+    >>> as_points([1, 2j], "base")
+    [(1+0j), 2j]
+    """
     try:
         pts = [complex(v) for v in values]
     except (TypeError, ValueError) as exc:
