@@ -1,9 +1,13 @@
+from fractions import Fraction
+
 import numpy as np
 import pytest
 import sympy
 from hypothesis import given, strategies as st
 from sympy import I, Rational, conjugate, simplify
 
+from rpr3.core.numbers import QI
+from rpr3.errors import InputError
 from rpr3.exact.inversion import are_harmonic_conjugates, harmonic_ratios, invert, invert_unit, inversion_relation
 
 finite = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
@@ -68,3 +72,48 @@ def test_proposition_1_for_every_real_z(f):
     z = Rational(f.numerator, f.denominator)
     assert are_harmonic_conjugates(z, 1 / z)
     assert are_harmonic_conjugates(float(z), 1 / float(z), tol=1e-9)
+
+
+HOSTILE = ["__import__('os').system('echo pwned')", "exec('x=1')", "lambda: 1", "x", "sqrt(2)", "1/0", "٣", ""]
+
+
+@pytest.mark.parametrize("text", HOSTILE)
+@pytest.mark.parametrize("call", [
+    lambda s: invert(s),
+    lambda s: invert(2, center=s),
+    lambda s: invert(2, radius=s),
+    lambda s: invert_unit(s),
+    lambda s: inversion_relation(s, 2),
+    lambda s: harmonic_ratios(Rational(1, 2), s),
+    lambda s: are_harmonic_conjugates(s, 2),
+])
+def test_strings_are_parsed_never_evaluated(text, call, capfd, monkeypatch):
+    import os
+    monkeypatch.setattr(os, "system", lambda *a: pytest.fail("os.system was called"))
+    with pytest.raises(InputError):
+        call(text)
+    assert "pwned" not in capfd.readouterr().out
+
+
+def test_strings_are_exact():
+    assert invert("1/2") == 2 and isinstance(invert("1/2"), sympy.Integer)
+    assert invert("1/2 + I/2") == 1 + I
+    assert invert("3", center="1", radius="2") == 3
+    assert inversion_relation("1/2", "2") == 0
+    assert harmonic_ratios("1/2", "2") == (3, 3)
+    assert are_harmonic_conjugates("1/3", "3") and not are_harmonic_conjugates("1/3", "3.000000000001")
+
+
+def test_qi_and_fraction_are_exact():
+    assert invert(Fraction(1, 3)) == 3 and isinstance(invert(Fraction(1, 3)), sympy.Basic)
+    assert invert(QI(0, Fraction(1, 2))) == 2 * I
+    # exact: 1/3 and 3.000000000001 are not harmonic conjugates, though they are to 1e-12
+    assert not are_harmonic_conjugates(Fraction(1, 3), Fraction(3000000000001, 10**12))
+    assert are_harmonic_conjugates(1 / 3, 3.000000000001)
+
+
+def test_exact_errors_are_input_errors():
+    with pytest.raises(InputError):
+        invert("0")
+    with pytest.raises(InputError):
+        invert("2", radius="-1")
