@@ -282,3 +282,16 @@ def test_fewer_disagreeing_coordinates_beat_a_smaller_distance():
 def test_posture_distance_is_taken_modulo_360():
     posture = SimpleNamespace(angles=(179.5, -179.5, 0.0, 360.0))
     assert posture_distance(["-179.5", "179.5", "0", "0"], posture) == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("bad", ["__import__('os').system('echo pwned')", "1/2*I", "x"])
+def test_classifiers_never_evaluate_strings(bad, capfd):
+    from rpr3.errors import InputError
+    from rpr3.paper.errata import classify_coefficient, classify_fraction
+    with pytest.raises(InputError):
+        classify_fraction(bad, "1/2")
+    if bad != "1/2*I":
+        with pytest.raises(InputError):
+            classify_coefficient(bad, "1/2")
+    assert "pwned" not in capfd.readouterr().out
+    assert classify_coefficient("1/3 - 2/5*I", "1/3 + 2/5*I") == ("sign slip", "imaginary part")

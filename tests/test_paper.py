@@ -2,6 +2,7 @@
 import re
 
 import pytest
+from sympy import I, Rational
 
 from rpr3.exact.groebner import eliminate
 from rpr3.core.geometry import PAPER_EXAMPLES
@@ -60,3 +61,20 @@ def test_compare_polynomials_lists_each_differing_coefficient():
     q = parse_printed_polynomial("cisbar_alpha**2 + (1/2 - I)*cisbar_alpha + 1/3")
     (m,) = compare_polynomials(p, q)
     assert m.monomial == "cisbar_alpha" and compare_polynomials(p, p) == []
+
+
+@pytest.mark.parametrize("text", [
+    "__import__('os').system('echo pwned')", "cisbar_alpha.__class__", "exp(cisbar_alpha)",
+    "2**99**99", "cisbar_alpha**(10**9)", "cisbar_alpha**123", "x + 1", "1" * 20_001,
+])
+def test_printed_polynomials_are_checked_before_sympy(text, capfd):
+    from rpr3.errors import InputError
+    from rpr3.paper.transcription import parse_printed_polynomial
+    with pytest.raises(InputError):
+        parse_printed_polynomial(text)
+    assert "pwned" not in capfd.readouterr().out
+
+
+def test_printed_polynomial_small_powers_accepted():
+    from rpr3.paper.transcription import parse_printed_polynomial
+    assert parse_printed_polynomial("cisbar_alpha**12 + (1/2 - I)*cisbar_alpha").coeffs()[-1] == Rational(1, 2) - I

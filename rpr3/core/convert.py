@@ -83,11 +83,21 @@ def qi_from_sympy(value: Any) -> QI:
     Raises
     ------
     InputError
-        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, ...).
+        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, a
+        string: strings are read by :func:`rpr3.core.numbers.gaussian`).
+
+    Examples
+    --------
+    >>> import sympy
+    >>> qi_from_sympy(sympy.Rational(1, 2) - 3 * sympy.I)
+    QI('1/2 - 3*I')
     """
     import sympy
 
-    expr = sympy.sympify(value) if not isinstance(value, sympy.Basic) else value
+    try:  # strict: a string is refused here, never parsed
+        expr = value if isinstance(value, sympy.Basic) else sympy.sympify(value, strict=True)
+    except sympy.SympifyError:
+        raise InputError(f"not a Gaussian rational: {type(value).__name__}") from None
     if not isinstance(expr, sympy.Expr) or expr.free_symbols:
         raise InputError(f"not a Gaussian rational: {value}")
     re_part, im_part = expr.as_real_imag()

@@ -83,6 +83,7 @@ from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
 from ..core.ideal import VARIABLES, VARIABLE_NAMES, leading_variable
 from ..exact.inversion import are_harmonic_conjugates, invert_unit
 from ..core.numbers import gaussian, gaussian_to_complex
+from ..errors import InputError
 from .transcription import max_residual, parse_printed_complex, parse_printed_polynomial, split_printed_complex
 from ..exact.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
 from ..exact.postures import is_real_point, solve
@@ -331,8 +332,10 @@ def classify_pair(printed: Sequence[str], true: Sequence[Any], digits: int = COM
 
 
 def _fraction(x: Any) -> Fraction:
-    x = sympy.Rational(x)
-    return Fraction(int(x.p), int(x.q))
+    z = gaussian(x)
+    if not z.is_real:
+        raise InputError(f"not a real fraction: {z}")
+    return z.re
 
 
 def classify_fraction(printed: Any, recomputed: Any) -> str | None:
@@ -376,12 +379,12 @@ def classify_coefficient(printed: Any, recomputed: Any) -> tuple[str | None, str
     >>> classify_coefficient(gaussian("1/3 - 2/5*I"), gaussian("1/3 + 2/5*I"))
     ('sign slip', 'imaginary part')
     """
-    (pr, pi), (qr, qi) = sympy.sympify(printed).as_real_imag(), sympy.sympify(recomputed).as_real_imag()
+    (pr, pi), (qr, qi) = ((z.re, z.im) for z in (gaussian(printed), gaussian(recomputed)))
     parts = [(pr, qr, "real part"), (pi, qi, "imaginary part")]
-    wrong = [(classify_fraction(p, q), name) for p, q, name in parts if sympy.Rational(p) != sympy.Rational(q)]
+    wrong = [(classify_fraction(p, q), name) for p, q, name in parts if p != q]
     if not wrong:
         return None, ""
-    if len(wrong) == 2 and sympy.Rational(pr) == sympy.Rational(qi) and sympy.Rational(pi) == sympy.Rational(qr):
+    if len(wrong) == 2 and pr == qi and pi == qr:
         return "swapped pair", "both parts"
     if len(wrong) == 1:
         return wrong[0]

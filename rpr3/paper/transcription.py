@@ -25,6 +25,7 @@ from sympy import I, Poly
 
 from ..core.ideal import VARIABLES, VARIABLE_NAMES, as_poly, leading_variable
 from ..core.convert import qi_from_sympy, qi_to_mpc
+from ..errors import InputError
 
 if TYPE_CHECKING:
     from ..exact.groebner import Elimination
@@ -50,16 +51,40 @@ def load_paper_values(path: str | Path) -> dict[str, Any]:
         return json.load(fh)
 
 
+#: A printed polynomial: digits, the variable names, ``I``, ``+ - * / ( ) .`` and blanks.
+_POLY_CHARS = re.compile(r"[0-9A-Za-z_+\-*/(). ]*", re.ASCII)
+#: Every power is a small literal integer (no ``2**99**99``).
+_BAD_POWER = re.compile(r"\*\*(?!\s*[0-9]{1,2}(?![0-9]|\s*\*\*))")
+MAX_POLYNOMIAL_CHARS = 20_000
+
+
 def parse_printed_polynomial(text: str) -> Poly:
     """A polynomial transcribed from the paper, as a Poly over ``QQ_I``.
 
-    The transcription is our own trusted file, so sympify is safe here.
+    ``text`` is checked before sympy sees it: only digits, the variable
+    names of :data:`rpr3.core.ideal.VARIABLE_NAMES`, ``I``, arithmetic
+    operators, parentheses and small literal powers are allowed, so no
+    function can be called and no huge power evaluated.
+
+    Raises
+    ------
+    InputError
+        For any other character, name or power, or text longer than
+        :data:`MAX_POLYNOMIAL_CHARS`.
 
     Examples
     --------
     >>> parse_printed_polynomial("cisbar_alpha**2 - 213/50*cisbar_alpha + 1").coeffs()
     [1, -213/50, 1]
+    >>> parse_printed_polynomial("__import__('os')")
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: not a printed polynomial: "__import__('os')"
     """
+    names = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text, re.ASCII))
+    if (len(text) > MAX_POLYNOMIAL_CHARS or not _POLY_CHARS.fullmatch(text) or not names <= set(_LOCALS)
+            or _BAD_POWER.search(text)):
+        raise InputError(f"not a printed polynomial: {text[:60]!r}")
     return as_poly(sympy.sympify(text, locals=_LOCALS, rational=True))
 
 
