@@ -1,11 +1,14 @@
+from decimal import Decimal
 from fractions import Fraction
 
+import numpy as np
 import pytest
 import sympy
 from hypothesis import given, strategies as st
 from sympy import I, Rational
 
-from rpr3.core.numbers import MAX_DIGITS, InputError, gaussian, positive_rational
+from rpr3.core.geometry import parse_legs
+from rpr3.core.numbers import MAX_DIGITS, QI, InputError, gaussian, positive_rational
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -54,3 +57,56 @@ def test_leg_lengths_must_be_positive_reals(bad):
 def test_round_trip_through_the_printed_form(p, q):
     z = Rational(p.numerator, p.denominator) + Rational(q.numerator, q.denominator) * I
     assert gaussian(str(z)) == z
+
+
+@pytest.mark.parametrize("bad", [
+    "٣", "３", "2²", "²", "1/٣", "٣+I",          # Arabic-Indic, fullwidth, superscript digits
+    "1\x00", "1\n", "\x1b[31m1", "1\u200b", "1\r", "7/2\t\x07",  # control / invisible characters
+    "1" * 121, " " * 60 + "1" * 61,
+])
+def test_non_ascii_digits_control_characters_and_long_strings_refused(bad):
+    with pytest.raises(InputError):
+        gaussian(bad)
+    with pytest.raises(InputError):
+        positive_rational(bad, "leg")
+
+
+def test_120_characters_is_the_limit():
+    assert gaussian("1" * MAX_DIGITS) == int("1" * MAX_DIGITS)
+    with pytest.raises(InputError, match="too long"):
+        gaussian("1" * (MAX_DIGITS + 1))
+
+
+def test_error_messages_escape_control_characters():
+    with pytest.raises(InputError) as info:
+        gaussian("1\x1b[2J")
+    assert "\x1b" not in str(info.value) and "\\x1b" in str(info.value)
+
+
+def test_numpy_scalars_and_decimal_accepted():
+    assert positive_rational(np.float64(2.5)) == Fraction(5, 2)
+    assert positive_rational(np.float32(2.5)) == Fraction(5, 2)
+    assert positive_rational(np.float32(0.1)) == Fraction(1, 10)  # read by its shortest str, not its binary value
+    assert positive_rational(np.int64(7)) == 7
+    assert positive_rational(Decimal("2.5")) == Fraction(5, 2)
+    assert gaussian(np.complex128(1 + 2j)) == QI(1, 2)
+
+
+@pytest.mark.parametrize("bad", [True, False, np.bool_(True), Decimal("NaN"), Decimal("Infinity"), np.float64("nan"),
+                                 np.array([1.0]), Decimal("1" * 121)])
+def test_bools_and_non_finite_refused(bad):
+    with pytest.raises(InputError):
+        gaussian(bad)
+
+
+def test_legs_from_numpy_arrays_and_sequences():
+    assert parse_legs(np.array([2, 3.5, 2.5])) == (2, Fraction(7, 2), Fraction(5, 2))
+    assert parse_legs(np.array([2, 7, 5], dtype=np.int64)) == (2, 7, 5)
+    assert parse_legs([np.float64(2), np.float32(3.5), Decimal("2.5")]) == (2, Fraction(7, 2), Fraction(5, 2))
+
+
+@pytest.mark.parametrize("bad", [{2, 3, 4}, frozenset({2, 3, 4}), {"a": 1, "b": 2, "c": 3}, "234", b"234",
+                                 np.array([[2, 3, 4]]), np.array([2, 3]), [2, 3], [2, 3, 4, 5], (True, 2, 3), 3])
+def test_bad_leg_collections_refused(bad):
+    with pytest.raises(InputError):
+        parse_legs(bad)

@@ -211,11 +211,11 @@ def _real_to_fraction(text: str, whole: str) -> Fraction:
 
 
 def _parse_string(text: str) -> QI:
+    if len(text) > MAX_DIGITS:  # blanks count too: the bound is on what was read, before any work
+        raise InputError(f"number too long ({len(text)} characters, at most {MAX_DIGITS})")
     s = text.strip(" \t")
     if not s:
         raise InputError("empty number")
-    if len(s) > MAX_DIGITS:
-        raise InputError(f"number too long ({len(s)} characters, at most {MAX_DIGITS})")
     if not s.isascii() or not s.isprintable():
         raise InputError(f"not a Gaussian rational: {text!r}")
     if s[0] not in "+-":
