@@ -11,9 +11,10 @@ Examples
 """
 from __future__ import annotations
 
-from sympy import Rational
+from fractions import Fraction
 
-from .geometry import Geometry
+from ..errors import InputError
+from .geometry import GEOMETRIES, Geometry
 
 __all__ = [
     "SIX_MODE_GEOMETRY", "SIX_MODE_LEGS",
@@ -21,6 +22,7 @@ __all__ = [
     "NON_SEPARATING_GEOMETRY", "NON_SEPARATING_LEGS",
     "GENERAL_GEOMETRY", "GENERAL_LEGS", "TEN_DIGIT_LEGS",
     "TRANSLATION_GEOMETRY", "TRANSLATION_LEGS",
+    "DESIGNS", "geometry_named",
 ]
 
 #: Six real assembly modes, all simple.  Found by scanning integer legs with
@@ -40,11 +42,35 @@ NON_SEPARATING_LEGS = (3, 5, 5)
 
 #: A general geometry, without symmetry, with six complex solutions and two real ones.
 GENERAL_GEOMETRY = Geometry(A=0, B=7, C="2+5*I", a="1/3", b="3-I", c="1+2*I")
-GENERAL_LEGS = (Rational(5, 2), 3, Rational(7, 2))
+GENERAL_LEGS = (Fraction(5, 2), 3, Fraction(7, 2))
 #: Legs with ten significant digits, for the benchmark of exact arithmetic.
-TEN_DIGIT_LEGS = (Rational(1234567891, 10**9), Rational(2718281828, 10**9), Rational(3141592653, 10**9))
+TEN_DIGIT_LEGS = (Fraction(1234567891, 10**9), Fraction(2718281828, 10**9), Fraction(3141592653, 10**9))
 
 #: With the platform congruent to the base and equal legs the platform can translate
 #: on a circle (a positive-dimensional ideal).
 TRANSLATION_GEOMETRY = Geometry(A=0, B=6, C="8*I", a=0, b=6, c="8*I")
 TRANSLATION_LEGS = (5, 5, 5)
+
+#: The designs by the name the command line knows them (``--geometry six-mode``),
+#: each with the legs that show its feature.
+DESIGNS: dict[str, tuple[Geometry, tuple[int | Fraction, ...]]] = {
+    "six-mode": (SIX_MODE_GEOMETRY, SIX_MODE_LEGS),
+    "singular": (SINGULAR_GEOMETRY, SINGULAR_LEGS),
+    "non-separating": (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS),
+    "general": (GENERAL_GEOMETRY, GENERAL_LEGS),
+}
+
+
+def geometry_named(name: str) -> Geometry:
+    """A geometry by name: one of :data:`rpr3.core.geometry.GEOMETRIES` or of :data:`DESIGNS`.
+
+    Examples
+    --------
+    >>> geometry_named("six-mode") is SIX_MODE_GEOMETRY, geometry_named("paper").B
+    (True, QI('6'))
+    """
+    if name in GEOMETRIES:
+        return GEOMETRIES[name]
+    if name in DESIGNS:
+        return DESIGNS[name][0]
+    raise InputError(f"unknown geometry {name!r:.60}; known: {', '.join([*GEOMETRIES, *DESIGNS])}")
