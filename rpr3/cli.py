@@ -1,81 +1,183 @@
-"""Command line: ``python -m rpr3 {basis,solve,count} --legs s_a s_b s_c [--geometry F] [--json]``.
-
-``python -m rpr3 map --sa X --sb-range LO HI --sc-range LO HI --n N --svg OUT
-[--geometry F] [--json]`` draws an assembly-mode map.
+"""The command line: ``rpr3 {solve,basis,count,map}`` (or ``python -m rpr3 ...``).
 
 The JSON printed with ``--json`` is a contract read by other tools.  A valid
 question exits 0, even when its answer is "no real posture"; invalid input
-exits 2 with one line on stderr and no traceback.
+prints the usage line and one ``error:`` line on stderr and exits 2; a failed
+numeric step or an unwritable standard output exits 1.  Never a traceback.
+Each subcommand imports only what it needs, so ``solve`` loads neither sympy,
+numba nor matplotlib (see ``tests/test_cli.py``).
+
+Examples
+--------
+>>> main(["--version"])  # doctest: +ELLIPSIS
+rpr3 ...
+0
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
-from typing import Sequence
+from typing import Any, Callable, Sequence
 
-import numpy as np
+from ._version import __version__
+from .core.designs import DESIGNS, geometry_named
+from .core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry, parse_legs
+from .core.numbers import positive_rational
+from .errors import CertificationError, InputError
 
-from .exact.counting import ModeCount, count_real_postures
-from .exact.groebner import NumericalFailure
-from .core.geometry import Geometry, geometry_by_name, load_geometry, parse_legs
-from .core.ideal import VARIABLE_NAMES
-from .core.numbers import InputError, positive_rational
-from .exact.postures import Solution, solve
+__all__ = ["main", "build_parser", "DECIMALS", "FIGURE_FORMATS"]
 
-__all__ = ["main", "build_parser"]
+#: Decimals of every angle (degrees) and coordinate printed by ``solve``, ``count`` and ``map``.
+DECIMALS = 4
+#: ``map`` output formats, chosen by the file's extension.
+FIGURE_FORMATS = ("svg", "png", "pdf")
+_MAX_MESSAGE = 300
+_GEOMETRY_NAMES = (*GEOMETRIES, *DESIGNS)
+_GEOMETRY_HELP = (f"a JSON file {{\"base\": {{\"A\",\"B\",\"C\"}}, \"platform\": {{\"a\",\"b\",\"c\"}}}}, "
+                  f"- to read it from standard input, or a name: {', '.join(_GEOMETRY_NAMES)} (default: paper)")
+
+
+class _UsageError(InputError):
+    """A command line argparse refused; carries the parser whose usage to show."""
+
+    def __init__(self, message: str, parser: argparse.ArgumentParser) -> None:
+        super().__init__(message)
+        self.parser = parser
+
+
+class _OutputError(Exception):
+    """Standard output could not be written."""
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # one line, exit 2, as promised
-        raise InputError(message)
+    def error(self, message: str) -> None:  # type: ignore[override]  # usage + one line, exit 2
+        raise _UsageError(message, self)
 
 
-_GEOMETRY_HELP = 'JSON {"base": {"A","B","C"}, "platform": {"a","b","c"}}; default: the paper\'s'
+def _prog(argv0: str) -> str:
+    """``rpr3`` when run as the installed script, ``python -m rpr3`` when run as a module."""
+    base = os.path.basename(argv0)
+    return "python -m rpr3" if base in ("__main__.py", "-m", "-c", "") else base
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="python -m rpr3", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name, help_text in (("basis", "print the reduced lex Groebner basis of f1..f8"),
-                            ("solve", "solve the forward position problem"),
-                            ("count", "count the real assembly modes exactly (no floating point)")):
-        p = sub.add_parser(name, help=help_text)
+def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser; ``prog`` defaults to how the program was invoked.
+
+    Examples
+    --------
+    >>> build_parser("rpr3").format_usage()
+    'usage: rpr3 [-h] [--version] {solve,basis,count,map} ...\\n'
+    """
+    parser = _Parser(prog=prog or _prog(sys.argv[0]),
+                     description="Exact forward kinematics of planar 3-RPR parallel manipulators over "
+                                 "the Gaussian rationals Q(i).",
+                     epilog="Run a command with --help for its options.  Exit status: 0 for an answer "
+                            "(also 'no real posture'), 2 for invalid input, 1 for a failed numeric step "
+                            "or unwritable output.")
+    parser.add_argument("--version", action="version", version=f"rpr3 {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{solve,basis,count,map}",
+                                parser_class=_Parser)
+    for name, text in (("solve", "the real postures: leg angles and platform orientation in degrees, platform joints"),
+                       ("basis", "the reduced lex Groebner basis of the position equations f1..f8 over Q(i)"),
+                       ("count", "the exact number of real postures (no floating point)")):
+        p = sub.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".")
+        p.set_defaults(subparser=p)
         p.add_argument("--legs", nargs=3, required=True, metavar=("S_A", "S_B", "S_C"),
-                       help="leg lengths, positive rationals such as 2 7/2 2.5")
-        p.add_argument("--geometry", metavar="FILE", help=_GEOMETRY_HELP)
+                       help="leg lengths, positive rationals such as 2 7/2 2.5 (ASCII digits)")
+        p.add_argument("--geometry", metavar="G", help=_GEOMETRY_HELP)
         p.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    p = sub.add_parser("map", help="draw the number of real postures over a grid of (s_b, s_c) as SVG")
-    p.add_argument("--geometry", metavar="FILE", help=_GEOMETRY_HELP)
+    text = "the number of real postures over a grid of (s_b, s_c), drawn as an SVG, PNG or PDF figure"
+    p = sub.add_parser("map", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--geometry", metavar="G", help=_GEOMETRY_HELP)
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
     p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_b")
     p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_c")
-    p.add_argument("--n", required=True, metavar="N", help="samples per axis (see rpr3.numeric.modemap.MAX_SAMPLES)")
-    p.add_argument("--svg", required=True, metavar="OUT", help="the SVG file to write")
+    p.add_argument("--n", required=True, metavar="N", help="samples per axis, an integer from 2 up")
+    p.add_argument("--out", "--svg", dest="out", required=True, metavar="OUT",
+                   help="the figure file, its format from the extension (.svg, .png, .pdf), "
+                        "or - for SVG on standard output; its folder must exist")
     p.add_argument("--json", action="store_true", help="print a JSON summary instead of a line")
     return parser
 
 
-def _geometry(path: str | None) -> Geometry:
-    return geometry_by_name("paper") if path is None else load_geometry(path)
+def _clean(message: str) -> str:
+    """``message`` with control characters escaped and its length bounded."""
+    text = "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in message)
+    return text if len(text) <= _MAX_MESSAGE else text[:_MAX_MESSAGE - 3] + "..."
 
 
-def _basis_payload(solution: Solution) -> dict[str, object]:
-    return {"variables": list(VARIABLE_NAMES),
-            "basis": [str(g) for g in solution.elimination.basis.exprs],
-            "status": solution.status}
+def _emit(text: str) -> None:
+    try:
+        sys.stdout.write(text + "\n")
+    except BrokenPipeError:
+        raise
+    except OSError as err:
+        raise _OutputError(err.strerror or str(err)) from None
 
 
-def _solve_payload(solution: Solution) -> dict[str, object]:
-    e = solution.eliminant
-    u = solution.self_inversive_factor
+def _geometry(spec: str | None) -> Geometry:
+    if spec is None:
+        return geometry_named("paper")
+    if spec == "-":
+        if sys.stdin is None:
+            raise InputError("--geometry -: standard input is closed")
+        try:
+            raw = sys.stdin.buffer.read(MAX_GEOMETRY_FILE_BYTES + 1)
+        except OSError as err:
+            raise InputError(f"cannot read standard input: {err.strerror or err}") from None
+        return geometry_from_json(raw, "standard input")
+    if spec in _GEOMETRY_NAMES:
+        return geometry_named(spec)
+    return load_geometry(spec)
+
+
+def _fixed(x: float) -> str:
+    return f"{x:.{DECIMALS}f}"
+
+
+def _point(z: Any) -> str:
+    z = complex(z)
+    return f"({_fixed(z.real)}, {_fixed(z.imag)})"
+
+
+def _multiplicity(posture: Any) -> int:
+    # The certified solver reports ``multiplicity``; the earlier one flags ``singular`` (a double root).
+    m = getattr(posture, "multiplicity", None)
+    return m if m is not None else (2 if posture.singular else 1)
+
+
+def _solve(args: argparse.Namespace) -> None:
+    from .exact.postures import solve
+
+    solution = solve(parse_legs(args.legs), _geometry(args.geometry))
+    if args.json:
+        payload = solution.to_dict() if hasattr(solution, "to_dict") else _solve_payload(solution)
+        _emit(json.dumps(payload, indent=2))
+        return
+    _emit(solution.describe())
+    if not solution.postures:
+        return
+    names = ("theta_a", "theta_b", "theta_c", "alpha")
+    width = DECIMALS + 10
+    _emit(" ".join(f"{n + ' (deg)':>{width}}" for n in names) + f" {'mult.':>5}   O_a, O_b, O_c")
+    for p in solution.postures:
+        row = " ".join(f"{_fixed(a):>{width}}" for a in p.angles) + f" {_multiplicity(p):>5}   "
+        radius = getattr(p, "enclosure_radius", None)
+        _emit(row + ", ".join(_point(z) for z in p.platform)
+              + ("" if radius is None else f"   (+/- {float(radius):.1e})"))
+
+
+def _solve_payload(solution: Any) -> dict[str, object]:
+    """The JSON of a solution from the solver that has no ``Solution.to_dict`` yet."""
+    e, u = solution.eliminant, solution.self_inversive_factor
     return {
         "status": solution.status,
         "message": solution.describe(),
-        "eliminant": None if e is None else {
-            "variable": VARIABLE_NAMES[-1],
-            "coefficients": [str(c) for c in e.all_coeffs()],
-        },
+        "eliminant": None if e is None else {"variable": "cisbar_alpha",
+                                             "coefficients": [str(c) for c in e.all_coeffs()]},
         "self_inversive": u is not None,
         "self_inversive_factor": None if u is None else str(u),
         "roots": [[z.real, z.imag] for z in solution.roots],
@@ -84,38 +186,38 @@ def _solve_payload(solution: Solution) -> dict[str, object]:
     }
 
 
-def _print_basis(solution: Solution) -> None:
-    print(f"reduced lex basis over Q(i), {' > '.join(VARIABLE_NAMES)}")
-    for k, g in enumerate(solution.elimination.basis.exprs, 1):
-        print(f"  g{k} = {g}")
-    if solution.status != "finite":
-        print(solution.describe())
+def _basis(args: argparse.Namespace) -> None:
+    from .core.ideal import VARIABLE_NAMES, position_ideal
+    from .exact.groebner import reduced_basis
 
-
-def _print_solution(solution: Solution) -> None:
-    print(solution.describe())
-    e = solution.eliminant
-    if e is None:
+    basis = reduced_basis(position_ideal(parse_legs(args.legs), _geometry(args.geometry)))
+    status = ("inconsistent" if list(basis.exprs) == [1] else
+              "finite" if basis.is_zero_dimensional else "positive-dimensional")
+    if args.json:
+        _emit(json.dumps({"variables": list(VARIABLE_NAMES), "basis": [str(g) for g in basis.exprs],
+                          "status": status}, indent=2))
         return
-    u = solution.self_inversive_factor
-    print(f"eliminant in {VARIABLE_NAMES[-1]}: {e.as_expr()}")
-    print(f"self-inversive: {'yes, E* = (' + str(u) + ') E' if u is not None else 'no'}")
-    print("roots: " + ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in solution.roots))
-    if solution.postures:
-        print(f"{'theta_a':>10} {'theta_b':>10} {'theta_c':>10} {'alpha':>10}   O_a, O_b, O_c")
-        for p in solution.postures:
-            joints = ", ".join(f"({z.real:.4f}, {z.imag:.4f})" for z in p.platform)
-            flag = "   singular" if p.singular else ""
-            print(" ".join(f"{a:10.2f}" for a in p.angles) + f"   {joints}{flag}")
+    _emit(f"reduced lex basis over Q(i), {' > '.join(VARIABLE_NAMES)} ({status})")
+    for k, g in enumerate(basis.exprs, 1):
+        _emit(f"  g{k} = {g}")
 
 
-def _print_count(count: ModeCount) -> None:
-    print(count.describe())
-    if count.eliminant is not None:
-        print(f"eliminant in {VARIABLE_NAMES[-1]}: {count.eliminant.as_expr()}")
-        print(f"self-inversive: E* = ({count.self_inversive_factor}) E")
-    for alpha, root in zip(count.alphas, count.circle_roots):
-        print(f"  unit-circle root at alpha = {alpha:9.4f} deg, multiplicity {root.multiplicity}")
+def _count(args: argparse.Namespace) -> None:
+    from .exact.counting import count_real_postures
+
+    count = count_real_postures(parse_legs(args.legs), _geometry(args.geometry))
+    if args.json:
+        _emit(json.dumps(count.to_dict(), indent=2))
+        return
+    if count.count is None:
+        _emit(count.describe())
+        return
+    _emit(f"{count.count} real posture{'s' if count.count != 1 else ''} (counted exactly, {count.method})")
+    if count.circle_roots:
+        width = DECIMALS + 10
+        _emit(f"{'alpha (deg)':>{width}} {'mult.':>5}")
+        for alpha, root in zip(count.alphas, count.circle_roots):
+            _emit(f"{_fixed(alpha):>{width}} {root.multiplicity:>5}")
 
 
 def _map_range(values: Sequence[str], name: str) -> tuple[float, float]:
@@ -125,63 +227,112 @@ def _map_range(values: Sequence[str], name: str) -> tuple[float, float]:
     return lo, hi
 
 
-def _map(args: argparse.Namespace) -> dict[str, object]:
-    """Run ``map``: validate everything first, then compute, draw and write."""
-    # Imported here: the compiled kernel and matplotlib would slow every other command's start.
-    from .plot.figures import assembly_mode_map_figure, save_svg
-    from .numeric.modemap import MAX_SAMPLES, assembly_mode_counts
+def _map_target(out: str, as_json: bool) -> str:
+    """The figure format of ``out``, after checking that it can be written."""
+    if out == "-":
+        if as_json:
+            raise InputError("--out - puts the SVG on standard output; it cannot be combined with --json")
+        return "svg"
+    fmt = os.path.splitext(out)[1].lower().lstrip(".")
+    if fmt not in FIGURE_FORMATS:
+        raise InputError(f"cannot tell the figure format of {out!r}: use a name ending in .svg, .png or .pdf")
+    folder = os.path.dirname(os.path.abspath(out))
+    if not os.path.isdir(folder):
+        raise InputError(f"folder {folder!r} does not exist (it is not created)")
+    return fmt
 
+
+def _map(args: argparse.Namespace) -> None:
+    """Run ``map``: validate everything first, then compute, draw and write."""
+    n_text = args.n
+    if not (n_text.isascii() and n_text.isdigit() and len(n_text) <= 6):
+        raise InputError(f"--n must be an integer written in the digits 0-9, got {n_text!r:.40}")
     geometry = _geometry(args.geometry)
     sa = float(positive_rational(args.sa, "--sa"))
     sb_range = _map_range(args.sb_range, "--sb-range")
     sc_range = _map_range(args.sc_range, "--sc-range")
-    if not args.n.isdigit() or not 2 <= int(args.n) <= MAX_SAMPLES:
-        raise InputError(f"--n must be an integer from 2 to {MAX_SAMPLES}, got {args.n!r}")
-    n = int(args.n)
+    fmt = _map_target(args.out, args.json)
+    # Imported here: the compiled kernel and matplotlib would slow every other command's start.
+    import numpy as np
+
+    from .numeric.modemap import MAX_SAMPLES, assembly_mode_counts
+    from .plot.figures import assembly_mode_map_figure, save_svg
+
+    n = int(n_text)
+    if not 2 <= n <= MAX_SAMPLES:
+        raise InputError(f"--n must be an integer from 2 to {MAX_SAMPLES}, got {n}")
     counts = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
     fig = assembly_mode_map_figure(counts, sb_range, sc_range, sa)
+    if args.out == "-":
+        sys.stdout.flush()
+        save_svg(fig, sys.stdout.buffer)
+        return
     try:
-        save_svg(fig, args.svg)
+        save_svg(fig, args.out) if fmt == "svg" else fig.savefig(args.out, format=fmt)
     except OSError as err:
-        raise InputError(f"cannot write {args.svg!r}: {err.strerror}") from None
+        raise InputError(f"cannot write {args.out!r}: {err.strerror or err}") from None
     histogram = np.bincount(counts.ravel(), minlength=7)
-    return {"svg": str(args.svg), "n": n, "sa": sa, "sb_range": list(sb_range), "sc_range": list(sc_range),
-            "counts": {str(k): int(v) for k, v in enumerate(histogram)}}
+    summary = {"out": args.out, "svg": args.out, "format": fmt, "n": n, "sa": sa,
+               "sb_range": list(sb_range), "sc_range": list(sc_range),
+               "counts": {str(k): int(v) for k, v in enumerate(histogram)}}
+    if args.json:
+        _emit(json.dumps(summary, indent=2))
+        return
+    shares = ", ".join(f"{k}: {v}" for k, v in summary["counts"].items() if v)  # type: ignore[union-attr]
+    _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}")
+
+
+_COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
+    "solve": _solve, "basis": _basis, "count": _count, "map": _map}
+
+
+def _fail(message: str, usage: str | None, code: int) -> int:
+    print((usage or "") + "error: " + _clean(message), file=sys.stderr)
+    return code
+
+
+def _run(argv: Sequence[str] | None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except _UsageError as err:
+        return _fail(str(err), err.parser.format_usage(), 2)
+    except SystemExit as stop:  # --help, --version
+        return stop.code if isinstance(stop.code, int) else 0
+    try:
+        _COMMANDS[args.command](args)
+    except InputError as err:
+        return _fail(str(err), args.subparser.format_usage(), 2)
+    except CertificationError as err:
+        return _fail(f"the numeric root step failed: {err}", None, 1)
+    return 0
+
+
+def _mute_stdout() -> None:
+    """Point file descriptor 1 at the null device, so the final flush at exit cannot fail again."""
+    try:
+        fd = sys.stdout.fileno()
+    except (OSError, ValueError):  # not a real file (a test's capture): nothing to mute
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit status."""
+    """Entry point of ``rpr3`` and ``python -m rpr3``; returns the exit status."""
+    if sys.stdout is None:
+        return _fail("standard output is closed", None, 1)
     try:
-        args = build_parser().parse_args(argv)
-        if args.command == "map":
-            summary = _map(args)
-            if args.json:
-                print(json.dumps(summary, indent=2))
-            else:
-                shares = ", ".join(f"{k}: {v}" for k, v in summary["counts"].items() if v)  # type: ignore[union-attr]
-                print(f"wrote {summary['svg']}: {summary['n']} x {summary['n']} samples; postures -> samples {shares}")
-            return 0
-        legs = parse_legs(args.legs)
-        geometry = _geometry(args.geometry)
-        if args.command == "count":
-            count = count_real_postures(legs, geometry)
-            if args.json:
-                print(json.dumps(count.to_dict(), indent=2))
-            else:
-                _print_count(count)
-            return 0
-        solution = solve(legs, geometry)
-    except InputError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    except NumericalFailure as err:
-        print(f"error: numeric root step failed: {err}", file=sys.stderr)
+        code = _run(argv)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader left (| head): stop quietly
+        _mute_stdout()
         return 1
-    payload = _basis_payload(solution) if args.command == "basis" else _solve_payload(solution)
-    if args.json:
-        print(json.dumps(payload, indent=2))
-    elif args.command == "basis":
-        _print_basis(solution)
-    else:
-        _print_solution(solution)
-    return 0
+    except (_OutputError, OSError) as err:  # /dev/full and the like
+        _mute_stdout()
+        message = err.strerror if isinstance(err, OSError) and err.strerror else str(err)
+        return _fail(f"cannot write to standard output: {message}", None, 1)
+    except KeyboardInterrupt:
+        return 130
+    return code

@@ -24,7 +24,7 @@ import math
 import pathlib
 import re
 from collections.abc import Callable, Mapping, Sequence
-from typing import Any, TypeVar
+from typing import Any, BinaryIO, TypeVar
 
 import matplotlib as mpl
 import matplotlib.style  # noqa: F401  (binds mpl.style)
@@ -157,7 +157,7 @@ def _paper_styled(func: _F) -> _F:
 # --- saving ------------------------------------------------------------------
 
 
-def save_svg(fig: Figure, path: str | pathlib.Path) -> pathlib.Path:
+def save_svg(fig: Figure, path: str | pathlib.Path | BinaryIO) -> pathlib.Path | BinaryIO:
     """Write ``fig`` to ``path`` as an SVG whose bytes depend only on the figure.
 
     The SVG holds no date and no version string, its internal ids come from a
@@ -169,12 +169,13 @@ def save_svg(fig: Figure, path: str | pathlib.Path) -> pathlib.Path:
     Parameters
     ----------
     fig : matplotlib.figure.Figure
-    path : str or pathlib.Path
-        Destination file; conventionally ends in ``.svg``.
+    path : str, pathlib.Path or binary stream
+        Destination file, conventionally ending in ``.svg``, or an open
+        binary stream such as ``sys.stdout.buffer``.
 
     Returns
     -------
-    pathlib.Path
+    pathlib.Path or binary stream
         ``path``.
 
     Examples
@@ -185,8 +186,9 @@ def save_svg(fig: Figure, path: str | pathlib.Path) -> pathlib.Path:
     >>> save_svg(fig, out).read_bytes() == save_svg(fig, out).read_bytes()
     True
     """
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    if not hasattr(path, "write"):
+        path = pathlib.Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
     with mpl.rc_context(_SVG_RC):
         # Explicit arguments, so that savefig.* settings cannot change the file.
         fig.savefig(
