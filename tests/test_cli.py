@@ -1,12 +1,23 @@
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import sympy
 
-from rpr3.cli import main
+from rpr3._version import __version__
+from rpr3.cli import build_parser, main
 from rpr3.core.ideal import VARIABLE_NAMES
+
+
+def assert_usage_error(code, out, err):
+    """Exit 2, nothing on stdout, the usage, then exactly one ``error:`` line, last."""
+    lines = err.rstrip("\n").splitlines()
+    assert code == 2 and out == "" and "Traceback" not in err
+    assert lines[0].startswith("usage: ") and lines[-1].startswith("error: ")
+    assert sum(line.startswith("error:") for line in lines) == 1
 
 
 def run(capsys, *args):
@@ -52,7 +63,8 @@ def test_geometry_file(tmp_path, capsys):
 
 def test_readable_table(capsys):
     code, out, _ = run(capsys, "solve", "--legs", "2", "7/2", "5/2")
-    assert code == 0 and "2 real postures" in out and "60.75" in out and "19.18" in out
+    assert code == 0 and "2 real postures" in out and "60.7478" in out and "19.1839" in out
+    assert "theta_a (deg)" in out and "alpha (deg)" in out
     code, out, _ = run(capsys, "basis", "--legs", "2", "7/2", "5/2")
     assert code == 0 and out.count("g") >= 8
 
@@ -92,10 +104,9 @@ BAD_GEOMETRIES = [
     ["frobnicate", "--legs", "1", "2", "3"],
     ["solve", "--legs", "1", "2", "3", "--geometry", "/nonexistent.json"],
 ])
-def test_invalid_input_exits_2_with_one_line(capsys, args):
+def test_invalid_input_exits_2_with_usage_and_one_error_line(capsys, args):
     code, out, err = run(capsys, *args)
-    assert code == 2 and out == ""
-    assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")
+    assert_usage_error(code, out, err)
 
 
 @pytest.mark.parametrize("content", BAD_GEOMETRIES)
@@ -103,7 +114,7 @@ def test_bad_geometry_files_exit_2(tmp_path, capsys, content):
     path = tmp_path / "g.json"
     path.write_text(content)
     code, out, err = run(capsys, "solve", "--legs", "2", "7/2", "5/2", "--geometry", str(path))
-    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert_usage_error(code, out, err)
 
 
 def test_module_entry_point_no_traceback():
@@ -111,4 +122,122 @@ def test_module_entry_point_no_traceback():
                         capture_output=True, text=True, check=True)
     assert len(json.loads(ok.stdout)["postures"]) == 2
     bad = subprocess.run([sys.executable, "-m", "rpr3", "solve", "--legs", "x", "1", "1"], capture_output=True, text=True)
-    assert bad.returncode == 2 and "Traceback" not in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
+    assert_usage_error(bad.returncode, bad.stdout, bad.stderr)
+    assert bad.stderr.startswith("usage: python -m rpr3 solve ")
+
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV = {**os.environ, "PYTHONPATH": str(ROOT)}
+SOLVE = ["solve", "--legs", "2", "7/2", "5/2", "--json"]
+
+
+def rpr3(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "rpr3", *args], capture_output=True, text=True, env=ENV,
+                          cwd=ROOT, **kwargs)
+
+
+def _modules_loaded_by(*args):
+    probe = ("import sys, runpy; sys.argv = ['rpr3', *sys.argv[1:]]\n"
+             "try:\n    runpy.run_module('rpr3', run_name='__main__')\nexcept SystemExit:\n    pass\n"
+             "print(sorted({m.split('.')[0] for m in sys.modules}), file=sys.stderr)")
+    done = subprocess.run([sys.executable, "-c", probe, *args], capture_output=True, text=True, env=ENV, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    return done.stderr.splitlines()[-1]
+
+
+def test_solve_loads_neither_numba_nor_matplotlib():
+    loaded = _modules_loaded_by(*SOLVE)
+    assert "'numba'" not in loaded and "'matplotlib'" not in loaded
+
+
+@pytest.mark.xfail(strict=True, reason="rpr3.exact.postures imports sympy until the certified flint solve lands")
+def test_solve_does_not_load_sympy():
+    assert "'sympy'" not in _modules_loaded_by(*SOLVE)
+
+
+def test_help_and_version_load_no_heavy_library():
+    for args in (["--help"], ["solve", "--help"], ["--version"]):
+        loaded = _modules_loaded_by(*args)
+        assert not any(f"'{m}'" in loaded for m in ("sympy", "numba", "matplotlib", "numpy")), (args, loaded)
+
+
+def test_prog_name_follows_the_invocation():
+    assert build_parser("rpr3").format_usage().startswith("usage: rpr3 ")
+    assert rpr3("--help").stdout.startswith("usage: python -m rpr3 ")
+    script = subprocess.run([sys.executable, "-c", "import sys; sys.argv[0] = '/usr/bin/rpr3'; "
+                             "from rpr3.cli import main; sys.exit(main(['--help']))"],
+                            capture_output=True, text=True, env=ENV)
+    assert script.stdout.startswith("usage: rpr3 ")
+
+
+def test_help_lists_every_subcommand_in_plain_text(capsys):
+    code, out, _ = run(capsys, "--help")
+    assert code == 0 and "``" not in out and ":mod:" not in out
+    for command in ("solve", "basis", "count", "map"):
+        assert command in out
+        sub_code, sub_out, _ = run(capsys, command, "--help")
+        assert sub_code == 0 and sub_out.startswith(f"usage: ") and f" {command} " in sub_out and "``" not in sub_out
+
+
+def test_version(capsys):
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out == f"rpr3 {__version__}\n"
+
+
+@pytest.mark.parametrize("name", ["paper", "gsr", "six-mode", "singular", "non-separating", "general"])
+def test_geometry_by_name(capsys, name):
+    code, out, _ = run(capsys, "count", "--legs", "2", "7/2", "5/2", "--geometry", name, "--json")
+    assert code == 0 and json.loads(out)["status"] in ("finite", "inconsistent")
+
+
+def test_six_mode_design_by_name(capsys):
+    code, out, _ = run(capsys, "count", "--legs", "15", "16", "17", "--geometry", "six-mode", "--json")
+    assert code == 0 and json.loads(out)["count"] == 6
+
+
+def test_geometry_from_stdin():
+    paper = json.dumps({"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}})
+    done = rpr3(*SOLVE, "--geometry", "-", input=paper)
+    assert done.returncode == 0 and len(json.loads(done.stdout)["postures"]) == 2
+
+
+@pytest.mark.parametrize("payload", ["[" * 3000 + "]" * 3000, "[" * 900 + "]" * 900, " " * 5000 + "{}",
+                                     '{"base": 1, "platform": 2}\x1b[2J'])
+def test_hostile_geometry_on_stdin_is_one_error_line(payload):
+    done = rpr3(*SOLVE, "--geometry", "-", input=payload)
+    assert_usage_error(done.returncode, done.stdout, done.stderr)
+    assert "\x1b" not in done.stderr
+
+
+def test_control_characters_in_echoed_input_are_escaped(capsys):
+    code, out, err = run(capsys, "solve", "--legs", "2", "7/2", "5\x1b[31m")
+    assert_usage_error(code, out, err)
+    assert "\x1b" not in err and "\\x1b" in err
+
+
+def test_closed_pipe_exits_quietly():
+    proc = subprocess.Popen([sys.executable, "-m", "rpr3", *SOLVE], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            env=ENV, cwd=ROOT)
+    proc.stdout.close()  # the reader leaves before anything is written
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 1 and err == ""
+
+
+def test_full_disk_is_one_error_line():
+    with open("/dev/full", "w") as full:
+        done = subprocess.run([sys.executable, "-m", "rpr3", *SOLVE], stdout=full, stderr=subprocess.PIPE,
+                              text=True, env=ENV, cwd=ROOT)
+    assert done.returncode == 1 and done.stderr == "error: cannot write to standard output: No space left on device\n"
+
+
+def test_closed_stdout_is_one_error_line():
+    done = subprocess.run(f"exec {sys.executable} -m rpr3 {' '.join(SOLVE)} >&-", shell=True,
+                          stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
+    assert done.returncode == 1 and done.stderr == "error: standard output is closed\n"
+
+
+def test_basis_does_not_solve(capsys, monkeypatch):
+    import rpr3.exact.postures as postures
+    monkeypatch.setattr(postures, "solve", lambda *a, **k: pytest.fail("basis ran the posture solve"))
+    code, out, _ = run(capsys, "basis", "--legs", "2", "7/2", "5/2", "--json")
+    assert code == 0 and json.loads(out)["status"] == "finite"
