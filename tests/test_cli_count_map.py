@@ -26,7 +26,10 @@ def test_count_json(capsys, tmp_path) -> None:
 
 def test_count_table(capsys) -> None:
     code, out, _ = run(capsys, "count", "--legs", "2", "7/2", "5/2")
-    assert code == 0 and out.startswith("2 real assembly modes") and out.count("unit-circle root") == 2
+    assert code == 0 and out.startswith("2 real postures") and "alpha (deg)" in out
+    # one precision across commands: count's orientations are printed as solve prints alpha
+    _, solved, _ = run(capsys, "solve", "--legs", "2", "7/2", "5/2")
+    assert "19.1839" in out and "-19.1839" in out and "19.1839" in solved
 
 
 def test_map_writes_svg(capsys, tmp_path) -> None:
@@ -46,13 +49,23 @@ def test_map_writes_svg(capsys, tmp_path) -> None:
     ["map", "--sa", "-1", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "x.svg"],
     ["map", "--sa", "2", "--sb-range", "1", "--sc-range", "1", "8", "--n", "30", "--svg", "x.svg"],
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "²", "--svg", "x.svg"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "٣٠", "--svg", "x.svg"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "３０", "--svg", "x.svg"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "x.txt"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "x"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "no/such/x.svg"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "-", "--json"],
     ["count", "--legs", "1", "2", "x"],
+    ["count", "--legs", "1", "2", "3", "--geometry", "no-such-design"],
 ])
-def test_invalid_input_exits_2_with_one_line(capsys, tmp_path, monkeypatch, args) -> None:
+def test_invalid_input_exits_2_with_usage_and_one_error_line(capsys, tmp_path, monkeypatch, args) -> None:
     monkeypatch.chdir(tmp_path)
     code, out, err = run(capsys, *args)
-    assert code == 2 and out == "" and err.count("\n") == 1 and err.startswith("error:")
-    assert not (tmp_path / "x.svg").exists()
+    lines = err.rstrip("\n").splitlines()
+    assert code == 2 and out == "" and lines[0].startswith("usage: ") and lines[-1].startswith("error: ")
+    assert sum(line.startswith("error:") for line in lines) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # nothing written, no folder created
 
 
 def test_unwritable_svg_exits_2(capsys, tmp_path) -> None:
@@ -60,4 +73,29 @@ def test_unwritable_svg_exits_2(capsys, tmp_path) -> None:
     blocker.write_text("")
     code, _, err = run(capsys, "map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8",
                        "--n", "5", "--svg", str(blocker / "m.svg"))
-    assert code == 2 and err.startswith("error: cannot write")
+    assert code == 2 and "does not exist" in err.splitlines()[-1] and blocker.is_file()
+    (tmp_path / "dir.svg").mkdir()
+    code, _, err = run(capsys, "map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8",
+                       "--n", "5", "--svg", str(tmp_path / "dir.svg"))
+    assert code == 2 and err.splitlines()[-1].startswith("error: cannot write")
+
+
+@pytest.mark.parametrize("suffix, magic", [("png", b"\x89PNG"), ("pdf", b"%PDF"), ("SVG", b"<?xml")])
+def test_map_format_from_extension(capsys, tmp_path, suffix, magic) -> None:
+    out_file = tmp_path / f"map.{suffix}"
+    code, out, _ = run(capsys, "map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8",
+                       "--n", "4", "--out", str(out_file), "--json")
+    assert code == 0 and out_file.read_bytes().startswith(magic) and json.loads(out)["format"] == suffix.lower()
+
+
+def test_map_svg_to_stdout() -> None:
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, "-m", "rpr3", "map", "--sa", "2", "--sb-range", "1", "8",
+                           "--sc-range", "1", "8", "--n", "4", "--svg", "-"], capture_output=True, cwd=root,
+                          env={**os.environ, "PYTHONPATH": str(root)})
+    assert done.returncode == 0 and done.stdout.startswith(b"<?xml") and done.stdout.rstrip().endswith(b"</svg>")
+    assert done.stderr == b"" 
