@@ -84,11 +84,21 @@ def qi_from_sympy(value: Any) -> QI:
     Raises
     ------
     InputError
-        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, ...).
+        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, a
+        string: strings are read by :func:`rpr3.core.numbers.gaussian`).
+
+    Examples
+    --------
+    >>> import sympy
+    >>> qi_from_sympy(sympy.Rational(1, 2) - 3 * sympy.I)
+    QI('1/2 - 3*I')
     """
     import sympy
 
-    expr = sympy.sympify(value) if not isinstance(value, sympy.Basic) else value
+    try:  # strict: a string is refused here, never parsed
+        expr = value if isinstance(value, sympy.Basic) else sympy.sympify(value, strict=True)
+    except sympy.SympifyError:
+        raise InputError(f"not a Gaussian rational: {type(value).__name__}") from None
     if not isinstance(expr, sympy.Expr) or expr.free_symbols:
         raise InputError(f"not a Gaussian rational: {value}")
     re_part, im_part = expr.as_real_imag()
@@ -129,7 +139,11 @@ def rational_to_fraction(value: Any) -> Fraction:
     >>> rational_to_fraction("-254163/8063"), rational_to_fraction("0.5")
     (Fraction(-254163, 8063), Fraction(1, 2))
     """
-    import sympy
+    z = value if isinstance(value, QI) else qi_from_sympy(value) if type(value).__module__.startswith("sympy") else None
+    if z is None:
+        from .numbers import gaussian  # the package's grammar, never sympify
 
-    x = sympy.Rational(value)
-    return Fraction(int(x.p), int(x.q))
+        z = gaussian(value)
+    if not z.is_real:
+        raise InputError(f"not a real fraction: {z}")
+    return z.re

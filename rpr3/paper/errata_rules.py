@@ -48,6 +48,7 @@ import sympy
 
 from ..core.angles import angle_gap
 from ..core.convert import rational_to_fraction
+from ..core.numbers import gaussian
 from ..display.formatting import COMPLEX_DIGITS, DEGREE_DIGITS, format_fixed, round_decimal, to_decimal
 from .transcription import split_printed_complex
 
@@ -222,12 +223,12 @@ def classify_coefficient(printed: Any, recomputed: Any) -> tuple[str | None, str
     >>> classify_coefficient(gaussian("1/3 - 2/5*I"), gaussian("1/3 + 2/5*I"))
     ('sign slip', 'imaginary part')
     """
-    (pr, pi), (qr, qi) = sympy.sympify(printed).as_real_imag(), sympy.sympify(recomputed).as_real_imag()
+    (pr, pi), (qr, qi) = ((z.re, z.im) for z in (gaussian(printed), gaussian(recomputed)))
     parts = [(pr, qr, "real part"), (pi, qi, "imaginary part")]
-    wrong = [(classify_fraction(p, q), name) for p, q, name in parts if sympy.Rational(p) != sympy.Rational(q)]
+    wrong = [(classify_fraction(p, q), name) for p, q, name in parts if p != q]
     if not wrong:
         return None, ""
-    if len(wrong) == 2 and sympy.Rational(pr) == sympy.Rational(qi) and sympy.Rational(pi) == sympy.Rational(qr):
+    if len(wrong) == 2 and pr == qi and pi == qr:
         return "swapped pair", "both parts"
     if len(wrong) == 1:
         return wrong[0]
