@@ -46,10 +46,12 @@ def test_solve_json_contract(capsys):
     assert data["eliminant"]["variable"] == "cisbar_alpha"
     assert data["eliminant"]["coefficients"] == ["1", "-131/100", "12409/14400", "-131/100", "1"]
     assert data["self_inversive"] is True
-    assert len(data["roots"]) == 4 and all(len(r) == 2 for r in data["roots"])
+    assert data["certified"] is True
+    assert len(data["roots"]) == 4 and all(len(r["value"]) == 2 and r["on_unit_circle"] for r in data["roots"])
     assert len(data["postures"]) == 4
     for p in data["postures"]:
-        assert {"theta_a", "theta_b", "theta_c", "alpha", "platform"} <= set(p)
+        assert {"theta_a", "theta_b", "theta_c", "alpha", "platform", "multiplicity", "enclosure_radius"} <= set(p)
+        assert p["multiplicity"] == 1 and 0 < p["enclosure_radius"] < 1e-12
         assert len(p["platform"]) == 3
     assert sorted(round(p["alpha"], 2) for p in data["postures"]) == [-107.36, -17.55, 17.55, 107.36]
 
@@ -150,7 +152,6 @@ def test_solve_loads_neither_numba_nor_matplotlib():
     assert "'numba'" not in loaded and "'matplotlib'" not in loaded
 
 
-@pytest.mark.xfail(strict=True, reason="rpr3.exact.postures imports sympy until the certified flint solve lands")
 def test_solve_does_not_load_sympy():
     assert "'sympy'" not in _modules_loaded_by(*SOLVE)
 
@@ -219,7 +220,8 @@ def test_closed_pipe_exits_quietly():
     proc = subprocess.Popen([sys.executable, "-m", "rpr3", *SOLVE], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=ENV, cwd=ROOT)
     proc.stdout.close()  # the reader leaves before anything is written
-    err = proc.stderr.read().decode()
+    with proc.stderr:
+        err = proc.stderr.read().decode()
     assert proc.wait() == 1 and err == ""
 
 

@@ -281,7 +281,7 @@ def test_posture_distance_is_taken_modulo_360():
 @pytest.mark.parametrize("bad", ["__import__('os').system('echo pwned')", "1/2*I", "x"])
 def test_classifiers_never_evaluate_strings(bad, capfd):
     from rpr3.errors import InputError
-    from rpr3.paper.errata import classify_coefficient, classify_fraction
+    from rpr3.paper.errata_rules import classify_coefficient, classify_fraction
     with pytest.raises(InputError):
         classify_fraction(bad, "1/2")
     if bad != "1/2*I":
