@@ -27,11 +27,21 @@ of ``F`` are isolated without eigenvalues, on a grid of :data:`GRID` cells:
   :data:`MAX_DEPTH` times; past that ``F`` and ``F'`` both vanish to about
   ``1e-13`` there -- a double root to working precision.
 
-A triple is *flagged* when its count rests on a decision at rounding level:
-``F`` within ``1e-9`` (of its amplitude) of zero at an extremum (a double root,
-or a pair of roots or of complex roots about to meet: a near-singular
-configuration), two roots closer than ``2e-6`` merged into one, or a root of
-``F`` without a posture.
+A triple is *flagged* whenever its numeric count could be wrong: the kernel
+carries a bound ``tol`` on the rounding error of ``F`` and its derivatives
+(from the coefficients' own cancellation) and flags a triple when a sign of
+``F`` or ``F'`` it relies on is within ``tol`` of zero, ``tol`` itself is
+large (above ``1e-11``: ``F`` identically zero -- a continuum -- or nearly),
+``F`` is within ``1e-9`` of zero at an extremum (a double root, or a pair of
+roots or of complex roots about to meet: a near-singular configuration), two
+roots closer than ``2e-6`` merged into one, a root of ``F`` has no posture, the
+two linear equations for the posture are (nearly) dependent, or the count is
+odd (possible only at a double root).  All other bound tests carry a slack of
+``2 tol``, so an unflagged count is the number of roots of the exact ``F``.
+**Flagged rows are re-solved exactly** by
+:func:`rpr3.exact.counting.exact_count` on the rational value of the legs'
+decimals (``repr``), so every count returned is exact, and a continuum of
+postures is reported as :data:`CONTINUUM` (``-1``) and in ``continuum``.
 
 Each root is polished by a bracketed Halley iteration.  The posture then
 follows in closed form: with ``w = cis(alpha) = conj(t)`` and ``P_k = (k -
@@ -53,11 +63,13 @@ import numba
 import numpy as np
 
 from .kernel import solve_kernel
+from ..exact.counting import exact_count
 from ..core.geometry import Geometry, PAPER_GEOMETRY
 from ..core.numbers import gaussian_to_complex
 from ..exact.sextic import LEG_MONOMIALS, sextic_tensor
 
-__all__ = ["GRID", "SUBDIVIDE", "MAX_DEPTH", "MAX_POSTURES", "BatchSolution", "solve_batch", "count_batch"]
+__all__ = ["GRID", "SUBDIVIDE", "MAX_DEPTH", "MAX_POSTURES", "CONTINUUM", "BatchSolution", "solve_batch",
+           "count_batch", "count_batch_resolved", "resolve_flagged"]
 
 #: Grid cells on the circle for the first certification pass.
 GRID = 32
@@ -67,6 +79,8 @@ SUBDIVIDE = 8
 MAX_DEPTH = 6
 #: A 3-RPR has at most six assembly modes.
 MAX_POSTURES = 6
+#: The count of a triple with infinitely many postures (a positive-dimensional ideal).
+CONTINUUM = -1
 #: The grid starts off the round angles (alpha = 0, 90, ...) where designed
 #: examples put their postures: a double root exactly on a grid point would
 #: show up as two sign changes of rounding noise.
@@ -130,19 +144,23 @@ class BatchSolution:
     legs : ndarray
         The ``(N, 3)`` leg lengths.
     count : ndarray
-        Real postures of each triple, shape ``(N,)``.
+        The exact number of real postures of each triple, shape ``(N,)``
+        (``int64``); :data:`CONTINUUM` (``-1``) for infinitely many.
     alpha, theta_a, theta_b, theta_c : ndarray
         Angles in degrees, ``(-180, 180]``, shape ``(N, 6)``, sorted by
-        ``alpha``; NaN past ``count``.
+        ``alpha``; NaN past the kernel's count.
     platform : ndarray
         ``(O_a, O_b, O_c)`` of each posture (complex), shape ``(N, 6, 3)``.
     residual : ndarray
         ``max_k | |O_k - K| - s_k | / s_k``, at most ``1e-10``, shape ``(N, 6)``.
-    flagged : ndarray
-        Booleans, shape ``(N,)``: triples whose count rests on a decision at rounding level (near a
-        singular configuration, see above): the count is the best floating
-        point can do.  Re-solve them exactly
-        (:func:`rpr3.exact.counting.count_real_postures`) if they matter.
+    resolved : ndarray
+        Booleans, shape ``(N,)``: triples the kernel flagged (see above), whose
+        ``count`` was re-solved by :func:`rpr3.exact.counting.exact_count`.
+        Their posture columns are still the kernel's floating-point ones and
+        may hold fewer or more postures than ``count`` (at a double root, say);
+        solve such a triple with :func:`rpr3.solve` if its postures matter.
+    continuum : ndarray
+        Booleans, shape ``(N,)``: ``count == CONTINUUM``.
     """
 
     legs: np.ndarray
@@ -153,7 +171,13 @@ class BatchSolution:
     theta_c: np.ndarray
     platform: np.ndarray
     residual: np.ndarray
-    flagged: np.ndarray
+    resolved: np.ndarray
+    continuum: np.ndarray
+
+    @property
+    def flagged(self) -> np.ndarray:
+        """The triples the kernel flagged: the same as :attr:`resolved`."""
+        return self.resolved
 
 
 def _check_legs(legs: object) -> np.ndarray:
@@ -165,28 +189,66 @@ def _check_legs(legs: object) -> np.ndarray:
     return arr
 
 
-def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None) -> BatchSolution:
+def _buffer(out: np.ndarray | None, shape: tuple[int, ...], dtype: type, name: str) -> np.ndarray:
+    """``out`` if it fits (shape, dtype, C-contiguous), a fresh array if ``None``."""
+    if out is None:
+        return np.empty(shape, dtype=dtype)
+    if out.shape != shape or out.dtype != np.dtype(dtype) or not out.flags.c_contiguous:
+        raise ValueError(f"{name} must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, "
+                         f"got {out.dtype} {out.shape}")
+    return out
+
+
+def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, geometry: Geometry) -> None:
+    """Overwrite ``count`` on the ``flagged`` rows by the exact count (in place).
+
+    Each flagged row is re-solved by :func:`rpr3.exact.counting.exact_count`
+    on its legs read as the rationals their decimals (``repr``) spell;
+    infinitely many postures become :data:`CONTINUUM`.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
+    >>> count = np.array([2, 2])
+    >>> resolve_flagged(np.array([[5.0, 5.0, 5.0], [2.0, 3.5, 2.5]]), count, np.array([True, True]),
+    ...                 TRANSLATION_GEOMETRY)
+    >>> count.tolist()
+    [-1, 4]
+    """
+    for i in np.flatnonzero(flagged):
+        exact = exact_count([float(x) for x in legs[i]], geometry)
+        count[i] = CONTINUUM if exact is None else exact
+
+
+def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, out: BatchSolution | None,
+         count: np.ndarray | None) -> BatchSolution:
     model = _model(geometry)
     points, tabs = _tables(GRID)
     n = len(arr)
     shape = (n, MAX_POSTURES) if store else (0, MAX_POSTURES)
-    out = BatchSolution(arr, np.empty(n, dtype=np.int64), np.empty(shape), np.empty(shape), np.empty(shape),
-                        np.empty(shape), np.empty(shape + (3,), dtype=complex), np.empty(shape),
-                        np.empty(n, dtype=bool))
+    old = out if out is not None else BatchSolution(*[None] * 10)
+    out = BatchSolution(
+        arr, _buffer(old.count if count is None else count, (n,), np.int64, "out.count"),
+        *[_buffer(getattr(old, k), shape, float, f"out.{k}") for k in ("alpha", "theta_a", "theta_b", "theta_c")],
+        _buffer(old.platform, shape + (3,), complex, "out.platform"), _buffer(old.residual, shape, float, "out.residual"),
+        _buffer(old.resolved, (n,), bool, "out.resolved"), _buffer(old.continuum, (n,), bool, "out.continuum"))
     previous = numba.get_num_threads()
     if workers is not None:
         numba.set_num_threads(max(1, min(workers, numba.config.NUMBA_NUM_THREADS)))
     try:
         solve_kernel(arr, model.trig, model.first, model.second, tabs, points, model.p, model.d, model.base,
                      SUBDIVIDE, MAX_DEPTH, store, out.count, out.alpha, out.theta_a, out.theta_b,
-                     out.theta_c, out.platform, out.residual, out.flagged)
+                     out.theta_c, out.platform, out.residual, out.resolved)
     finally:
         numba.set_num_threads(previous)
+    resolve_flagged(arr, out.count, out.resolved, geometry)
+    np.equal(out.count, CONTINUUM, out=out.continuum)
     return out
 
 
-def solve_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None) -> BatchSolution:
-    """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``).
+def solve_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
+                out: BatchSolution | None = None) -> BatchSolution:
+    """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``), with exact counts.
 
     Parameters
     ----------
@@ -195,24 +257,55 @@ def solve_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: i
     geometry : Geometry, default the paper's
     workers : int, optional
         Threads; default all cores.
+    out : BatchSolution, optional
+        A previous result for ``N`` triples whose arrays are overwritten
+        (and returned): reusing them saves the first-write cost of fresh
+        arrays, large at ``N = 1e6``.
 
     Examples
     --------
     >>> sol = solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]])
     >>> sol.count.tolist(), np.round(sol.alpha[0, :2], 2).tolist()
     ([2, 4], [-19.18, 19.18])
-    >>> bool(np.nanmax(sol.residual) < 1e-12)
+    >>> bool(np.nanmax(sol.residual) < 1e-12), sol.resolved.tolist()
+    (True, [False, False])
+    >>> solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=sol).alpha is sol.alpha     # the same buffers
     True
+    >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
+    >>> sol = solve_batch([[5, 5, 5]], TRANSLATION_GEOMETRY)
+    >>> sol.count.tolist(), sol.continuum.tolist(), sol.resolved.tolist()
+    ([-1], [True], [True])
     """
-    return _run(_check_legs(legs), geometry, True, workers)
+    return _run(_check_legs(legs), geometry, True, workers, out, None)
 
 
-def count_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None) -> np.ndarray:
-    """Number of real postures of each triple (:func:`solve_batch` without storing them).
+def count_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
+                out: np.ndarray | None = None) -> np.ndarray:
+    """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
+
+    :data:`CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
+    array of shape ``(N,)`` to write into (and return), to reuse between calls.
 
     Examples
     --------
     >>> count_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]]).tolist()
     [2, 4]
+    >>> buffer = np.empty(2, dtype=np.int64)
+    >>> count_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=buffer) is buffer
+    True
     """
-    return _run(_check_legs(legs), geometry, False, workers).count
+    return _run(_check_legs(legs), geometry, False, workers, None, out).count
+
+
+def count_batch_resolved(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
+                         out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """``(count, resolved)``: :func:`count_batch` and which rows were re-solved exactly.
+
+    Examples
+    --------
+    >>> count, resolved = count_batch_resolved([[2, 3.5, 2.5]])
+    >>> count.tolist(), resolved.tolist()
+    ([2], [False])
+    """
+    sol = _run(_check_legs(legs), geometry, False, workers, None, out)
+    return sol.count, sol.resolved

@@ -45,6 +45,11 @@ _POSTURE_OK = 1e-10
 _DOUBLE = 64.0 * _EPS
 #: ``|F|`` at an extremum below which the triple is flagged as near-singular.
 _NEAR = 1e-9
+#: Largest error bound ``tol`` on the computed ``F, F', F'', F'''`` (unit amplitude)
+#: that is trusted: 100 times below :data:`_NEAR`, so no extremum test that passes
+#: can be decided by rounding.  A larger ``tol`` (cancellation in the coefficients,
+#: or ``F = 0`` identically: a continuum) flags the triple.
+_COND = 1e-11
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -126,25 +131,30 @@ def _dot(c, tabs, col, k):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _local(c, B4, B5, lo, hi, g0, g1, roots, nr, stack, ns, depth):
+def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
     """Settle one cell with local bounds; ``g0, g1`` are ``F..F'''`` at its ends.
 
     Returns ``(roots, pending cells, near)``, ``near`` when ``F`` at an
     extremum is within :data:`_NEAR` of zero (a configuration within about
-    that of a singular one).
+    that of a singular one), or when a sign of ``F`` or ``F'`` at an end is
+    within the error bound ``tol`` (a sign rounding could flip).  Every bound
+    test carries the slack ``2 tol``, so it holds for the exact ``F`` too.
     """
     h = hi - lo
     h2 = h * h
     F0, F1, D0, D1 = g0[0], g1[0], g0[1], g1[1]
+    unsure = not min(abs(F0), abs(F1), abs(D0), abs(D1)) > tol
     cF = (F0 >= 0.0) != (F1 >= 0.0)
     cD = (D0 >= 0.0) != (D1 >= 0.0)
-    sF = abs(F0) + abs(F1)
-    sD = abs(D0) + abs(D1)
-    m2 = max(abs(g0[2]), abs(g1[2])) + B4 * h2 / 8.0
-    m3 = max(abs(g0[3]), abs(g1[3])) + B5 * h2 / 8.0
+    sF = abs(F0) + abs(F1) - 2.0 * tol
+    sD = abs(D0) + abs(D1) - 2.0 * tol
+    m2 = max(abs(g0[2]), abs(g1[2])) + tol + B4 * h2 / 8.0
+    m3 = max(abs(g0[3]), abs(g1[3])) + tol + B5 * h2 / 8.0
     monotone = (not cD) and sD > 0.5 * h2 * m3
     one_extremum = cD and sD > h2 * h / 6.0 * B4
-    if cF:
+    if unsure:
+        pass                                        # no certificate: subdivide (and flag)
+    elif cF:
         if monotone or one_extremum or sF > h2 * h / 6.0 * m3:
             if nr < MAX_ROOTS:
                 roots[nr] = _zero(c, lo, hi, F0, F1, 0, _hermite_start(lo, hi, F0, F1, D0, D1))
@@ -159,7 +169,7 @@ def _local(c, B4, B5, lo, hi, g0, g1, roots, nr, stack, ns, depth):
                 if nr < MAX_ROOTS:
                     roots[nr] = at
                 return nr + 1, ns, True
-            near = abs(fe) <= _NEAR
+            near = not abs(fe) > _NEAR
             if (fe >= 0.0) != (F0 >= 0.0):
                 if nr + 1 < MAX_ROOTS:
                     roots[nr] = _zero(c, lo, at, F0, fe, 0, 0.5 * (lo + at))
@@ -170,12 +180,16 @@ def _local(c, B4, B5, lo, hi, g0, g1, roots, nr, stack, ns, depth):
         stack[ns, 0] = lo
         stack[ns, 1] = hi
         stack[ns, 2] = depth
-    return nr, ns + 1, False
+    return nr, ns + 1, unsure
 
 
 @njit(cache=True, error_model="numpy")
-def _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg):
-    """Roots of ``F`` for one triple into ``roots`` (``Fg``: scratch for F on the grid); returns ``(count, flagged)``."""
+def _roots(c, tol, tabs, points, subdivide, max_depth, roots, stack, Fg):
+    """Roots of ``F`` for one triple into ``roots`` (``Fg``: scratch for F on the grid); returns ``(count, flagged)``.
+
+    ``tol`` bounds the error of every computed ``F^(k)``, ``k <= 3``; a grid
+    value of ``F`` within it of zero (its sign unsure) flags the triple.
+    """
     M = points.shape[0] - 1
     R1, R2, R3 = math.hypot(c[1], c[2]), math.hypot(c[3], c[4]), math.hypot(c[5], c[6])
     B2 = R1 + 4.0 * R2 + 9.0 * R3
@@ -185,10 +199,12 @@ def _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg):
     h = points[1] - points[0]
     h2 = h * h
     # Global bounds first: they settle almost every cell with two comparisons.
-    room2, flat_d, room3 = 0.5 * h2 * B2, 0.5 * h2 * B3, h2 * h / 6.0 * B3
+    # Slack 2 tol: a bound that holds for the computed values holds for the exact F.
+    room2, flat_d, room3 = 0.5 * h2 * B2 + 2 * tol, 0.5 * h2 * B3 + 2 * tol, h2 * h / 6.0 * B3 + 2 * tol
     nr, ns, flagged = 0, 0, False
     for col in range(M + 1):
         Fg[col] = _dot(c, tabs, col, 0)
+        flagged = flagged or not abs(Fg[col]) > tol
     for col in range(M):
         F0, F1 = Fg[col], Fg[col + 1]
         cF = (F0 >= 0.0) != (F1 >= 0.0)
@@ -196,7 +212,7 @@ def _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg):
         if not cF and sF > room2:
             continue                                # no room for two roots: most cells end here
         D0, D1 = _dot(c, tabs, col, 1), _dot(c, tabs, col + 1, 1)
-        monotone = ((D0 >= 0.0) == (D1 >= 0.0)) and abs(D0) + abs(D1) > flat_d
+        monotone = ((D0 >= 0.0) == (D1 >= 0.0)) and abs(D0) + abs(D1) > flat_d and min(abs(D0), abs(D1)) > tol
         if cF and (monotone or sF > room3):
             if nr < MAX_ROOTS:
                 roots[nr] = _zero(c, points[col], points[col + 1], F0, F1, 0,
@@ -205,7 +221,7 @@ def _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg):
         elif cF or not monotone:
             g0 = (F0, D0, _dot(c, tabs, col, 2), _dot(c, tabs, col, 3))
             g1 = (F1, D1, _dot(c, tabs, col + 1, 2), _dot(c, tabs, col + 1, 3))
-            nr, ns, near = _local(c, B4, B5, points[col], points[col + 1], g0, g1, roots, nr, stack, ns, 0)
+            nr, ns, near = _local(c, B4, B5, tol, points[col], points[col + 1], g0, g1, roots, nr, stack, ns, 0)
             flagged = flagged or near
     flagged = flagged or ns > _STACK
     top = 0
@@ -227,7 +243,7 @@ def _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg):
         for q in range(subdivide):
             b = lo + (q + 1) * w
             gb = _eval4(c, b)
-            nr, ns, near = _local(c, B4, B5, a, b, ga, gb, roots, nr, stack, ns, depth + 1)
+            nr, ns, near = _local(c, B4, B5, tol, a, b, ga, gb, roots, nr, stack, ns, depth + 1)
             flagged = flagged or near
             a, ga = b, gb
     if nr > MAX_ROOTS:
@@ -303,7 +319,7 @@ def _refine(z, w, s, p, d):
 
 @njit(cache=True, error_model="numpy")
 def _postures(theta, s, p, d):
-    """The postures over ``t = exp(i theta)``: ``(count, z1, w1, res1, z2, w2, res2)``.
+    """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, res1, z2, w2, res2)``.
 
     ``z = O_a - A``, ``w = cis(alpha)``.  ``|z + P_k|**2 - |z|**2 = s_k**2 -
     s_a**2`` are two real linear equations in ``z``; normally one solution.
@@ -320,20 +336,20 @@ def _postures(theta, s, p, d):
         res = _residual(z, w, s, p, d)
         if not res <= _CRAMER_OK:
             z, w, res = _refine(z, w, s, p, d)
-        return 1, z, w, res, z, w, res
+        return 1, False, z, w, res, z, w, res
     P, r = (P0, r0) if abs(P0) >= abs(P1) else (P1, r1)
     if abs(P) == 0.0:
-        return 0, 0j, w, math.inf, 0j, w, math.inf
+        return 0, True, 0j, w, math.inf, 0j, w, math.inf
     foot = (r / (2.0 * abs(P) ** 2)) * P                     # nearest point of the line Re(conj(z) P) = r / 2
     reach = s[0] * s[0] - abs(foot) ** 2
     if reach < -1e-9 * s[0] * s[0]:
-        return 0, 0j, w, math.inf, 0j, w, math.inf
+        return 0, True, 0j, w, math.inf, 0j, w, math.inf
     along = 1j * P / abs(P) * math.sqrt(max(reach, 0.0))
     za, wa, ra = _refine(foot + along, w, s, p, d)
     if reach <= 0.0:
-        return 1, za, wa, ra, za, wa, ra
+        return 1, True, za, wa, ra, za, wa, ra
     zb, wb, rb = _refine(foot - along, w, s, p, d)
-    return 2, za, wa, ra, zb, wb, rb
+    return 2, True, za, wa, ra, zb, wb, rb
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -346,20 +362,34 @@ def _seen(a, z, keep_a, keep_z, m, scale):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _coefficients(s, trig, first, second, c):
-    """``F``'s coefficients for legs ``s`` into ``c``, scaled to unit amplitude."""
+    """``F``'s coefficients for legs ``s`` into ``c``, scaled to unit amplitude; returns ``tol``.
+
+    ``tol`` bounds the error of every computed ``F^(k)(theta)``, ``k <= 3``,
+    against the exact ``F`` of the legs' decimal values (``repr``): each
+    ``c_j`` is a sum of ten products, each off by at most ``24 eps``
+    relative (``trig`` rounded from the exact tensor; ``s`` read from its
+    decimal and squared; two products; the sum), so ``sum_j |dc_j| <= 24 eps
+    sum |terms|``; a derivative multiplies by at most ``3**3`` and evaluating
+    adds ``64 eps``.  ``NaN`` (``F`` identically zero: a continuum) when the
+    coefficients all cancel.
+    """
     ext = (s[0] * s[0], s[1] * s[1], s[2] * s[2], 1.0)
+    size = 0.0
     for j in range(7):
         c[j] = 0.0
     for m in range(trig.shape[0]):
         mono = ext[first[m]] * ext[second[m]]
         for j in range(7):
-            c[j] += mono * trig[m, j]
+            term = mono * trig[m, j]
+            c[j] += term
+            size += abs(term)
     # F's scale is irrelevant to its roots; unit amplitude makes tolerances absolute.
     total = 0.0
     for j in range(7):
         total += abs(c[j])
     for j in range(7):
         c[j] /= total
+    return 27.0 * 24.0 * _EPS * size / total + 64.0 * _EPS
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -386,15 +416,23 @@ def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide,
         keep_r = np.empty(MAX_ROOTS)
         for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
             s = legs[i]
-            _coefficients(s, trig, first, second, c)
-            nr, flag = _roots(c, tabs, points, subdivide, max_depth, roots, stack, Fg)
+            tol = _coefficients(s, trig, first, second, c)
+            # Flagged: every row whose count could differ from the exact one.  The
+            # root count of the exact F is certified unless a sign or bound test fell
+            # within tol, an extremum within _NEAR of zero, a subdivision ran out,
+            # roots merged, a posture failed, the two linear equations were
+            # (near-)dependent, or the count is odd (a finite ideal gives that only
+            # at a double root, which the exact re-solve then confirms).
+            certain = tol <= _COND
+            nr, flag = _roots(c, tol if certain else 1.0, tabs, points, subdivide, max_depth, roots, stack, Fg)
+            flag = flag or not certain
             nr, dropped = _dedupe(roots, nr)
             flag = flag or dropped
             m = 0
             for k in range(nr):
-                found, z1, w1, r1, z2, w2, r2 = _postures(roots[k], s, p, d)
-                if found == 0:
-                    flag = True                    # a root of F that is no posture
+                found, dependent, z1, w1, r1, z2, w2, r2 = _postures(roots[k], s, p, d)
+                if dependent:
+                    flag = True                    # t (nearly) fails to separate: 0, 1 or 2 postures, by rounding
                 for q in range(found):
                     z, w, res = (z1, w1, r1) if q == 0 else (z2, w2, r2)
                     if not res <= _POSTURE_OK or m == MAX_ROOTS:
@@ -412,6 +450,7 @@ def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide,
             if m > alpha.shape[1]:
                 flag = True
                 m = alpha.shape[1]
+            flag = flag or m % 2 == 1
             count[i] = m
             flagged[i] = flag
             if not store:

@@ -1,26 +1,48 @@
-"""Assembly-mode maps: the number of real postures over a grid of two legs.
+"""Assembly-mode maps: the exact number of real postures over a grid of two legs.
 
 For a fixed ``s_a`` the plane of ``(s_b, s_c)`` splits into regions of 0, 2,
 4 or 6 real postures (roots on the unit circle come and go in pairs), whose
 borders are the singular configurations.  :func:`assembly_mode_counts`
-samples it with :func:`rpr3.numeric.batch.count_batch`; :func:`assembly_mode_map`
-draws it with :func:`rpr3.plot.figures.assembly_mode_map_figure`.
+samples it with :func:`rpr3.numeric.batch.count_batch_resolved` (exact counts:
+the samples the fast kernel doubts are re-solved exactly);
+:func:`rpr3.plot.maps.assembly_mode_map` draws it.
 """
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.figure import Figure
 
-from .batch import count_batch
-from ..plot.figures import assembly_mode_map_figure
+from .batch import CONTINUUM, count_batch_resolved
 from ..core.geometry import Geometry, PAPER_GEOMETRY
 
-__all__ = ["MAX_SAMPLES", "assembly_mode_counts", "assembly_mode_map"]
+__all__ = ["MAX_SAMPLES", "ModeCounts", "assembly_mode_counts"]
 
 #: Samples per axis at most (a 2000 x 2000 map is four million triples).
 MAX_SAMPLES = 2000
+
+
+@dataclass(frozen=True)
+class ModeCounts:
+    """Exact counts of real postures on a grid of ``(s_b, s_c)``.
+
+    Attributes
+    ----------
+    counts : ndarray
+        ``counts[i, j]`` for ``s_b = sb[j]``, ``s_c = sc[i]`` (``np.meshgrid``
+        layout), ``int64``; :data:`rpr3.numeric.batch.CONTINUUM` (``-1``)
+        where there are infinitely many postures.
+    resolved : int
+        How many samples the fast kernel flagged and
+        :func:`rpr3.exact.counting.exact_count` re-solved.
+    continuum : ndarray
+        Booleans, the shape of ``counts``: the samples with infinitely many postures.
+    """
+
+    counts: np.ndarray
+    resolved: int
+    continuum: np.ndarray
 
 
 def _check(sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int) -> None:
@@ -34,31 +56,22 @@ def _check(sa: float, sb_range: tuple[float, float], sc_range: tuple[float, floa
 
 
 def assembly_mode_counts(geometry: Geometry, sa: float, sb_range: tuple[float, float],
-                         sc_range: tuple[float, float], n: int) -> np.ndarray:
-    """``counts[i, j]``: real postures for ``s_b = sb[j]``, ``s_c = sc[i]`` (``np.meshgrid`` layout).
-
-    ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
+                         sc_range: tuple[float, float], n: int) -> ModeCounts:
+    """The exact counts over ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
 
     Examples
     --------
-    >>> assembly_mode_counts(PAPER_GEOMETRY, 3.5, (3.0, 6.0), (5.0, 7.5), 2).tolist()
-    [[2, 2], [4, 4]]
+    >>> m = assembly_mode_counts(PAPER_GEOMETRY, 3.5, (3.0, 6.0), (5.0, 7.5), 2)
+    >>> m.counts.tolist(), m.resolved, bool(m.continuum.any())
+    ([[2, 2], [4, 4]], 0, False)
+    >>> from rpr3.core.designs import TRANSLATION_GEOMETRY      # congruent triangles, s_a = s_b = s_c
+    >>> m = assembly_mode_counts(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 2)
+    >>> m.counts.tolist(), m.continuum.tolist()
+    ([[-1, 4], [4, 4]], [[True, False], [False, False]])
     """
     _check(float(sa), tuple(map(float, sb_range)), tuple(map(float, sc_range)), n)
     sb, sc = np.meshgrid(np.linspace(*sb_range, n), np.linspace(*sc_range, n))
     legs = np.stack([np.full(sb.size, float(sa)), sb.ravel(), sc.ravel()], axis=1)
-    return count_batch(legs, geometry).reshape(n, n)
-
-
-def assembly_mode_map(geometry: Geometry = PAPER_GEOMETRY, sa: float = 2.0, sb_range: tuple[float, float] = (1.0, 8.0),
-                      sc_range: tuple[float, float] = (1.0, 8.0), n: int = 400, *, title: str | None = None) -> Figure:
-    """The assembly-mode map as a figure (save it with :func:`rpr3.plot.figures.save_svg`).
-
-    Examples
-    --------
-    >>> fig = assembly_mode_map(PAPER_GEOMETRY, 2.0, (3.0, 4.0), (2.0, 3.0), 3)
-    >>> fig.axes[0].images[0].get_array().shape
-    (3, 3)
-    """
-    counts = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
-    return assembly_mode_map_figure(counts, sb_range, sc_range, sa, title=title)
+    count, resolved = count_batch_resolved(legs, geometry)
+    counts = count.reshape(n, n)
+    return ModeCounts(counts, int(resolved.sum()), counts == CONTINUUM)

@@ -1,0 +1,33 @@
+"""The assembly-mode map as a figure: :mod:`rpr3.numeric.modemap`'s exact counts, drawn."""
+from __future__ import annotations
+
+from matplotlib.figure import Figure
+
+from .figures import assembly_mode_map_figure
+from ..core.geometry import Geometry, PAPER_GEOMETRY
+from ..numeric.modemap import assembly_mode_counts
+
+__all__ = ["assembly_mode_map"]
+
+
+def assembly_mode_map(geometry: Geometry = PAPER_GEOMETRY, sa: float = 2.0, sb_range: tuple[float, float] = (1.0, 8.0),
+                      sc_range: tuple[float, float] = (1.0, 8.0), n: int = 400, *, title: str | None = None) -> Figure:
+    """The assembly-mode map as a figure (save it with :func:`rpr3.plot.figures.save_svg`).
+
+    Raises
+    ------
+    ValueError
+        If a sample has infinitely many postures (a continuum has no colour),
+        or as :func:`rpr3.numeric.modemap.assembly_mode_counts` does.
+
+    Examples
+    --------
+    >>> fig = assembly_mode_map(PAPER_GEOMETRY, 2.0, (3.0, 4.0), (2.0, 3.0), 3)
+    >>> fig.axes[0].images[0].get_array().shape
+    (3, 3)
+    """
+    modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
+    if modes.continuum.any():
+        i, j = (int(k) for k in modes.continuum.nonzero()[0][:1].tolist() + modes.continuum.nonzero()[1][:1].tolist())
+        raise ValueError(f"sample [{i}, {j}] has infinitely many postures: no finite count to draw")
+    return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title)
