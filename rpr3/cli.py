@@ -138,7 +138,7 @@ def _map(args: argparse.Namespace) -> dict[str, object]:
     if not args.n.isdigit() or not 2 <= int(args.n) <= MAX_SAMPLES:
         raise InputError(f"--n must be an integer from 2 to {MAX_SAMPLES}, got {args.n!r}")
     n = int(args.n)
-    counts = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
+    counts = (modes := assembly_mode_counts(geometry, sa, sb_range, sc_range, n)).counts
     fig = assembly_mode_map_figure(counts, sb_range, sc_range, sa)
     try:
         save_svg(fig, args.svg)
@@ -146,7 +146,8 @@ def _map(args: argparse.Namespace) -> dict[str, object]:
         raise InputError(f"cannot write {args.svg!r}: {err.strerror}") from None
     histogram = np.bincount(counts.ravel(), minlength=7)
     return {"svg": str(args.svg), "n": n, "sa": sa, "sb_range": list(sb_range), "sc_range": list(sc_range),
-            "counts": {str(k): int(v) for k, v in enumerate(histogram)}}
+            "counts": {str(k): int(v) for k, v in enumerate(histogram)},
+            "resolved": modes.resolved, "continuum": int(modes.continuum.sum())}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

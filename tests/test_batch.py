@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given, settings
 
 from geometry_strategies import geometry_and_legs
-from rpr3.numeric.batch import MAX_POSTURES, count_batch, solve_batch
-from rpr3.exact.counting import count_real_postures
+from rpr3.numeric.batch import CONTINUUM, MAX_POSTURES, count_batch, count_batch_resolved, solve_batch
+from rpr3.exact.counting import count_real_postures, exact_count
 from rpr3.core.designs import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
-                          SIX_MODE_GEOMETRY, SIX_MODE_LEGS)
+                          SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from rpr3.exact.postures import solve
 
@@ -66,16 +66,16 @@ def test_many_triples_of_one_geometry() -> None:
     assert np.array_equal(count_batch(legs, SIX_MODE_GEOMETRY), batch.count)
     assert np.nanmax(batch.residual) <= 1e-10
     for row in range(0, 400, 40):
-        if not batch.flagged[row]:
-            exact = count_real_postures([str(s) for s in legs[row]], SIX_MODE_GEOMETRY)
-            assert batch.count[row] == exact.count
+        exact = count_real_postures([str(s) for s in legs[row]], SIX_MODE_GEOMETRY)
+        assert batch.count[row] == exact.count
 
 
-def test_double_root_and_shared_orientation_are_flagged_but_counted() -> None:
+def test_double_root_and_shared_orientation_are_resolved_exactly() -> None:
     singular = solve_batch([floats(SINGULAR_LEGS)], SINGULAR_GEOMETRY)
-    assert singular.flagged[0] and singular.count[0] == 3
+    assert singular.resolved[0] and singular.count[0] == 3 == count_real_postures(SINGULAR_LEGS, SINGULAR_GEOMETRY).count
     shared = solve_batch([floats(NON_SEPARATING_LEGS)], NON_SEPARATING_GEOMETRY)
-    assert shared.count[0] == 4 and np.sum(np.abs(shared.alpha[0, :4]) < 1e-6) == 2
+    assert shared.resolved[0]                          # two postures share alpha: t does not separate
+    assert shared.count[0] == 4 == count_real_postures(NON_SEPARATING_LEGS, NON_SEPARATING_GEOMETRY).count and np.sum(np.abs(shared.alpha[0, :4]) < 1e-6) == 2
 
 
 def test_threads_do_not_change_the_answer() -> None:
@@ -90,3 +90,73 @@ def test_threads_do_not_change_the_answer() -> None:
 def test_invalid_legs_are_refused(legs) -> None:
     with pytest.raises(ValueError):
         solve_batch(legs)
+
+
+# --- every count is exact -----------------------------------------------------------
+
+def exact_counts(legs: np.ndarray, geometry) -> np.ndarray:
+    """The independent count: the exact solver on each row's legs, read by ``repr``."""
+    counts = [exact_count([float(s) for s in row], geometry) for row in legs]
+    return np.array([CONTINUUM if c is None else c for c in counts])
+
+
+def boundary_rows(low: tuple, high: tuple, geometry, gap: float = 1e-14) -> np.ndarray:
+    """Legs on the segment ``low -> high`` around a change of the exact count, bisected to ``gap``.
+
+    Returns the bracket's two ends and points at ``1e-14 .. 1e-6`` on both
+    sides of it: both sides of the boundary and the boundary region itself.
+    """
+    a, b = np.array(low, float), np.array(high, float)
+    count = lambda u: exact_count(list(a + u * (b - a)), geometry)
+    lo, hi = 0.0, 1.0
+    c_lo = count(lo)
+    assert c_lo != count(hi)
+    while hi - lo > gap:
+        mid = 0.5 * (lo + hi)
+        if count(mid) == c_lo:
+            lo = mid
+        else:
+            hi = mid
+    steps = np.concatenate([-np.logspace(-6, -14, 17), [0.0], np.logspace(-14, -6, 17)])
+    us = np.concatenate([[lo, hi], lo + steps, hi + steps])
+    return a + us[:, None] * (b - a)
+
+
+@pytest.mark.parametrize("geometry, low, high", [
+    (SIX_MODE_GEOMETRY, (15, 18, 15), SIX_MODE_LEGS),         # 4 -> 6 postures
+    (PAPER_GEOMETRY, (2, 3.5, 2.5), (3.5, 6, 7.5)),            # 2 -> 4 (the paper's examples)
+])
+def test_counts_are_exact_at_and_near_a_boundary(geometry, low, high) -> None:
+    rng = np.random.default_rng(11)
+    near = boundary_rows(low, high, geometry)
+    scale = np.array(high, float)
+    legs = np.concatenate([near, scale * rng.uniform(0.4, 1.6, size=(150, 3))])
+    count, resolved = count_batch_resolved(legs, geometry)
+    exact = exact_counts(legs, geometry)
+    assert np.array_equal(count, exact)                       # row by row
+    assert set(exact[:2]) == {min(exact[:2]), max(exact[:2])} and exact[0] != exact[1]
+    assert not np.any((count % 2 == 1) & (exact % 2 == 0))    # never odd unless exactly odd
+    assert resolved[:len(near)].any()                          # the boundary region is re-solved
+    assert np.array_equal(solve_batch(legs, geometry).count, exact)
+
+
+def test_continuum_is_reported_not_counted() -> None:
+    legs = [floats(TRANSLATION_LEGS), [5.0, 6.0, 5.0]]
+    sol = solve_batch(legs, TRANSLATION_GEOMETRY)
+    assert exact_count(TRANSLATION_LEGS, TRANSLATION_GEOMETRY) is None
+    assert sol.count.tolist() == [CONTINUUM, exact_count([5, 6, 5], TRANSLATION_GEOMETRY)]
+    assert sol.continuum.tolist() == [True, False] and sol.resolved[0]
+    assert np.array_equal(count_batch(legs, TRANSLATION_GEOMETRY), sol.count)
+
+
+def test_out_buffers_are_reused_and_checked() -> None:
+    legs = np.array([[2, 3.5, 2.5], [3.5, 6, 7.5]])
+    buffer = np.full(2, 99, dtype=np.int64)
+    assert count_batch(legs, out=buffer) is buffer and buffer.tolist() == [2, 4]
+    first = solve_batch(legs)
+    again = solve_batch(legs[::-1], out=first)
+    assert again.alpha is first.alpha and again.count.tolist() == [4, 2]
+    with pytest.raises(ValueError):
+        count_batch(legs, out=np.empty(3, dtype=np.int64))
+    with pytest.raises(ValueError):
+        count_batch(legs, out=np.empty(2))

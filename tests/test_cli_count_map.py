@@ -6,6 +6,8 @@ import json
 import pytest
 
 from rpr3.cli import main
+from rpr3.core.geometry import PAPER_GEOMETRY
+from rpr3.numeric.modemap import assembly_mode_counts
 
 
 def run(capsys, *args: str) -> tuple[int, str, str]:
@@ -36,6 +38,8 @@ def test_map_writes_svg(capsys, tmp_path) -> None:
     summary = json.loads(out)
     assert code == 0 and svg.read_text().startswith("<?xml")
     assert sum(summary["counts"].values()) == 900
+    assert summary["continuum"] == 0
+    assert summary["resolved"] == assembly_mode_counts(PAPER_GEOMETRY, 2.0, (1.0, 8.0), (1.0, 8.0), 30).resolved
 
 
 @pytest.mark.parametrize("args", [

@@ -4,22 +4,43 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rpr3.numeric.batch import count_batch
-from rpr3.core.designs import SIX_MODE_GEOMETRY
+from rpr3.numeric.batch import CONTINUUM, count_batch_resolved
+from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts, assembly_mode_map
+from rpr3.exact.counting import exact_count
+from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts
+from rpr3.plot.maps import assembly_mode_map
 
 
-def test_counts_follow_the_meshgrid_layout() -> None:
-    counts = assembly_mode_counts(PAPER_GEOMETRY, 2.0, (3.0, 4.0), (2.0, 3.0), 5)
-    sb, sc = np.meshgrid(np.linspace(3, 4, 5), np.linspace(2, 3, 5))
-    legs = np.stack([np.full(25, 2.0), sb.ravel(), sc.ravel()], axis=1)
-    assert np.array_equal(counts, count_batch(legs).reshape(5, 5))
+def grid_legs(sa: float, sb_range, sc_range, n: int) -> np.ndarray:
+    sb, sc = np.meshgrid(np.linspace(*sb_range, n), np.linspace(*sc_range, n))
+    return np.stack([np.full(n * n, sa), sb.ravel(), sc.ravel()], axis=1)
+
+
+def test_counts_follow_the_meshgrid_layout_and_are_exact() -> None:
+    modes = assembly_mode_counts(PAPER_GEOMETRY, 2.0, (3.0, 4.0), (2.0, 3.0), 5)
+    legs = grid_legs(2.0, (3, 4), (2, 3), 5)
+    exact = [exact_count(list(row), PAPER_GEOMETRY) for row in legs]
+    assert modes.counts.ravel().tolist() == exact
+    assert modes.resolved == int(count_batch_resolved(legs)[1].sum()) and not modes.continuum.any()
 
 
 def test_six_mode_map_has_every_even_count() -> None:
-    counts = assembly_mode_counts(SIX_MODE_GEOMETRY, 15.0, (2.0, 32.0), (2.0, 32.0), 120)
-    assert set(np.unique(counts)) == {0, 2, 4, 6}
+    modes = assembly_mode_counts(SIX_MODE_GEOMETRY, 15.0, (2.0, 32.0), (2.0, 32.0), 120)
+    assert set(np.unique(modes.counts)) == {0, 2, 4, 6}
+    _, resolved = count_batch_resolved(grid_legs(15.0, (2, 32), (2, 32), 120), SIX_MODE_GEOMETRY)
+    assert modes.resolved == int(resolved.sum())
+    rows = np.flatnonzero(resolved.reshape(120, 120).ravel())[:20]      # the doubted samples: exact
+    legs = grid_legs(15.0, (2, 32), (2, 32), 120)
+    assert [modes.counts.ravel()[k] for k in rows] == [exact_count(list(legs[k]), SIX_MODE_GEOMETRY) for k in rows]
+
+
+def test_continuum_on_the_map() -> None:
+    modes = assembly_mode_counts(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
+    assert modes.continuum.tolist() == [[True, False, False], [False] * 3, [False] * 3]
+    assert modes.counts[0, 0] == CONTINUUM and modes.resolved >= 1
+    with pytest.raises(ValueError, match="infinitely many"):
+        assembly_mode_map(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
 
 
 def test_map_figure() -> None:
