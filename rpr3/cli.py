@@ -256,12 +256,14 @@ def _map(args: argparse.Namespace) -> None:
     import numpy as np
 
     from .numeric.modemap import MAX_SAMPLES, assembly_mode_counts
-    from .plot.figures import assembly_mode_map_figure, save_svg
+    from .plot.modemap_figure import assembly_mode_map_figure
+    from .plot.style import save_svg
 
     n = int(n_text)
     if not 2 <= n <= MAX_SAMPLES:
         raise InputError(f"--n must be an integer from 2 to {MAX_SAMPLES}, got {n}")
-    counts = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
+    modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
+    counts = modes.counts
     fig = assembly_mode_map_figure(counts, sb_range, sc_range, sa)
     if args.out == "-":
         sys.stdout.flush()
@@ -271,10 +273,12 @@ def _map(args: argparse.Namespace) -> None:
         save_svg(fig, args.out) if fmt == "svg" else fig.savefig(args.out, format=fmt)
     except OSError as err:
         raise InputError(f"cannot write {args.out!r}: {err.strerror or err}") from None
-    histogram = np.bincount(counts.ravel(), minlength=7)
+    # Continua (count -1, see rpr3.numeric.batch) are reported apart, not binned.
+    histogram = np.bincount(counts[counts >= 0].ravel(), minlength=7)
     summary = {"out": args.out, "svg": args.out, "format": fmt, "n": n, "sa": sa,
                "sb_range": list(sb_range), "sc_range": list(sc_range),
-               "counts": {str(k): int(v) for k, v in enumerate(histogram)}}
+               "counts": {str(k): int(v) for k, v in enumerate(histogram)},
+               "resolved": modes.resolved, "continuum": int(modes.continuum.sum())}
     if args.json:
         _emit(json.dumps(summary, indent=2))
         return
