@@ -1,137 +1,283 @@
 """Benchmarks of rpr3 (``make bench``); not part of the tests.
 
-Prints two tables of medians:
+One table, rows = cases, columns = routes to the exact reduced lex basis of
+the position ideal over Q(i) (see ``benchmarks/routes.py``), each cell the
+min and median wall time per basis over interleaved rounds (route A, B, C,
+..., then again, so that load on the shared machine hits every route alike);
+then the end-to-end ``rpr3.solve`` against sympy's lex ``groebner`` on the
+same ideal, and the whole ``python -m rpr3 solve --json`` process against
+``python -c "import numpy, flint"``.  Every route's basis is checked equal to
+every other's, row by row, after :func:`routes.normal_form`.
 
-1. the reduced lex basis over Q(i) of the paper's two examples, a general
-   geometry and the same with ten-digit legs: sympy's Buchberger
-   (``method="sympy"``), the certified closed form (``method="fast"``, sympy
-   objects included), and Singular's ``std`` through passagemath's
-   libsingular when ``passagemath-singular`` is importable;
-2. the numeric batch solver (:func:`rpr3.numeric.batch.solve_batch`) on the legs of
-   random poses, for the paper's geometry and a six-mode one, at
-   N = 1e4 and 1e5, and a 400 x 400 assembly-mode map.
+Printed as Markdown and written to ``benchmarks/results.md`` and
+``benchmarks/results.json``.  The Singular column needs a Python with
+``passagemath-singular`` (``--singular-python``; ``make bench`` makes
+``.bench-venv`` for it) and is skipped, with a note, without one.
 """
 from __future__ import annotations
 
+import argparse
+import json
 import os
 import platform
+import random
 import statistics
+import subprocess
 import sys
 import time
-from typing import Callable
+from fractions import Fraction
+from pathlib import Path
+from typing import Any, Callable
 
-import numba
-import numpy as np
+import flint
+import mpmath
 import sympy
 
-from rpr3.numeric.batch import count_batch, solve_batch
-from rpr3.exact.groebner import reduced_basis
-from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, TEN_DIGIT_LEGS
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
-from rpr3.core.ideal import PositionIdeal, position_ideal
-from rpr3.numeric.modemap import assembly_mode_counts
+import routes
+from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, TEN_DIGIT_LEGS
+from rpr3.core.geometry import GSR_GEOMETRY, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, parse_legs
+from rpr3.core.ideal import VARIABLES, position_ideal
+from rpr3.exact.shape import shape_basis_of
 
-CASES = {
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+
+
+def digit_legs(n: int) -> tuple[Fraction, Fraction, Fraction]:
+    """``1.234567891234...``, ``e``, ``pi`` cut to ``n`` significant digits (``n = 10``: TEN_DIGIT_LEGS)."""
+    mpmath.mp.dps = n + 20
+    scale = 10 ** (n - 1)
+    return (Fraction(int(("1234567891" * (n // 10 + 1))[:n]), scale),
+            Fraction(int(mpmath.floor(mpmath.e * scale)), scale),
+            Fraction(int(mpmath.floor(mpmath.pi * scale)), scale))
+
+
+def random_legs(digits: int, seed: int) -> tuple[Fraction, Fraction, Fraction]:
+    """Three quotients of random ``digits``-digit integers (so in ``(0.1, 10)``), seeded."""
+    rng = random.Random(seed)
+    lo, hi = 10 ** (digits - 1), 10 ** digits - 1
+    return tuple(Fraction(rng.randint(lo, hi), rng.randint(lo, hi)) for _ in range(3))  # type: ignore[return-value]
+
+
+assert digit_legs(10) == parse_legs(TEN_DIGIT_LEGS)
+
+CASES: dict[str, tuple[Any, Geometry]] = {
     "paper example 1": (PAPER_EXAMPLES["example1"], PAPER_GEOMETRY),
     "paper example 2": (PAPER_EXAMPLES["example2"], PAPER_GEOMETRY),
     "general geometry": (GENERAL_LEGS, GENERAL_GEOMETRY),
+    "six-mode GSR": (("14.98", "15.38", "12"), GSR_GEOMETRY),
     "10-digit legs": (TEN_DIGIT_LEGS, GENERAL_GEOMETRY),
+    "40-digit legs": (digit_legs(40), GENERAL_GEOMETRY),
+    "100-digit legs": (digit_legs(100), GENERAL_GEOMETRY),
+    "random 100-digit rationals": (random_legs(100, seed=0), GENERAL_GEOMETRY),
 }
 
 
-def median_seconds(run: Callable[[], object], repeat: int) -> float:
-    run()                                           # warm caches (and the JIT)
-    times = []
-    for _ in range(repeat):
+# -- timing ----------------------------------------------------------------------
+class Timed:
+    """One route on one case: ``run(inner)`` returns seconds per call over ``inner`` calls."""
+
+    def __init__(self, name: str, run: Callable[[int], float], target: float) -> None:
+        self.name, self.run, self.samples = name, run, []
+        first = run(1)                              # warms caches; calibrates the batch
+        self.inner = max(1, int(target / max(first, 1e-7)))
+        self.slow = first > 5.0
+
+
+def local(fn: Callable[[], object]) -> Callable[[int], float]:
+    def run(inner: int) -> float:
         start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        for _ in range(inner):
+            fn()
+        return (time.perf_counter() - start) / inner
+    return run
 
 
-def singular_std() -> Callable[[PositionIdeal], Callable[[], object]] | None:
-    """A factory of timed Singular ``std`` runs, or ``None`` without passagemath-singular."""
-    try:
-        from sage.all__sagemath_singular import QQ, PolynomialRing, QuadraticField
-    except ImportError:
-        return None
-    K = QuadraticField(-1, "I")
-    R = PolynomialRing(K, 8, "x", order="lex")
-
-    def to_sage(poly: sympy.Poly):
-        out = R.zero()
-        for exps, c in poly.terms():
-            re, im = (sympy.Rational(v) for v in c.as_real_imag())
-            out += (K(QQ((int(re.p), int(re.q)))) + K(QQ((int(im.p), int(im.q)))) * K.gen()) * R.monomial(*exps)
-        return out
-
-    def factory(ideal: PositionIdeal) -> Callable[[], object]:
-        gens = [to_sage(p) for p in ideal.generators]
-        # A fresh ideal each run: Sage caches a Groebner basis on the ideal object.
-        return lambda: R.ideal(gens).groebner_basis(algorithm="libsingular:std")
-
-    return factory
+def interleave(timed: list[Timed], rounds: int) -> None:
+    """``rounds`` rounds; in each, every route runs one batch, in a rotating order."""
+    for r in range(rounds):
+        for k in range(len(timed)):
+            entry = timed[(k + r) % len(timed)]
+            if entry.slow and len(entry.samples) >= 2:
+                continue                            # a route taking seconds: three runs in all
+            entry.samples.append(entry.run(entry.inner))
 
 
-def exact_table() -> None:
-    singular = singular_std()
-    print("Reduced lex Groebner basis over Q(i), median wall time per basis (ms)")
-    if singular is None:
-        print("  (passagemath-singular is not importable here: the Singular column is skipped)")
-    head = f"  {'case':18s} {'sympy':>9s} {'fast':>9s} {'sympy/fast':>11s}"
-    if singular:
-        head += f" {'Singular':>9s} {'fast/Singular':>14s}"
-    print(head)
-    for name, (legs, geometry) in CASES.items():
+def stats(samples: list[float]) -> dict[str, float]:
+    return {"min": min(samples), "median": statistics.median(samples), "n": len(samples)}
+
+
+# -- Singular, in its own process ------------------------------------------------------
+class Singular:
+    """The ``singular_worker.py`` process, or ``None``-like when it cannot start."""
+
+    def __init__(self, python: str | None) -> None:
+        self.proc, self.version, self.note = None, None, None
+        if not python or not Path(python).exists():
+            self.note = f"no Python with passagemath-singular ({python or 'none given'}): Singular column skipped"
+            return
+        self.proc = subprocess.Popen([python, str(HERE / "singular_worker.py")], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            self.version = self.ask({"op": "version"})
+        except (BrokenPipeError, json.JSONDecodeError):
+            self.note = f"{python} cannot import passagemath-singular: Singular column skipped"
+            self.proc = None
+
+    def ask(self, msg: dict) -> Any:
+        assert self.proc is not None and self.proc.stdin and self.proc.stdout
+        self.proc.stdin.write(json.dumps(msg) + "\n")
+        self.proc.stdin.flush()
+        return json.loads(self.proc.stdout.readline())
+
+    def route(self, name: str, ideal: Any) -> tuple[Callable[[int], float], routes.Normal]:
+        gens = [[[list(e), c] for e, c in g.items()] for g in routes.adjoined_generators(ideal)]
+        self.ask({"op": "load", "name": name, "gens": gens})
+        basis = self.ask({"op": "basis", "name": name})
+        normal = routes.from_adjoined_i({tuple(e): Fraction(n, d) for e, (n, d) in p} for p in basis)
+        return (lambda inner: self.ask({"op": "time", "name": name, "inner": inner})), normal
+
+
+# -- the three tables ------------------------------------------------------------------
+def basis_table(singular: Singular, rounds: int, target: float) -> list[dict]:
+    rows = []
+    for case, (legs, geometry) in CASES.items():
+        parsed = parse_legs(legs)
+        ideal = position_ideal(parsed, geometry)
+        exprs = ideal.exprs()
+        vec = routes.flint_setup(ideal)
+        shape = shape_basis_of(parsed, geometry)
+        normals = {
+            "rpr3": routes.rpr3_normal(shape),
+            "rpr3 -> sympy": routes.sympy_normal(shape.groebner()),
+            "flint": routes.flint_normal(routes.flint_basis(vec)),
+        }
+        timed = [
+            Timed("rpr3", local(lambda: shape_basis_of(parsed, geometry)), target),
+            Timed("rpr3 -> sympy", local(shape.groebner), target),
+            Timed("sympy", local(lambda: sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I)), target),
+            Timed("flint", local(lambda: routes.flint_basis(vec)), target),
+        ]
+        normals["sympy"] = routes.sympy_normal(sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I))
+        if singular.proc:
+            run, normals["Singular"] = singular.route(case, ideal)
+            timed.append(Timed("Singular", run, target))
+        interleave(timed, rounds)
+        reference = normals["rpr3"]
+        rows.append({"case": case, "legs": [str(v) for v in parsed],
+                     "equal": all(n == reference for n in normals.values()),
+                     "routes": {e.name: stats(e.samples) for e in timed}})
+        print(f"  {case}: done", file=sys.stderr, flush=True)
+    return rows
+
+
+def solve_table(rounds: int, target: float) -> list[dict]:
+    import rpr3
+
+    rows = []
+    for case in ("paper example 1", "six-mode GSR"):
+        legs, geometry = CASES[case]
         ideal = position_ideal(legs, geometry)
-        assert reduced_basis(ideal, method="fast") == reduced_basis(ideal, method="sympy")
-        t_sympy = median_seconds(lambda: reduced_basis(ideal, method="sympy"), 7)
-        t_fast = median_seconds(lambda: reduced_basis(ideal, method="fast"), 201)
-        line = f"  {name:18s} {t_sympy * 1e3:9.2f} {t_fast * 1e3:9.3f} {t_sympy / t_fast:11.0f}"
-        if singular:
-            t_sing = median_seconds(singular(ideal), 51)
-            line += f" {t_sing * 1e3:9.3f} {t_fast / t_sing:14.2f}"
-        print(line)
+        exprs = ideal.exprs()
+        timed = [Timed("rpr3.solve", local(lambda: rpr3.solve(legs, geometry)), target),
+                 Timed("sympy groebner", local(lambda: sympy.groebner(exprs, *VARIABLES, order="lex",
+                                                                       domain=sympy.QQ_I)), target)]
+        interleave(timed, rounds)
+        rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}})
+    return rows
 
 
-def random_pose_legs(geometry: Geometry, n: int, rng: np.random.Generator) -> np.ndarray:
-    """Legs of ``n`` random poses around the base (each triple has at least one real posture)."""
-    base = np.array([complex(k) for k in geometry.base])
-    plat = np.array([complex(k) for k in geometry.platform])
-    size = np.abs(base - base.mean()).max() + np.abs(plat - plat.mean()).max()
-    centre = base.mean() - (plat.mean() - plat[0])
-    pos = centre + size * (rng.uniform(-1, 1, n) + 1j * rng.uniform(-1, 1, n))
-    w = np.exp(1j * rng.uniform(-np.pi, np.pi, n))
-    return np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :])
+def cli_table(rounds: int) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    commands = {
+        "python -m rpr3 solve --legs 2 7/2 5/2 --json": [sys.executable, "-m", "rpr3", "solve", "--legs", "2", "7/2",
+                                                          "5/2", "--json"],
+        'python -c "import numpy, flint"': [sys.executable, "-c", "import numpy, flint"],
+    }
+    samples: dict[str, list[float]] = {k: [] for k in commands}
+    for r in range(rounds + 1):
+        for name, cmd in commands.items():
+            start = time.perf_counter()
+            subprocess.run(cmd, env=env, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+            if r:                                   # round 0 warms the file cache
+                samples[name].append(time.perf_counter() - start)
+    return {k: stats(v) for k, v in samples.items()}
 
 
-def batch_table() -> None:
-    rng = np.random.default_rng(0)
-    print("Numeric batch solver, legs of random poses (median of 5 runs)")
-    print(f"  {'geometry':10s} {'N':>7s} {'triples/s':>12s} {'count only/s':>13s} {'max residual':>13s}"
-          f" {'postures':>9s} {'flagged':>8s}")
-    for gname, geometry in (("paper", PAPER_GEOMETRY), ("six-mode", SIX_MODE_GEOMETRY)):
-        for n in (10_000, 100_000):
-            legs = random_pose_legs(geometry, n, rng)
-            t = median_seconds(lambda: solve_batch(legs, geometry), 5)
-            tc = median_seconds(lambda: count_batch(legs, geometry), 5)
-            sol = solve_batch(legs, geometry)
-            print(f"  {gname:10s} {n:7d} {n / t:12,.0f} {n / tc:13,.0f} {np.nanmax(sol.residual):13.1e}"
-                  f" {sol.count.mean():9.2f} {int(sol.flagged.sum()):8d}")
-    print("Assembly-mode map, 400 x 400 (s_b, s_c) samples (median of 5 runs)")
-    for gname, geometry, sa, rng_ in (("paper", PAPER_GEOMETRY, 2.0, (0.5, 12.0)),
-                                      ("six-mode", SIX_MODE_GEOMETRY, 15.0, (2.0, 32.0))):
-        t = median_seconds(lambda: assembly_mode_counts(geometry, sa, rng_, rng_, 400), 5)
-        print(f"  {gname:10s} {t * 1e3:8.1f} ms")
+# -- report ------------------------------------------------------------------------------
+def machine(singular: Singular) -> dict[str, str]:
+    model = "unknown"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    return {"cpu": model, "cores": str(os.cpu_count()), "python": sys.version.split()[0],
+            "python-flint": flint.__version__, "sympy": sympy.__version__,
+            "Singular": singular.version or "not measured", "platform": platform.platform()}
+
+
+def ms(s: dict[str, float] | None) -> str:
+    return "—" if s is None else f"{s['min'] * 1e3:.3g} / {s['median'] * 1e3:.3g}"
+
+
+def ratio(a: dict[str, float] | None, b: dict[str, float] | None) -> str:
+    return "—" if a is None or b is None else f"{a['median'] / b['median']:.3g}"
+
+
+def markdown(result: dict) -> str:
+    out = ["# rpr3 benchmarks", "", "Machine: " + ", ".join(f"{k} {v}" for k, v in result["machine"].items()), ""]
+    out += ["## Reduced lex basis over Q(i)", "",
+            "Wall time per basis in ms, `min / median` over interleaved rounds; ratios of medians.",
+            "`rpr3`: `shape_basis_of` (GaussPoly basis); `rpr3 -> sympy`: `ShapeBasis.groebner()`, "
+            "the conversion alone; `flint`: `fmpz_mpoly_vec.buchberger_naive().autoreduction()` with "
+            "`I` adjoined; `Singular`: `std` (redSB, redTail) in `ring (0),(vars, I),lp`.", ""]
+    if result["notes"]:
+        out += [f"Note: {n}" for n in result["notes"]] + [""]
+    cols = ["rpr3", "rpr3 -> sympy", "sympy", "flint", "Singular"]
+    out.append("| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal |")
+    out.append("|---" * (len(cols) + 5) + "|")
+    for row in result["basis"]:
+        r = row["routes"]
+        cells = [ms(r.get(c)) for c in cols]
+        cells += [ratio(r["rpr3"], r.get("flint")), ratio(r["rpr3"], r.get("Singular")),
+                  ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**"]
+        out.append(f"| {row['case']} | " + " | ".join(cells) + " |")
+    out += ["", "## End to end: `rpr3.solve` vs sympy's lex `groebner` on the same ideal (target <= 0.15)", "",
+            "| case | rpr3.solve | sympy groebner | ratio |", "|---|---|---|---|"]
+    for row in result["solve"]:
+        a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy groebner"]
+        out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} |")
+    out += ["", "## Whole process (target <= 2x), ms", "", "| command | min / median |", "|---|---|"]
+    cli = result["cli"]
+    for name, s in cli.items():
+        out.append(f"| `{name}` | {ms(s)} |")
+    a, b = cli.values()
+    out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
+    return "\n".join(out)
 
 
 def main() -> None:
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}; "
-          f"Python {sys.version.split()[0]}, sympy {sympy.__version__}, numpy {np.__version__}, "
-          f"numba {numba.__version__} ({numba.get_num_threads()} threads)")
-    exact_table()
-    print()
-    batch_table()
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--singular-python", default=os.environ.get("RPR3_SINGULAR_PYTHON"),
+                        help="a Python with passagemath-singular (default $RPR3_SINGULAR_PYTHON)")
+    parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--target", type=float, default=0.02, help="seconds per timed batch")
+    parser.add_argument("--only", nargs="*", help="cases to run (default all)")
+    args = parser.parse_args()
+    if args.only:
+        for name in list(CASES):
+            if name not in args.only:
+                del CASES[name]
+    singular = Singular(args.singular_python)
+    result: dict[str, Any] = {"machine": machine(singular), "notes": [n for n in [singular.note] if n]}
+    result["basis"] = basis_table(singular, args.rounds, args.target)
+    result["solve"] = solve_table(args.rounds, args.target)
+    result["cli"] = cli_table(args.rounds)
+    text = markdown(result)
+    print(text)
+    (HERE / "results.md").write_text(text)
+    (HERE / "results.json").write_text(json.dumps(result, indent=1) + "\n")
 
 
 if __name__ == "__main__":

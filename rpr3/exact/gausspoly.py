@@ -4,10 +4,15 @@ A polynomial ``f = f_re + i f_im`` in ``Q(i)[t]`` is held as the pair of its
 real and imaginary parts, two ``flint.fmpq_poly``; every product, sum and
 remainder then runs in FLINT's C code, which is what makes the closed-form
 route of :mod:`rpr3.exact.shape` faster than a Buchberger run in sympy.
-Inversion modulo a polynomial ``m`` of degree ``n`` solves one ``2n x 2n``
-rational linear system (multiplication by ``f`` on ``Q(i)[t]/(m)``, written
-over Q), so a non-invertible ``f`` shows up as a singular matrix rather than
-as a wrong answer.
+Division by a monic ``m`` never loops over coefficients in Python: with
+``N = m conj(m) = m_re**2 + m_im**2`` (in ``Q[t]``, monic of degree
+``2 deg m``) the quotient of ``f`` by ``m`` is the quotient of
+``f conj(m)`` by ``N``, taken part by part in FLINT (one ``fmpq_poly``
+division per part when ``m`` is real).  Inversion modulo ``m`` is the
+extended Euclidean algorithm over Q(i) (:meth:`GaussPoly.invmod`) or one
+``2n x 2n`` rational linear system (:meth:`GaussPoly.divmod_many`); a
+non-unit shows up as a non-constant gcd or a singular matrix rather than as
+a wrong answer.
 """
 from __future__ import annotations
 
@@ -101,10 +106,10 @@ class GaussPoly:
     def __mul__(self, other: "GaussPoly | Scalar") -> "GaussPoly":
         if not isinstance(other, GaussPoly):
             return GaussPoly(self.re * other, self.im * other)
-        # Karatsuba's three products instead of four.
-        ac, bd = self.re * other.re, self.im * other.im
-        cross = (self.re + self.im) * (other.re + other.im)
-        return GaussPoly(ac - bd, cross - ac - bd)
+        # Four products, not Karatsuba's three: sums of parts with different
+        # denominators cost more than a product in fmpq_poly.
+        a, b, c, d = self.re, self.im, other.re, other.im
+        return GaussPoly(a * c - b * d, a * d + b * c)
 
     __rmul__ = __mul__
 
@@ -129,7 +134,7 @@ class GaussPoly:
         return max(self.re.degree(), self.im.degree())
 
     def is_zero(self) -> bool:
-        return self.re == 0 and self.im == 0
+        return self.re.is_zero() and self.im.is_zero()
 
     def coeff(self, k: int) -> tuple[fmpq, fmpq]:
         """``(re, im)`` of the coefficient of ``t**k``."""
@@ -163,18 +168,39 @@ class GaussPoly:
 
     # -- arithmetic modulo a monic polynomial ------------------------------
     def divrem(self, m: "GaussPoly") -> tuple["GaussPoly", "GaussPoly"]:
-        """Quotient and remainder of ``self`` by the monic ``m``."""
-        n = m.degree()
-        f, quotient = self, [(fmpq(0), fmpq(0))] * max(self.degree() - n + 1, 0)
-        for k in range(f.degree(), n - 1, -1):
-            a, b = f.coeff(k)
-            if a or b:
-                quotient[k - n] = (a, b)
-                f = f - m.scale(a, b).shift(k - n)
-        return GaussPoly.from_coeffs(quotient), f
+        """Quotient and remainder of ``self`` by ``m`` (nonzero, usually monic).
+
+        The remainder depends only on the ideal ``(m)``: dividing by a
+        non-monic multiple with smaller coefficients gives the same remainder
+        as by ``m.monic()``, and faster.
+
+        Examples
+        --------
+        >>> t = GaussPoly.gen()
+        >>> i = GaussPoly.const(QI(0, 1))
+        >>> (t * t * t + 2).divrem(t - i)
+        (GaussPoly(t**2 + I*t - 1), GaussPoly(2 - I))
+        """
+        if self.degree() < m.degree():
+            return GaussPoly(fmpq_poly(0)), self
+        if m.im.is_zero():
+            q_re, r_re = divmod(self.re, m.re)
+            q_im, r_im = divmod(self.im, m.re)
+            return GaussPoly(q_re, q_im), GaussPoly(r_re, r_im)
+        if self.degree() == m.degree():  # one step of long division
+            a, b = self.coeff(self.degree())
+            c, d = m.coeff(m.degree())
+            norm = c * c + d * d
+            a, b = (a * c + b * d) / norm, (b * c - a * d) / norm
+            return GaussPoly.const((a, b)), self - m.scale(a, b)
+        # f conj(m) = q N + R with N = m conj(m): q is also the quotient of f by m.
+        norm = m.re * m.re + m.im * m.im
+        g = self * GaussPoly(m.re, -m.im)
+        q = GaussPoly(g.re // norm, g.im // norm)
+        return q, self - q * m
 
     def rem(self, m: "GaussPoly") -> "GaussPoly":
-        """Remainder of ``self`` modulo the monic ``m``."""
+        """Remainder of ``self`` modulo ``m`` (nonzero, usually monic)."""
         return self.divrem(m)[1] if self.degree() >= m.degree() else self
 
     def gcd(self, other: "GaussPoly") -> "GaussPoly":
@@ -197,7 +223,13 @@ class GaussPoly:
         return (self * other).rem(m)
 
     def invmod(self, m: "GaussPoly") -> "GaussPoly | None":
-        """The inverse of ``self`` modulo the monic ``m``, or ``None`` if none exists.
+        """The inverse of ``self`` modulo ``m`` (nonzero, usually monic), or ``None`` if none exists.
+
+        The extended Euclidean algorithm over Q(i), recursively: with ``f = self
+        mod m``, an inverse ``u`` of ``m`` modulo ``f`` gives ``(1 - u m) / f``,
+        an exact division.  Every division is by the smaller polynomial, which
+        in :mod:`rpr3.exact.shape` has the geometry's small coefficients, and
+        nothing is made monic.
 
         Examples
         --------
@@ -208,8 +240,17 @@ class GaussPoly:
         >>> (t - GaussPoly.const(QI(0, 1))).invmod(m) is None
         True
         """
-        quotients = self.divmod_many([GaussPoly.const(1)], m)
-        return None if quotients is None else quotients[0]
+        f = self.rem(m)
+        if f.is_zero():
+            return None if m.degree() > 0 else f
+        if f.degree() == 0:
+            a, b = f.coeff(0)
+            norm = a * a + b * b
+            return GaussPoly.const((a / norm, -b / norm))
+        # Swap the roles (Euclid, one level): u m = 1 mod f gives v f = 1 mod m
+        # with v = (1 - u m) / f, an exact division; deg v < deg m.
+        u = m.rem(f).invmod(f)
+        return None if u is None else (1 - u * m).divrem(f)[0]
 
     def divmod_many(self, numerators: list["GaussPoly"], m: "GaussPoly") -> "list[GaussPoly] | None":
         """``[g / self mod m for g in numerators]``, or ``None`` if ``self`` is not a unit mod ``m``.
@@ -217,7 +258,9 @@ class GaussPoly:
         Multiplication by ``self`` on ``Q(i)[t]/(m)``, a Q-vector space with
         basis ``t**k, i t**k`` (``k < n``), is a ``2n x 2n`` rational matrix;
         ``self`` is a unit exactly when that matrix is invertible, and one
-        solve with several right-hand sides divides them all.
+        p-adic (Dixon) solve with several right-hand sides divides them all.
+        With large coefficients this beats :meth:`invmod` and products, whose
+        intermediate rationals grow.
 
         Examples
         --------
@@ -228,26 +271,23 @@ class GaussPoly:
         """
         n = m.degree()
         column = self.rem(m)
-        rows = [[fmpq(0)] * (2 * n) for _ in range(2 * n)]
+        rows = [[0] * (2 * n) for _ in range(2 * n)]
         for k in range(n):
-            for j in range(n):
-                a, b = column.coeff(j)
-                # column k: self * t**k; column n + k: i * self * t**k = -b + i a
+            # column k: self * t**k; column n + k: i * self * t**k
+            for j, (a, b) in enumerate(column.coeffs()):
                 rows[j][k], rows[n + j][k] = a, b
                 rows[j][n + k], rows[n + j][n + k] = -b, a
             if k + 1 < n:
                 column = column.shift(1).rem(m)
-        rhs = [[fmpq(0)] * len(numerators) for _ in range(2 * n)]
+        rhs = [[0] * len(numerators) for _ in range(2 * n)]
         for c, g in enumerate(numerators):
-            g = g.rem(m)
-            for j in range(n):
-                rhs[j][c], rhs[n + j][c] = g.coeff(j)
+            for j, (a, b) in enumerate(g.rem(m).coeffs()):
+                rhs[j][c], rhs[n + j][c] = a, b
         try:
             sol = fmpq_mat(rows).solve(fmpq_mat(rhs), algorithm="dixon")
         except ZeroDivisionError:
             return None
-        cols = sol.transpose().tolist()
-        return [GaussPoly(fmpq_poly(col[:n]), fmpq_poly(col[n:])) for col in cols]
+        return [GaussPoly(fmpq_poly(col[:n]), fmpq_poly(col[n:])) for col in sol.transpose().tolist()]
 
     # -- conversion --------------------------------------------------------
     def to_qq_i(self) -> list[Any]:
