@@ -139,9 +139,10 @@ class Singular:
 
 
 # -- the three tables ------------------------------------------------------------------
-def basis_table(singular: Singular, rounds: int, target: float) -> list[dict]:
+def basis_table(singular: Singular, cases: list[str], rounds: int, target: float) -> list[dict]:
     rows = []
-    for case, (legs, geometry) in CASES.items():
+    for case in cases:
+        legs, geometry = CASES[case]
         parsed = parse_legs(legs)
         ideal = position_ideal(parsed, geometry)
         exprs = ideal.exprs()
@@ -167,7 +168,8 @@ def basis_table(singular: Singular, rounds: int, target: float) -> list[dict]:
         rows.append({"case": case, "legs": [str(v) for v in parsed],
                      "equal": all(n == reference for n in normals.values()),
                      "routes": {e.name: stats(e.samples) for e in timed}})
-        print(f"  {case}: done", file=sys.stderr, flush=True)
+        print(f"  {case}: " + ", ".join(f"{k} {ms(v)}" for k, v in rows[-1]["routes"].items()),
+              file=sys.stderr, flush=True)
     return rows
 
 
@@ -263,15 +265,11 @@ def main() -> None:
                         help="a Python with passagemath-singular (default $RPR3_SINGULAR_PYTHON)")
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--target", type=float, default=0.02, help="seconds per timed batch")
-    parser.add_argument("--only", nargs="*", help="cases to run (default all)")
+    parser.add_argument("--only", nargs="*", choices=list(CASES), help="basis rows to run (default all)")
     args = parser.parse_args()
-    if args.only:
-        for name in list(CASES):
-            if name not in args.only:
-                del CASES[name]
     singular = Singular(args.singular_python)
     result: dict[str, Any] = {"machine": machine(singular), "notes": [n for n in [singular.note] if n]}
-    result["basis"] = basis_table(singular, args.rounds, args.target)
+    result["basis"] = basis_table(singular, args.only or list(CASES), args.rounds, args.target)
     result["solve"] = solve_table(args.rounds, args.target)
     result["cli"] = cli_table(args.rounds)
     text = markdown(result)

@@ -37,6 +37,8 @@ from functools import lru_cache
 
 from typing import Any, Sequence
 
+from flint import fmpq, fmpz
+
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..errors import NotInShapePosition
@@ -151,18 +153,108 @@ def shape_basis(ideal: Any) -> ShapeBasis:
     return shape_basis_of(ideal.legs, ideal.geometry)
 
 
+def _over_t(f: GaussPoly, E: GaussPoly) -> GaussPoly:
+    """``f / t`` modulo ``E`` (``E(0) != 0``, ``deg f < deg E``): an exact shift.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> E = t * t - 2
+    >>> (_over_t(t + 1, E) * t).rem(E)
+    GaussPoly(t + 1)
+    """
+    a, b = f.coeff(0)
+    c, d = E.coeff(0)
+    norm = c * c + d * d
+    g = f - E.scale((a * c + b * d) / norm, (b * c - a * d) / norm)   # g(0) = 0
+    return GaussPoly(g.re.right_shift(1), g.im.right_shift(1))
+
+
+def _over_d(numerators: list[GaussPoly], D: GaussPoly, E: GaussPoly) -> list[GaussPoly] | None:
+    """``[G / D mod E for G in numerators]``, each of degree below ``deg E``, or ``None`` if ``gcd(D, E) != 1``.
+
+    ``E`` need not be monic.
+
+    ``D`` is small (degree two, the geometry's coefficients) and ``E`` large,
+    so the work is modulo ``D``: with ``u = G / E`` in ``Q(i)[t]/(D)``,
+    ``(G - u E) / D`` is an exact division and already reduced modulo ``E``.
+    Other degrees of ``D`` (special geometries) take the linear solve of
+    :meth:`GaussPoly.divmod_many`.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> D, E = t * t + 1, t * t * t - 2
+    >>> [(w * D).rem(E) for w in _over_d([t, t + 3], D, E)] == [t, t + 3]
+    True
+    """
+    if D.degree() != 2 or E.degree() < 2:
+        return D.divmod_many(numerators, E)
+    # Gaussian-integer arithmetic modulo D: every rational factor below is a
+    # unit, so it may be dropped as long as it is divided out at the end.
+    ((d0, d1, d2), _), ((r0, r1), k_e) = _integral(D), _integral(E.rem(D))
+    mul = _gi_mul
+    # (r0 + r1 t)(x + y t) = N modulo D, with x = r0 d2 - r1 d1, y = -r1 d2, N = r0 x + r1**2 d0.
+    x = _gi_sub(mul(r0, d2), mul(r1, d1))
+    y = _gi_neg(mul(r1, d2))
+    norm = _gi_add(mul(r0, x), mul(mul(r1, r1), d0))
+    if norm == (0, 0):
+        return None
+    conj_d = GaussPoly(D.re, -D.im)
+    norm_d = D.re * D.re + D.im * D.im
+    out = []
+    for G in numerators:
+        G = G.rem(E)
+        (g0, g1), k_g = _integral(G.rem(D))
+        # d2 (g0 + g1 t)(x + y t) = v0 + v1 t modulo D (d2 t**2 = -d1 t - d0)
+        a, b, h = mul(g0, x), _gi_add(mul(g0, y), mul(g1, x)), mul(g1, y)
+        v0 = _gi_sub(mul(d2, a), mul(h, d0))
+        v1 = _gi_sub(mul(d2, b), mul(h, d1))
+        # With g0 + g1 t = k_g G and r0 + r1 t = k_e E modulo D:
+        # d2 N k_g G = k_e (v0 + v1 t) E modulo D, so H is a multiple of D
+        # and H / D = c G / D modulo E for the Gaussian integer c = d2 N k_g.
+        c = mul(mul(d2, norm), (k_g, 0))
+        H = (G.scale(*c) - E.scale(v0[0] * k_e, v0[1] * k_e) - E.shift(1).scale(v1[0] * k_e, v1[1] * k_e)) * conj_d
+        n = c[0] * c[0] + c[1] * c[1]
+        out.append(GaussPoly(H.re // norm_d, H.im // norm_d).scale(fmpq(c[0], n), fmpq(-c[1], n)))
+    return out
+
+
+def _integral(f: GaussPoly) -> tuple[list[tuple[fmpz, fmpz]], fmpz]:
+    """``(coefficients of k f as Gaussian integers, k)`` for a positive integer ``k``; degree padded to one."""
+    k = f.re.denom() * f.im.denom()
+    coeffs = f.coeffs() + [(fmpq(0), fmpq(0))] * max(0, 1 - f.degree())
+    return [(fmpz((a * k).p), fmpz((b * k).p)) for a, b in coeffs], k
+
+
+def _gi_mul(x: tuple, y: tuple) -> tuple:
+    return x[0] * y[0] - x[1] * y[1], x[0] * y[1] + x[1] * y[0]
+
+
+def _gi_add(x: tuple, y: tuple) -> tuple:
+    return x[0] + y[0], x[1] + y[1]
+
+
+def _gi_sub(x: tuple, y: tuple) -> tuple:
+    return x[0] - y[0], x[1] - y[1]
+
+
+def _gi_neg(x: tuple) -> tuple:
+    return -x[0], -x[1]
+
+
 def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
     """:func:`shape_basis` from already-parsed legs (``Fraction``) and a geometry, without sympy."""
     parts = exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in legs), geometry)
     S, Nx, Ny, D = parts.sextic, parts.n_x, parts.n_y, parts.d
-    t = GaussPoly.gen()
-    # One exact solve divides N_x, t N_y and D by t D modulo E:
-    # s_a cis_a = -N_x/(t D), s_a cisbar_a = -N_y/D, cis_alpha = 1/t.
-    numerators = [Nx, t * Ny, D]
-    E, S2 = S.monic(), GaussPoly.const(1)
-    quotients = (t * D).divmod_many(numerators, E)
+    # s_a cisbar_a = -N_y/D, s_a cis_a = -N_x/(t D), cis_alpha = 1/t, modulo E.
+    # The work is modulo M, a multiple of E by a unit: S (or S / S2) has far
+    # smaller coefficients than the monic E = S / L, and remainders modulo M
+    # and E are the same polynomials.
+    E, S2, M = S.monic(), GaussPoly.const(1), S
+    quotients = _over_d([Nx, Ny], D, M)
     if quotients is None:
-        # t is a unit (S(0) != 0), so D shares roots with S: split them off.
+        # D shares roots with S: split them off.
         E, S2 = split_spurious(S, D)
         if S2.gcd(Nx).gcd(Ny).degree() > 0:
             raise NotInShapePosition(
@@ -170,10 +262,13 @@ def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
                 "cisbar_alpha does not separate the solutions there")
         if E.degree() == 0:
             return ShapeBasis(eliminant=E, coordinates=(), spurious=S2, parts=parts)
-        quotients = (t * D).divmod_many(numerators, E)
-        if quotients is None:  # excluded: E is coprime to D, and to t as S(0) != 0
-            raise NotInShapePosition("t D is not invertible modulo the eliminant")
-    sa_x, sa_y, inv_t = -quotients[0], -quotients[1], quotients[2]
+        M = S.divrem(S2)[0]
+        quotients = _over_d([Nx, Ny], D, M)
+        if quotients is None:  # excluded: E is coprime to D
+            raise NotInShapePosition("D is not invertible modulo the eliminant")
+    t = GaussPoly.gen()
+    inv_t = _over_t(GaussPoly.const(1), M)
+    sa_x, sa_y = -_over_t(quotients[0], M), -quotients[1]
     s_a, s_b, s_c = parts.legs
     (p_b, p_c), (d_b, d_c) = parts.p, parts.d_base
     one = GaussPoly.const(1)
