@@ -113,16 +113,43 @@ def sextic_parts(legs: Sequence[object], geometry: Geometry) -> SexticParts:
     return exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in parse_legs(legs)), geometry)
 
 
-def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> SexticParts:
-    """:func:`sextic_parts` for legs already read as positive ``fmpq``."""
+@lru_cache(maxsize=64)
+def _leg_free_parts(geometry: Geometry) -> tuple[GaussPoly, ...]:
+    """``D``, ``t q_b``, ``t q_c``, ``t P_b``, ``t P_c``, ``q_b q_c (P_b - P_c)``, ``P_b P_c (q_c - q_b)``, ``t D**2``.
+
+    With ``c_k = (s_a**2 - s_k**2) t + q_k P_k`` the legs enter ``N_x`` and
+    ``N_y`` linearly, through two scalars each::
+
+        N_x = (u_a - u_b) t q_c - (u_a - u_c) t q_b + q_b q_c (P_b - P_c)
+        N_y = (u_a - u_c) t P_b - (u_a - u_b) t P_c + P_b P_c (q_c - q_b)
+
+    (``u_k = s_k**2``), so everything else is computed once per geometry.
+    """
     p, d = _geometry_parts(geometry)
-    const = GaussPoly.const
-    S, Nx, Ny, D = _parts(
-        GaussPoly.gen(),
-        tuple(const(z) for z in p), tuple(const(z) for z in d),
-        tuple(const((a, -b)) for a, b in p), tuple(const((a, -b)) for a, b in d),
-        *(v * v for v in s),
-    )
+    t = GaussPoly.gen()
+    P = [t.scale(a, -b) - GaussPoly.const((c, -e)) for (a, b), (c, e) in zip(p, d)]
+    q = [GaussPoly.const(z) - t.scale(*w) for z, w in zip(p, d)]
+    D = P[0] * q[1] - P[1] * q[0]
+    return (D, q[0].shift(1), q[1].shift(1), P[0].shift(1), P[1].shift(1),
+            q[0] * q[1] * (P[0] - P[1]), P[0] * P[1] * (q[1] - q[0]), (D * D).shift(1))
+
+
+def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> SexticParts:
+    """:func:`sextic_parts` for legs already read as positive ``fmpq``.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> parts = exact_sextic_parts((fmpq(2), fmpq(7, 2), fmpq(5, 2)), PAPER_GEOMETRY)
+    >>> parts.sextic == parts.n_x * parts.n_y - parts.d * parts.d * GaussPoly.gen() * 4
+    True
+    """
+    p, d = _geometry_parts(geometry)
+    D, tq_b, tq_c, tP_b, tP_c, x0, y0, tD2 = _leg_free_parts(geometry)
+    ua, ub, uc = (v * v for v in s)
+    Nx = tq_c * (ua - ub) - tq_b * (ua - uc) + x0
+    Ny = tP_b * (ua - uc) - tP_c * (ua - ub) + y0
+    S = Nx * Ny - tD2 * ua
     return SexticParts(sextic=S, n_x=Nx, n_y=Ny, d=D, legs=s, p=p, d_base=d)  # type: ignore[arg-type]
 
 
