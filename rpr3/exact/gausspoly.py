@@ -142,7 +142,12 @@ class GaussPoly:
 
     def coeffs(self) -> list[tuple[fmpq, fmpq]]:
         """All coefficients, lowest degree first."""
-        return [self.coeff(k) for k in range(self.degree() + 1)]
+        # fmpq_poly.coeffs() canonicalises each coefficient once; indexing
+        # costs about twice as much with large coefficients.
+        n = self.degree() + 1
+        zero = [fmpq(0)] * n
+        re, im = (self.re.coeffs() + zero)[:n], (self.im.coeffs() + zero)[:n]
+        return list(zip(re, im))
 
     def conjugate(self) -> "GaussPoly":
         """The polynomial with conjugated coefficients."""

@@ -221,10 +221,22 @@ def _over_d(numerators: list[GaussPoly], D: GaussPoly, E: GaussPoly) -> list[Gau
 
 
 def _integral(f: GaussPoly) -> tuple[list[tuple[fmpz, fmpz]], fmpz]:
-    """``(coefficients of k f as Gaussian integers, k)`` for a positive integer ``k``; degree padded to one."""
-    k = f.re.denom() * f.im.denom()
-    coeffs = f.coeffs() + [(fmpq(0), fmpq(0))] * max(0, 1 - f.degree())
-    return [(fmpz((a * k).p), fmpz((b * k).p)) for a, b in coeffs], k
+    """``(coefficients of k f as Gaussian integers, k)`` for a positive integer ``k``; degree padded to one.
+
+    Read off FLINT's numerators and common denominators: no gcd is taken.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> _integral(t.scale(fmpq(1, 2), fmpq(1, 3)) + 1)
+    ([(6, 0), (3, 2)], 6)
+    """
+    dr, di = f.re.denom(), f.im.denom()
+    n = max(f.degree(), 1) + 1
+    zero = [fmpz(0)] * n
+    re = ([c * di for c in f.re.numer().coeffs()] + zero)[:n]
+    im = ([c * dr for c in f.im.numer().coeffs()] + zero)[:n]
+    return list(zip(re, im)), dr * di
 
 
 def _gi_mul(x: tuple, y: tuple) -> tuple:
