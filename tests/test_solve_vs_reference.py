@@ -1,0 +1,36 @@
+"""rpr3.solve against the independent tan-half-angle solver of tests/reference_solver.py.
+
+The reference eliminates in ``w = tan(alpha/2)`` over Q and counts real roots
+exactly with sympy; rpr3 works in ``cisbar_alpha`` over Q(i) with ball
+arithmetic.  The hard designs (near-singular legs, congruent, non-separating,
+collinear, scaled by 1e-40 and 1e6) must give the same count, and the same
+angles, and every count rpr3 reports is the exact count by construction.
+"""
+from __future__ import annotations
+
+import pytest
+
+from rpr3.core.geometry import Geometry
+from rpr3.core.numbers import QI
+from rpr3.exact.postures import solve
+
+from reference_solver import REFERENCE_CASES, reference_postures
+
+
+def _geometry(case) -> Geometry:
+    return Geometry(*(QI(re, im) for re, im in case.base + case.platform))
+
+
+@pytest.mark.parametrize("case", REFERENCE_CASES, ids=[c.name for c in REFERENCE_CASES])
+def test_count_and_angles_agree_with_the_reference(case) -> None:
+    solution = solve(case.legs, _geometry(case))
+    if case.count is None:
+        assert solution.status == "positive-dimensional" and not solution.postures
+        return
+    assert solution.certified and len(solution.postures) == case.count
+    reference = reference_postures(case.base, case.platform, case.legs)
+    ours = sorted(p.angles for p in solution.postures)
+    theirs = sorted((p.theta_a, p.theta_b, p.theta_c, p.alpha) for p in reference)
+    for a, b in zip(ours, theirs):
+        # the two solvers agree to their printed accuracy; wrap-around at +-180 compared on the circle
+        assert all(min(abs(x - y), 360 - abs(x - y)) < 1e-9 for x, y in zip(a, b))
