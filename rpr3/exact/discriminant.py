@@ -1,0 +1,258 @@
+"""The singular locus in joint space: the discriminant of the eliminant.
+
+A real posture is singular when two roots of the eliminant ``S(t)`` of
+:mod:`rpr3.exact.sextic` meet on the unit circle.  We work with its real
+Cayley form (as in :mod:`rpr3.exact.circle`),
+
+    R(tau) = (tau + i)**6 S((tau - i) / (tau + i)),
+
+real because ``S* = S``; its real roots are the circle roots of ``S`` other
+than ``t = 1``.  Both ``S`` and ``R`` are quadratic in the squared legs
+``u = (u_a, u_b, u_c) = (s_a**2, s_b**2, s_c**2)``, and ``disc_tau(R)`` is a
+constant multiple of ``disc_t(S)`` (a Moebius change of variable multiplies
+the discriminant of a degree-``n`` polynomial by a constant when the degree is
+kept formally ``n``), so it is a polynomial over Q in ``u`` alone.  It is
+computed and factored over Q with python-flint multivariate polynomials,
+then cleaned of spurious factors:
+
+* **Leg-free factors of** ``R``.  For a platform similar to the base (the
+  paper's geometry) ``R`` splits off a quadratic in ``tau`` whose
+  coefficients do not depend on the legs: its roots are not postures (the
+  reduced basis has a quartic eliminant there), so it is divided out before
+  the discriminant is taken (:func:`cayley_form`).
+* **Even multiplicities.**  At a generic real point of a factor that divides
+  the discriminant once, ``R`` has exactly one double root, and since ``R``
+  is real that root is real: two real postures meet.  A factor of even
+  multiplicity is where two double roots appear together, for real legs a
+  complex-conjugate pair (an inverse pair ``z, 1/conj(z)`` of ``S`` meeting
+  another off the circle) -- the real count does not change there -- so it
+  is dropped.  The tests cross both kinds of curve and check the exact count
+  with :func:`rpr3.exact.counting.exact_count`.
+* **Constants and powers of the u's** (monomial content) are dropped.
+
+The result is :func:`singular_polynomial`; :func:`singular_curve` fixes
+``s_a`` and gives the plane curve in ``(u_b, u_c)`` with certified samples
+for drawing.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Iterable
+
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
+
+from ..core.convert import fraction_to_fmpq
+from ..core.geometry import Geometry
+from ..core.numbers import positive_rational
+from .sextic import _geometry_parts, _parts
+
+__all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
+           "positive_real_roots"]
+
+#: ``(tau, u_a, u_b, u_c)``; ``(u_a, u_b, u_c)``; ``(u_b, u_c)`` and ``(tau, u_b, u_c)``.
+CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
+LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
+PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
+
+
+class _Z:
+    """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.exact.sextic._parts`."""
+
+    __slots__ = ("re", "im")
+
+    def __init__(self, re: object, im: object = 0) -> None:
+        self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
+        self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
+
+    @staticmethod
+    def _of(o: object) -> "_Z":
+        return o if isinstance(o, _Z) else _Z(o)
+
+    def __add__(self, o: object) -> "_Z":
+        o = _Z._of(o)
+        return _Z(self.re + o.re, self.im + o.im)
+
+    __radd__ = __add__
+
+    def __sub__(self, o: object) -> "_Z":
+        o = _Z._of(o)
+        return _Z(self.re - o.re, self.im - o.im)
+
+    def __rsub__(self, o: object) -> "_Z":
+        return _Z._of(o) - self
+
+    def __mul__(self, o: object) -> "_Z":
+        o = _Z._of(o)
+        return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
+
+    __rmul__ = __mul__
+
+
+def _primitive(f: fmpq_mpoly) -> fmpq_mpoly:
+    """``f`` divided by its leading coefficient's sign and its rational content."""
+    content = f.factor()[0]
+    return f / content
+
+
+@lru_cache(maxsize=16)
+def cayley_form(geometry: Geometry) -> fmpq_mpoly:
+    """``R(tau; u_a, u_b, u_c)`` over Q, leg-free factors removed, primitive.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> cayley_form(PAPER_GEOMETRY).degrees(), cayley_form(SIX_MODE_GEOMETRY).degrees()
+    ((4, 2, 2, 2), (6, 2, 2, 2))
+    """
+    p, d = _geometry_parts(geometry)
+    tau, ua, ub, uc = CTX.gens()
+    S = _parts(_Z(tau), tuple(_Z(*z) for z in p), tuple(_Z(*z) for z in d),
+               tuple(_Z(a, -b) for a, b in p), tuple(_Z(a, -b) for a, b in d), _Z(ua), _Z(ub), _Z(uc))[0]
+    coeffs = [_Z(0) for _ in range(7)]  # S = sum_k coeffs[k] t**k, coeffs[k] free of tau
+    for part, poly in (("re", S.re), ("im", S.im)):
+        for mono, c in zip(poly.monoms(), poly.coeffs()):
+            z = coeffs[mono[0]]
+            setattr(z, part, getattr(z, part) + CTX.from_dict({(0,) + tuple(mono[1:]): c}))
+    minus, plus = _Z(tau, -1), _Z(tau, 1)
+    R = _Z(0)
+    for k, c in enumerate(coeffs):
+        term = c
+        for _ in range(k):
+            term = term * minus
+        for _ in range(6 - k):
+            term = term * plus
+        R = R + term
+    if not R.im.is_zero():  # cannot happen: S* = S exactly (rpr3.exact.sextic)
+        raise ArithmeticError("the Cayley form of S is not real")
+    out = CTX.constant(1)
+    for factor, mult in R.re.factor()[1]:
+        if any(factor.degrees()[1:]):
+            out *= factor**mult
+    return _primitive(out)
+
+
+@lru_cache(maxsize=16)
+def singular_polynomial(geometry: Geometry) -> fmpq_mpoly:
+    """The singular locus ``Delta(u_a, u_b, u_c) = 0`` of a geometry, exact and cleaned.
+
+    The product of the factors of ``disc_tau(R)`` of odd multiplicity that
+    involve the legs (see the module docstring), primitive over Z.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> sorted(str(f) for f, _ in singular_polynomial(PAPER_GEOMETRY).factor()[1])  # doctest: +NORMALIZE_WHITESPACE
+    ['25*ua^2 - 32*ua*ub - 18*ua*uc + 16*ub^2 - 2592*ub + 9*uc^2 - 2592*uc + 291600',
+     '25*ua^2 - 32*ua*ub - 18*ua*uc + 16*ub^2 - 288*ub + 9*uc^2 - 288*uc + 3600']
+    """
+    disc = cayley_form(geometry).discriminant("tau")
+    out = LEG_CTX.constant(1)
+    for factor, mult in disc.factor()[1]:
+        if mult % 2 == 1 and factor.total_degree() > 0 and len(factor.monoms()) > 1:
+            out *= LEG_CTX.from_dict({m[1:]: c for m, c in zip(factor.monoms(), factor.coeffs())})
+    return _primitive(out)
+
+
+def _exact(x: object) -> fmpq:
+    """An exact arb (a ball endpoint) as a rational."""
+    man, exp = x.mid().man_exp()  # type: ignore[attr-defined]
+    return fmpq(man) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(man, fmpz(2) ** int(-exp))
+
+
+def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals ``(lo, hi)`` of the positive real roots, of width below ``2**-bits``.
+
+    ``fmpz_poly.complex_roots`` (arb) isolates the roots of the square-free
+    part, real ones with an exactly zero imaginary part; each is then
+    bisected with exact rational signs, so the interval is proven to hold
+    one root and nothing is decided in floating point.
+
+    Examples
+    --------
+    >>> [(float(lo), hi - lo <= fmpq(1, 2**60)) for lo, hi in positive_real_roots(fmpq_poly([-2, 0, 1]) * fmpq_poly([1, 1]))]
+    [(1.4142135623730951, True)]
+    """
+    if poly.degree() <= 0:
+        return []
+    sqf = poly / poly.gcd(poly.derivative())
+    num = fmpz_poly([c for c in sqf.numer()])
+    out = []
+    eps = fmpq(1, fmpz(2) ** bits)
+    for r, _ in num.complex_roots():
+        if r.imag != 0 or not r.real > 0:
+            continue
+        lo, hi = _exact(r.real.lower()), _exact(r.real.upper())
+        slo = sqf(lo)
+        if slo == 0 or sqf(hi) == 0 or (slo > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
+            raise ArithmeticError("root enclosure without a sign change")
+        while hi - lo > eps:
+            mid = (lo + hi) / 2
+            sm = sqf(mid)
+            if sm == 0:
+                lo = hi = mid
+                break
+            if (sm > 0) == (slo > 0):
+                lo = mid
+            else:
+                hi = mid
+        out.append((lo, hi))
+    return sorted(out)
+
+
+@dataclass(frozen=True)
+class SingularCurve:
+    """The singular curve at a fixed first leg, in the squared legs ``(u_b, u_c)``.
+
+    Attributes
+    ----------
+    sa : flint.fmpq
+    polynomial : flint.fmpq_mpoly
+        ``Delta(s_a**2, u_b, u_c)`` in :data:`PLANE_CTX`.
+    """
+
+    sa: fmpq
+    polynomial: fmpq_mpoly
+
+    @property
+    def degree(self) -> int:
+        """Total degree in ``(u_b, u_c)`` (in the legs ``(s_b, s_c)`` it is twice that)."""
+        return self.polynomial.total_degree()
+
+    def crossings(self, sb: object) -> list[float]:
+        """The legs ``s_c > 0`` where the curve meets the line ``s_b = sb``, from certified balls.
+
+        Examples
+        --------
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> [round(x, 6) for x in singular_curve(2, PAPER_GEOMETRY).crossings(4)]
+        [2.123221, 5.957511]
+        """
+        ub = fraction_to_fmpq(positive_rational(sb)) ** 2
+        line = self.polynomial.subs({"ub": ub})
+        coeffs = [fmpq(0)] * (line.degrees()[1] + 1)
+        for (_, k), c in zip(line.monoms(), line.coeffs()):
+            coeffs[k] = c
+        return [float((lo + hi) / 2) ** 0.5 for lo, hi in positive_real_roots(fmpq_poly(coeffs))]
+
+    def samples(self, sb_values: Iterable[object]) -> list[tuple[float, float]]:
+        """``(s_b, s_c)`` points of the curve on the vertical lines ``s_b in sb_values`` (for drawing)."""
+        return [(float(fraction_to_fmpq(positive_rational(b))), c) for b in sb_values for c in self.crossings(b)]
+
+
+def singular_curve(sa: object, geometry: Geometry) -> SingularCurve:
+    """The curve ``Delta(s_a**2, u_b, u_c) = 0`` of the plane of the two other legs.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> curve = singular_curve(15, SIX_MODE_GEOMETRY)
+    >>> curve.degree
+    12
+    """
+    a = fraction_to_fmpq(positive_rational(sa))
+    f = singular_polynomial(geometry).subs({"ua": a * a})
+    poly = PLANE_CTX.from_dict({m[1:]: c for m, c in zip(f.monoms(), f.coeffs())})
+    return SingularCurve(a, poly)
+
