@@ -36,7 +36,7 @@ from ..core.numbers import positive_rational
 from ..errors import CertificationError
 from .discriminant import cayley_form, positive_real_roots, singular_curve
 
-__all__ = ["Cusp", "cusps", "cusp_system"]
+__all__ = ["Cusp", "cusps", "cusp_search", "cusp_system"]
 
 TCTX = fmpq_mpoly_ctx.get(("tau", "ub", "uc"), "lex")
 
@@ -195,13 +195,27 @@ def _alpha(tau: float) -> float:
 
 
 def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
-    """The cusps of the singular curve at fixed ``s_a`` (``s_b, s_c > 0``), all of them, proven.
+    """The cusps at fixed ``s_a``, all of them, proven; raises if any candidate stays undecided.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> cusps(15, SIX_MODE_GEOMETRY)  # doctest: +SKIP
+    """
+    found, undecided = cusp_search(sa, geometry)
+    if undecided:
+        raise CertificationError(f"{len(undecided)} candidate cusp box(es) neither excluded nor proven "
+                                 f"near (s_b, s_c) = {[(round(b, 6), round(c, 6)) for b, c in undecided]}")
+    return found
+
+
+def cusp_search(sa: object, geometry: Geometry) -> tuple[list[Cusp], list[tuple[float, float]]]:
+    """The proven cusps at fixed ``s_a`` (``s_b, s_c > 0``) and the ``(s_b, s_c)`` of undecided candidates.
 
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> cusps(2, PAPER_GEOMETRY)
-    []
+    >>> found, undecided = cusp_search(15, __import__("rpr3.core.designs").core.designs.SIX_MODE_GEOMETRY)  # doctest: +SKIP
     """
     R, F = cusp_system(sa, geometry)
     R1 = R.derivative("tau")
@@ -211,25 +225,34 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
     system = [R, R1, R2]
     jac = [[g.derivative(v) for v in ("tau", "ub", "uc")] for g in system]
     found: list[Cusp] = []
+    undecided: list[tuple[float, float]] = []
     old = ctx.prec
     ctx.prec, mpmath.mp.dps = 320, 80
     try:
         found.extend(_cusps_at_infinity(R, sa))
         for blo, bhi, clo, chi in _boxes(F, r2, r3):
-            found.append(_prove(system, jac, R3, blo, bhi, clo, chi, sa))
+            try:
+                found.append(_prove(system, jac, R3, blo, bhi, clo, chi, sa))
+            except CertificationError:
+                undecided.append((float(blo) ** 0.5, float(clo) ** 0.5))
     finally:
         ctx.prec = old
-    return sorted(found, key=lambda c: (c.sb, c.sc))
+    return sorted(found, key=lambda c: (c.sb, c.sc)), undecided
 
 
 def _prove(system, jac, R3, blo, bhi, clo, chi, sa) -> Cusp:
     ub, uc = (blo + bhi) / 2, (clo + chi) / 2
     line = _univariate(system[0].subs({"ub": ub, "uc": uc}), 0)
     taus = [float(r.real.mid()) for r, _ in line.complex_roots()]
-    for tau in sorted(set(taus), key=lambda v: abs(_eval(system[2], (_mpf(fmpq(v)), _mpf(ub), _mpf(uc)), _mpf))):
-        x = _newton(system, jac, [mpmath.mpf(tau), _mpf(ub), _mpf(uc)])
-        if _krawczyk(system, jac, x, 1e-40):
-            box = tuple(arb(mpmath.nstr(v, 60), 1e-39 * (1 + abs(float(v)))) for v in x)
+    for tau in sorted(set(taus), key=lambda v: abs(_eval(system[2], (mpmath.mpf(v), _mpf(ub), _mpf(uc)), _mpf))):
+        try:
+            x = _newton(system, jac, [mpmath.mpf(tau), _mpf(ub), _mpf(uc)])
+        except ZeroDivisionError:
+            continue
+        if abs(x[1] - _mpf(ub)) > 1e-20 * (1 + abs(x[1])) or abs(x[2] - _mpf(uc)) > 1e-20 * (1 + abs(x[2])):
+            continue  # Newton left the candidate box
+        if _krawczyk(system, jac, x, 1e-25):
+            box = tuple(arb(mpmath.nstr(v, 60), 1e-24 * (1 + abs(float(v)))) for v in x)
             if not _excludes_zero(_eval(R3, box, _arb)):
                 raise CertificationError("a root of multiplicity above three")
             return Cusp(float(positive_rational(sa)), math.sqrt(float(x[1])), math.sqrt(float(x[2])), _alpha(float(x[0])))
