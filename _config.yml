@@ -130,3 +130,7 @@ sphinx:
     nitpick_ignore_regex:
       - ["py:.*", "(sympy|mpmath|numpy|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json)(\\..*)?"]
       - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf)"]
+      - ["py:.*", "(fmpq|fmpz|fmpq_poly|fmpz_poly|acb|arb|acb_poly|fmpz_mpoly|fmpq_mpoly|fmpz_mpoly_ctx|Figure|Axes|BinaryIO|Any|Callable)"]
+      # Names in annotations that autodoc leaves unqualified (postponed evaluation);
+      # their qualified references elsewhere in the docs do resolve.
+      - ["py:class", "(QI|GaussPoly|ShapeData|CertifiedRoot|rpr3\\.plot\\.style\\._F)"]

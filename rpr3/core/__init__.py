@@ -1,0 +1,1 @@
+"""Exact numbers and their grammar, designs, the position ideal, and the one conversion boundary."""

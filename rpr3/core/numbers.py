@@ -23,7 +23,6 @@ from typing import Union
 from ..errors import InputError
 
 __all__ = [
-    "InputError",
     "MAX_DIGITS",
     "QI",
     "gaussian",

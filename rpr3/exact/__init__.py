@@ -1,0 +1,1 @@
+"""Exact and certified computation: Groebner bases, the self-inversive eliminant, certified roots, counts, the certified solve."""

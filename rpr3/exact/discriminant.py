@@ -50,9 +50,11 @@ from .sextic import _geometry_parts, _parts
 __all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
            "positive_real_roots"]
 
-#: ``(tau, u_a, u_b, u_c)``; ``(u_a, u_b, u_c)``; ``(u_b, u_c)`` and ``(tau, u_b, u_c)``.
+#: Polynomials in ``(tau, u_a, u_b, u_c)``.
 CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
+#: Polynomials in the squared legs ``(u_a, u_b, u_c)``.
 LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
+#: Polynomials in ``(u_b, u_c)`` (a fixed ``s_a``).
 PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
 
 
@@ -209,7 +211,7 @@ class SingularCurve:
     ----------
     sa : flint.fmpq
     polynomial : flint.fmpq_mpoly
-        ``Delta(s_a**2, u_b, u_c)`` in :data:`PLANE_CTX`.
+        ``Delta(s_a**2, u_b, u_c)`` in :data:`~rpr3.exact.discriminant.PLANE_CTX`.
     """
 
     sa: fmpq

@@ -163,7 +163,7 @@ class Solution:
 
     @property
     def eliminant_poly(self) -> GaussPoly | None:
-        """The monic eliminant ``E`` as a :class:`GaussPoly`."""
+        """The monic eliminant ``E`` as a :class:`~rpr3.exact.gausspoly.GaussPoly`."""
         return self.shape.eliminant
 
     @property

@@ -27,7 +27,7 @@ from numba import njit, prange
 __all__ = ["MAX_ROOTS", "solve_kernel"]
 
 _EPS = float(np.finfo(np.float64).eps)
-#: Room for roots per triple: six at most, more only from rounding near double roots.
+#: Room for roots per triple (six at most, more only from rounding near double roots).
 MAX_ROOTS = 16
 #: Pending cells per triple before giving up on a subdivision (then: flagged).
 _STACK = 256

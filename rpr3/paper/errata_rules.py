@@ -1,7 +1,7 @@
 """The classification rules: which kind of slip a printed value is.
 
 Each rule compares one printed value with its recomputation and returns the
-kind of erratum (one of :data:`ERRATUM_KINDS`), or None when they agree; the
+kind of erratum (one of :data:`~rpr3.paper.errata_rules.ERRATUM_KINDS`), or None when they agree; the
 first rule that applies wins.
 
 Exact coefficients (fractions, per real and imaginary part,

@@ -47,7 +47,7 @@ __all__ = [
 _LOCALS = {name: sym for name, sym in zip(VARIABLE_NAMES, VARIABLES)} | {"I": I}
 
 
-#: The transcription in a checkout of the repository: ``book/data/paper-values.json``.
+#: The transcription in a checkout of the repository, ``book/data/paper-values.json``.
 PAPER_VALUES_PATH = Path(__file__).resolve().parents[2] / "book" / "data" / "paper-values.json"
 
 
@@ -91,7 +91,7 @@ def parse_printed_polynomial(text: str) -> Poly:
     ------
     InputError
         For any other character, name or power, or text longer than
-        :data:`MAX_POLYNOMIAL_CHARS`.
+        :data:`~rpr3.paper.transcription.MAX_POLYNOMIAL_CHARS`.
 
     Examples
     --------

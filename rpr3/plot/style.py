@@ -1,7 +1,7 @@
 """The figures' common style, and deterministic SVG output.
 
 Every builder of :mod:`rpr3.plot` runs inside the matplotlib ``'default'``
-style plus :data:`PAPER_STYLE` (STIX fonts, the Times look of the paper), by
+style plus :data:`~rpr3.plot.style.PAPER_STYLE` (STIX fonts, the Times look of the paper), by
 the decorator :func:`paper_styled`, so a user's matplotlibrc or style does not
 change the drawings; :func:`save_svg` writes a figure as an SVG whose bytes
 depend only on the figure.
@@ -61,7 +61,7 @@ _F = TypeVar("_F", bound=Callable[..., Any])
 
 
 def paper_styled(func: _F) -> _F:
-    """Run ``func`` under matplotlib's defaults plus :data:`PAPER_STYLE`.
+    """Run ``func`` under matplotlib's defaults plus :data:`~rpr3.plot.style.PAPER_STYLE`.
 
     Text properties (font, math font) are fixed when artists are created, so
     the style must be active while building, not only while saving.
