@@ -220,7 +220,7 @@ class GaussPoly:
         """
         a, b = self, other
         while not b.is_zero():
-            a, b = b, a.rem(b.monic())
+            a, b = b, a.rem(b)
         return a.monic()
 
     def mulmod(self, other: "GaussPoly", m: "GaussPoly") -> "GaussPoly":
