@@ -32,6 +32,7 @@ from typing import Any, Callable
 import flint
 import mpmath
 import sympy
+import sympy.external.gmpy
 
 import routes
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, TEN_DIGIT_LEGS
@@ -99,7 +100,7 @@ def interleave(timed: list[Timed], rounds: int) -> None:
         for k in range(len(timed)):
             entry = timed[(k + r) % len(timed)]
             if entry.slow and len(entry.samples) >= 2:
-                continue                            # a route taking seconds: three runs in all
+                continue                            # a route taking seconds: two timed runs
             entry.samples.append(entry.run(entry.inner))
 
 
@@ -215,7 +216,8 @@ def machine(singular: Singular) -> dict[str, str]:
                 model = line.split(":", 1)[1].strip()
                 break
     return {"cpu": model, "cores": str(os.cpu_count()), "python": sys.version.split()[0],
-            "python-flint": flint.__version__, "sympy": sympy.__version__,
+            "python-flint": flint.__version__,
+            "sympy": f"{sympy.__version__} (ground types {sympy.external.gmpy.GROUND_TYPES})",
             "Singular": singular.version or "not measured", "platform": platform.platform()}
 
 
