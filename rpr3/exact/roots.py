@@ -167,10 +167,14 @@ def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, 
             out.append((acb(arb(-a0), arb(-b0)), k, index, (-a0, -b0)))
             continue
         poly = _to_acb_poly(F)
-        slope = poly.derivative()
-        # maxprec lets Arb iterate longer from its own previous approximations (hard clusters).
-        for z in poly.roots(maxprec=8 * ctx.prec):
-            out.append((_newton(poly, slope, z), k, index, None))
+        try:
+            # Arb's own refinement, in C, when it reaches the tolerance at this precision ...
+            refined = poly.roots(tol=arb(2) ** (16 - ctx.prec), maxprec=ctx.prec)
+        except ValueError:
+            # ... else isolation (maxprec lets Arb iterate longer on hard clusters) and Krawczyk.
+            slope = poly.derivative()
+            refined = [_newton(poly, slope, z) for z in poly.roots(maxprec=8 * ctx.prec)]
+        out.extend((z, k, index, None) for z in refined)
     for i, (z, *_) in enumerate(out):
         for w, *_ in out[i + 1:]:
             if z.overlaps(w):

@@ -76,6 +76,7 @@ def printed_solution_sets(values: Mapping[str, Any]) -> dict[str, tuple[tuple[fl
 _POLY_CHARS = re.compile(r"[0-9A-Za-z_+\-*/(). ]*", re.ASCII)
 #: Every power is a small literal integer (no ``2**99**99``).
 _BAD_POWER = re.compile(r"\*\*(?!\s*[0-9]{1,2}(?![0-9]|\s*\*\*))")
+#: Longest printed polynomial parse_printed_polynomial accepts, in characters.
 MAX_POLYNOMIAL_CHARS = 20_000
 
 
