@@ -39,15 +39,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
-import numpy as np
 from flint import fmpq
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry, parse_legs
 from ..core.numbers import QI
 from .gausspoly import GaussPoly, gaussian_parts
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 __all__ = ["SexticParts", "sextic_parts", "exact_sextic_parts", "leading_coefficient", "unimodular_factor", "sextic_tensor", "LEG_MONOMIALS"]
 
@@ -189,7 +191,7 @@ LEG_MONOMIALS: tuple[tuple[int, int, int], ...] = tuple(
 
 
 @lru_cache(maxsize=32)
-def sextic_tensor(geometry: Geometry) -> np.ndarray:
+def sextic_tensor(geometry: Geometry) -> "np.ndarray":
     """Complex coefficients of ``S`` as a polynomial in ``t`` and the squared legs.
 
     Returns
@@ -203,13 +205,15 @@ def sextic_tensor(geometry: Geometry) -> np.ndarray:
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
     >>> T = sextic_tensor(PAPER_GEOMETRY)
+    >>> import numpy as np
     >>> u = np.array([4.0, 49 / 4, 25 / 4])
     >>> mono = np.array([np.prod(u ** np.array(e)) for e in LEG_MONOMIALS])
     >>> S = sextic_parts([2, "7/2", "5/2"], PAPER_GEOMETRY).sextic
     >>> bool(np.allclose(mono @ T, [complex(float(a), float(b)) for a, b in S.coeffs()]))
     True
     """
-    import sympy  # only the batch route builds the tensor, once per geometry
+    import numpy as np  # only the batch route builds the tensor, once per geometry: the solve path stays light
+    import sympy
 
     t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
     g = geometry
