@@ -32,6 +32,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "PAPER_VALUES_PATH",
+    "MAX_POLYNOMIAL_CHARS",
     "load_paper_values",
     "printed_solution_sets",
     "parse_printed_polynomial",
