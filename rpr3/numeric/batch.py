@@ -31,7 +31,7 @@ A triple is *flagged* whenever its numeric count could be wrong: the kernel
 carries a bound ``tol`` on the rounding error of ``F`` and its derivatives
 (from the coefficients' own cancellation) and flags a triple when a sign of
 ``F`` or ``F'`` it relies on is within ``tol`` of zero, ``tol`` itself is
-large (above ``1e-11``: ``F`` identically zero -- a continuum -- or nearly),
+large (above ``1e-10``: ``F`` identically zero -- a continuum -- or nearly),
 ``F`` is within ``1e-9`` of zero at an extremum (a double root, or a pair of
 roots or of complex roots about to meet: a near-singular configuration), two
 roots closer than ``2e-6`` merged into one, a root of ``F`` has no posture, the
@@ -221,7 +221,7 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
 
 
 def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, out: BatchSolution | None,
-         count: np.ndarray | None) -> BatchSolution:
+         count: np.ndarray | None, exact: bool = True) -> BatchSolution:
     model = _model(geometry)
     points, tabs = _tables(GRID)
     n = len(arr)
@@ -241,7 +241,8 @@ def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, 
                      out.theta_c, out.platform, out.residual, out.resolved)
     finally:
         numba.set_num_threads(previous)
-    resolve_flagged(arr, out.count, out.resolved, geometry)
+    if exact:
+        resolve_flagged(arr, out.count, out.resolved, geometry)
     np.equal(out.count, CONTINUUM, out=out.continuum)
     return out
 
@@ -298,8 +299,12 @@ def count_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: i
 
 
 def count_batch_resolved(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
-                         out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                         out: np.ndarray | None = None, exact: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """``(count, resolved)``: :func:`count_batch` and which rows were re-solved exactly.
+
+    ``exact=False`` skips the re-solve: ``count`` is then the kernel's own on
+    the ``resolved`` (flagged) rows and may be wrong there -- a way to time the
+    kernel alone, or to re-solve the flagged rows later with :func:`resolve_flagged`.
 
     Examples
     --------
@@ -307,5 +312,5 @@ def count_batch_resolved(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, w
     >>> count.tolist(), resolved.tolist()
     ([2], [False])
     """
-    sol = _run(_check_legs(legs), geometry, False, workers, None, out)
+    sol = _run(_check_legs(legs), geometry, False, workers, None, out, exact)
     return sol.count, sol.resolved

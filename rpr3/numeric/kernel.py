@@ -46,10 +46,10 @@ _DOUBLE = 64.0 * _EPS
 #: ``|F|`` at an extremum below which the triple is flagged as near-singular.
 _NEAR = 1e-9
 #: Largest error bound ``tol`` on the computed ``F, F', F'', F'''`` (unit amplitude)
-#: that is trusted: 100 times below :data:`_NEAR`, so no extremum test that passes
-#: can be decided by rounding.  A larger ``tol`` (cancellation in the coefficients,
+#: that is trusted: 10 times below :data:`_NEAR`, so no extremum test that passes
+#: can be decided by rounding (the bound is pessimistic: typically 1e-12 .. 1e-11).  A larger ``tol`` (cancellation in the coefficients,
 #: or ``F = 0`` identically: a continuum) flags the triple.
-_COND = 1e-11
+_COND = 1e-10
 
 
 @njit(cache=True, inline="always", error_model="numpy")
