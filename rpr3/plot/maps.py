@@ -1,6 +1,7 @@
 """The assembly-mode map as a figure: :mod:`rpr3.numeric.modemap`'s exact counts, drawn."""
 from __future__ import annotations
 
+import numpy as np
 from matplotlib.figure import Figure
 
 from .figures import assembly_mode_map_figure
@@ -28,6 +29,6 @@ def assembly_mode_map(geometry: Geometry = PAPER_GEOMETRY, sa: float = 2.0, sb_r
     """
     modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
     if modes.continuum.any():
-        i, j = (int(k) for k in modes.continuum.nonzero()[0][:1].tolist() + modes.continuum.nonzero()[1][:1].tolist())
+        i, j = (int(k) for k in np.argwhere(modes.continuum)[0])
         raise ValueError(f"sample [{i}, {j}] has infinitely many postures: no finite count to draw")
     return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title)
