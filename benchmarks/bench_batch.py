@@ -1,7 +1,7 @@
 """Throughput of the exact-count batch solver at N = 1e6 (``python benchmarks/bench_batch.py``); not a test.
 
 For the paper's geometry and the six-mode one, on the legs of random poses
-(:func:`bench.random_pose_legs`), prints how many rows the kernel flags and
+(:func:`random_pose_legs`), prints how many rows the kernel flags and
 the exact re-solve of them takes, the kernel's min and median triples per
 second with a fresh output array and with a reused ``out=`` buffer, and the
 resulting throughput of :func:`rpr3.numeric.batch.count_batch` (median),
@@ -15,11 +15,21 @@ import time
 import numba
 import numpy as np
 
-from bench import random_pose_legs
 from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.numeric import batch
 
+
+
+def random_pose_legs(geometry: Geometry, n: int, rng: np.random.Generator) -> np.ndarray:
+    """Legs of ``n`` random poses around the base (each triple has at least one real posture)."""
+    base = np.array([complex(k) for k in geometry.base])
+    plat = np.array([complex(k) for k in geometry.platform])
+    size = np.abs(base - base.mean()).max() + np.abs(plat - plat.mean()).max()
+    centre = base.mean() - (plat.mean() - plat[0])
+    pos = centre + size * (rng.uniform(-1, 1, n) + 1j * rng.uniform(-1, 1, n))
+    w = np.exp(1j * rng.uniform(-np.pi, np.pi, n))
+    return np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :])
 
 def timings(run, rounds: int) -> tuple[float, float]:
     """``(min, median)`` seconds of ``run()`` over ``rounds`` rounds, after one warm-up."""
