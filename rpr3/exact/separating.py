@@ -107,6 +107,7 @@ def _buchberger_shape(legs: Sequence[Fraction], geometry: Geometry, reason: str 
     from ..core.ideal import VARIABLES, position_ideal
 
     exprs = position_ideal(legs, geometry).exprs()
+    bases = {}
     for v in BARRED_ORDER:
         order = [x for i, x in enumerate(VARIABLES) if i != v] + [VARIABLES[v]]
         G = groebner(exprs, *order, order="lex", domain=QQ_I)
@@ -114,12 +115,52 @@ def _buchberger_shape(legs: Sequence[Fraction], geometry: Geometry, reason: str 
             return ShapeData("inconsistent", method="buchberger", fallback_reason=reason)
         if not G.is_zero_dimensional:
             return ShapeData("positive-dimensional", method="buchberger", fallback_reason=reason)
+        bases[v] = G
         shape = _shape_form(G.polys, len(order))
+        if shape is not None:
+            eliminant, h = shape
+            coords = [h[order.index(x)] if x != VARIABLES[v] else GaussPoly.gen() for x in VARIABLES]
+            return ShapeData("finite", v, eliminant, tuple(coords), f"buchberger ({VARIABLES[v]} last)", reason)
+    return _radical_shape(exprs, bases, reason)
+
+
+def _radical_shape(exprs: list[Any], bases: dict[int, Any], reason: str | None) -> ShapeData:
+    """Shape data when no lex basis of ``I`` is in shape form: multiple points.
+
+    Seidenberg's lemma: a zero-dimensional ideal that contains a square-free
+    polynomial in each variable is radical.  ``I`` holds the eliminant
+    ``p_v(cisbar_k)`` of every barred variable, and ``cis_k cisbar_k = 1``
+    turns the reversed square-free part of ``p_v`` into one in ``cis_k``; so
+    ``J = I + <sqf(p_v)>`` is the radical of ``I``, with the same points, each
+    simple.  Its basis over a separating barred ``v`` is in shape form and
+    gives ``h_x``.  The multiplicity of each point in ``I`` is the local
+    dimension of ``Q(i)[x]/I`` there, read off the characteristic polynomial
+    of multiplication by ``v`` on that algebra (Stickelberger): ``v``
+    separates the points, so a root of multiplicity ``m`` is one point of
+    multiplicity ``m``.
+    """
+    from sympy import QQ_I, Poly, groebner
+
+    from ..core.ideal import VARIABLES
+    from .quotient import multiplication_matrices
+
+    radical = list(exprs)
+    for v, G in bases.items():
+        last = Poly(G.exprs[-1], VARIABLES[v], domain=QQ_I)
+        radical.append(last.sqf_part().as_expr())
+    for v in BARRED_ORDER:
+        order = [x for i, x in enumerate(VARIABLES) if i != v] + [VARIABLES[v]]
+        J = groebner(radical, *order, order="lex", domain=QQ_I)
+        shape = _shape_form(J.polys, len(order))
         if shape is None:
             continue
-        eliminant, h = shape
+        _, h = shape
+        mats = multiplication_matrices(bases[v])[1]
+        chi = mats[-1].charpoly()  # multiplication by the last generator, v
+        eliminant = GaussPoly.from_coeffs([qq_i_to_fmpq_pair(c) for c in reversed(chi)])
         coords = [h[order.index(x)] if x != VARIABLES[v] else GaussPoly.gen() for x in VARIABLES]
-        return ShapeData("finite", v, eliminant, tuple(coords), f"buchberger ({VARIABLES[v]} last)", reason)
+        return ShapeData("finite", v, eliminant.monic(), tuple(coords),
+                         f"buchberger on the radical ({VARIABLES[v]} last)", reason)
     raise CertificationError("no barred coordinate separates the solutions of this forward problem")
 
 
