@@ -27,8 +27,7 @@ from rpr3.core.numbers import gaussian
 from rpr3.paper.figures import PAPER_S, example_solution, postures_in_paper_order
 from rpr3.exact.postures import solve
 
-ROOT = Path(__file__).resolve().parent.parent
-ERRATA_JSON = ROOT / "book" / "data" / "errata.json"
+ERRATA_JSON = Path(__file__).resolve().parent.parent / "rpr3" / "data" / "errata.json"
 
 #: The slips known before the machinery was written, each confirmed by code:
 #: (where, printed, recomputed, kind).
@@ -67,6 +66,7 @@ def report(paper_values, solutions):
 
 def test_committed_errata_json_is_what_the_code_finds_now(report):
     assert ERRATA_JSON.read_text(encoding="utf-8") == errata_to_json(report.errata)
+    assert load_errata() == report.errata  # the packaged copy is this file
 
 
 def test_errata_json_has_the_documented_form():

@@ -1,7 +1,8 @@
 """The paper, checked: every printed number against the recomputation, and its errata.
 
 The printed values are read by :mod:`rpr3.paper.transcription` from their transcription
-(``book/data/paper-values.json``).
+(``rpr3/data/paper-values.json``); the errata it finds are kept next to it, in
+``rpr3/data/errata.json`` (:data:`ERRATA`, read by :func:`load_errata`).
 
 :func:`check_paper` solves the paper's two examples with
 :func:`rpr3.exact.postures.solve` (it never solves anything itself) and compares
@@ -54,6 +55,7 @@ from .errata_variety import check_V_I, check_V_I6, check_V_I7
 from .examples import recompute
 from .matching import match_printed
 from .tikz import drawn_platform, vertex_tolerance
+from .transcription import packaged_data
 
 __all__ = [
     "ERRATUM_KINDS",
@@ -69,6 +71,7 @@ __all__ = [
     "drawn_platform",
     "check_paper",
     "find_errata",
+    "ERRATA",
     "write_errata",
     "load_errata",
     "errata_to_json",
@@ -153,15 +156,31 @@ def errata_to_json(errata: Sequence[Erratum]) -> str:
     return json.dumps([e.to_dict() for e in errata], indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 
+#: The file name of the packaged errata in ``rpr3/data`` (see :func:`~rpr3.paper.transcription.packaged_data`).
+ERRATA = "errata.json"
+
+
 def write_errata(errata: Sequence[Erratum], path: str | Path) -> Path:
-    """Write ``errata`` to ``path`` (UTF-8) as :func:`errata_to_json` formats them."""
+    """Write ``errata`` to ``path`` (UTF-8) as :func:`errata_to_json` formats them.
+
+    There is no default: an installed package may be read-only, so the caller
+    names the file (in a checkout, ``rpr3/data/errata.json`` is the packaged copy).
+    """
     path = Path(path)
     path.write_text(errata_to_json(errata), encoding="utf-8")
     return path
 
 
-def load_errata(path: str | Path) -> list[Erratum]:
-    """Read back a file written by :func:`write_errata`."""
-    with open(path, encoding="utf-8") as fh:
+def load_errata(path: str | Path | None = None) -> list[Erratum]:
+    """Read back a file written by :func:`write_errata`; by default the packaged errata.
+
+    Examples
+    --------
+    >>> errata = load_errata()
+    >>> len(errata), errata[0].kind in ERRATUM_KINDS
+    (22, True)
+    """
+    source = packaged_data(ERRATA) if path is None else Path(path)
+    with source.open(encoding="utf-8") as fh:
         return [Erratum(**item) for item in json.load(fh)]
 

@@ -1,8 +1,9 @@
 """The paper's printed values, read from their transcription, and its printed bases checked.
 
-The values are transcribed by hand, typos included, into a JSON file (the
-book keeps it at ``book/data/paper-values.json``).  This module reads that
-file (:func:`load_paper_values`), parses the printed polynomials and complex
+The values are transcribed by hand, typos included, into a JSON file that
+ships with the package (``rpr3/data/paper-values.json``, read through
+:mod:`importlib.resources`, so it is found in a wheel as in a checkout).
+This module reads that file (:func:`load_paper_values`), parses the printed polynomials and complex
 numbers as the paper writes them (:func:`parse_printed_polynomial`,
 :func:`parse_printed_complex`), and compares a printed polynomial with the
 recomputed one, coefficient by coefficient (:func:`compare_polynomials`) and
@@ -16,6 +17,8 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass
+from importlib.resources import files
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
@@ -31,7 +34,8 @@ if TYPE_CHECKING:
     from ..exact.groebner import Elimination
 
 __all__ = [
-    "PAPER_VALUES_PATH",
+    "PAPER_VALUES",
+    "packaged_data",
     "load_paper_values",
     "printed_solution_sets",
     "parse_printed_polynomial",
@@ -47,13 +51,40 @@ __all__ = [
 _LOCALS = {name: sym for name, sym in zip(VARIABLE_NAMES, VARIABLES)} | {"I": I}
 
 
-#: The transcription in a checkout of the repository: ``book/data/paper-values.json``.
-PAPER_VALUES_PATH = Path(__file__).resolve().parents[2] / "book" / "data" / "paper-values.json"
+#: The file name of the transcription in the package's data folder ``rpr3/data``.
+PAPER_VALUES = "paper-values.json"
 
 
-def load_paper_values(path: str | Path = PAPER_VALUES_PATH) -> dict[str, Any]:
-    """Read the transcription of the paper's printed values (the book's, by default)."""
-    with open(path, encoding="utf-8") as fh:
+def packaged_data(name: str) -> Traversable:
+    """The data file ``name`` shipped in ``rpr3/data`` (a wheel's copy or a checkout's).
+
+    Examples
+    --------
+    >>> packaged_data(PAPER_VALUES).name
+    'paper-values.json'
+    >>> packaged_data(PAPER_VALUES).is_file()
+    True
+    """
+    return files("rpr3").joinpath("data", name)
+
+
+def load_paper_values(path: str | Path | None = None) -> dict[str, Any]:
+    """Read the transcription of the paper's printed values.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        Another transcription to read; by default the packaged one
+        (:func:`packaged_data` of :data:`PAPER_VALUES`).
+
+    Examples
+    --------
+    >>> values = load_paper_values()
+    >>> values["example1"]["S"][0]
+    ['60.75', '128.72', '-97.75', '19.18']
+    """
+    source = packaged_data(PAPER_VALUES) if path is None else Path(path)
+    with source.open(encoding="utf-8") as fh:
         return json.load(fh)
 
 
