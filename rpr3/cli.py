@@ -1,6 +1,9 @@
 """The command line: ``rpr3 {solve,basis,count,map}`` (or ``python -m rpr3 ...``).
 
-The JSON printed with ``--json`` is a contract read by other tools.  A valid
+The JSON printed with ``--json`` is a contract read by other tools: each
+command's output follows its JSON Schema in ``rpr3/schemas`` (see
+:mod:`rpr3.schemas`), starts with ``"schema_version"`` and ``"command"`` and
+echoes the inputs (legs and lengths as exact rational strings).  A valid
 question exits 0, even when its answer is "no real posture"; invalid input
 prints the usage line and one ``error:`` line on stderr and exits 2; a failed
 numeric step or an unwritable standard output exits 1.  Never a traceback.
@@ -19,6 +22,7 @@ import argparse
 import json
 import os
 import sys
+from fractions import Fraction
 from typing import Any, Callable, Sequence
 
 from ._version import __version__
@@ -26,6 +30,7 @@ from .core.designs import DESIGNS, geometry_named
 from .core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry, parse_legs
 from .core.numbers import positive_rational
 from .errors import CertificationError, InputError
+from .schemas import SCHEMA_VERSION
 
 __all__ = ["main", "build_parser", "DECIMALS", "FIGURE_FORMATS"]
 
@@ -134,6 +139,16 @@ def _geometry(spec: str | None) -> Geometry:
     return load_geometry(spec)
 
 
+def _emit_json(command: str, payload: dict[str, object]) -> None:
+    """Print ``payload`` as the JSON of ``command``: the schema version and command name first."""
+    _emit(json.dumps({"schema_version": SCHEMA_VERSION, "command": command, **payload}, indent=2))
+
+
+def _inputs(legs: Sequence[object], geometry: Geometry) -> dict[str, object]:
+    """The echo of a question in the JSON output: legs as exact strings, the geometry as a dict."""
+    return {"legs": [str(s) for s in legs], "geometry": geometry.to_dict()}
+
+
 def _fixed(x: float) -> str:
     return f"{x:.{DECIMALS}f}"
 
@@ -143,19 +158,12 @@ def _point(z: Any) -> str:
     return f"({_fixed(z.real)}, {_fixed(z.imag)})"
 
 
-def _multiplicity(posture: Any) -> int:
-    # The certified solver reports ``multiplicity``; the earlier one flags ``singular`` (a double root).
-    m = getattr(posture, "multiplicity", None)
-    return m if m is not None else (2 if posture.singular else 1)
-
-
 def _solve(args: argparse.Namespace) -> None:
     from .exact.postures import solve
 
     solution = solve(parse_legs(args.legs), _geometry(args.geometry))
     if args.json:
-        payload = solution.to_dict() if hasattr(solution, "to_dict") else _solve_payload(solution)
-        _emit(json.dumps(payload, indent=2))
+        _emit_json("solve", solution.to_dict())
         return
     _emit(solution.describe())
     if not solution.postures:
@@ -164,38 +172,21 @@ def _solve(args: argparse.Namespace) -> None:
     width = DECIMALS + 10
     _emit(" ".join(f"{n + ' (deg)':>{width}}" for n in names) + f" {'mult.':>5}   O_a, O_b, O_c")
     for p in solution.postures:
-        row = " ".join(f"{_fixed(a):>{width}}" for a in p.angles) + f" {_multiplicity(p):>5}   "
-        radius = getattr(p, "enclosure_radius", None)
-        _emit(row + ", ".join(_point(z) for z in p.platform)
-              + ("" if radius is None else f"   (+/- {float(radius):.1e})"))
-
-
-def _solve_payload(solution: Any) -> dict[str, object]:
-    """The JSON of a solution from the solver that has no ``Solution.to_dict`` yet."""
-    e, u = solution.eliminant, solution.self_inversive_factor
-    return {
-        "status": solution.status,
-        "message": solution.describe(),
-        "eliminant": None if e is None else {"variable": "cisbar_alpha",
-                                             "coefficients": [str(c) for c in e.all_coeffs()]},
-        "self_inversive": u is not None,
-        "self_inversive_factor": None if u is None else str(u),
-        "roots": [[z.real, z.imag] for z in solution.roots],
-        "complex_solutions": len(solution.variety),
-        "postures": [p.to_dict() for p in solution.postures],
-    }
+        row = " ".join(f"{_fixed(a):>{width}}" for a in p.angles) + f" {p.multiplicity:>5}   "
+        _emit(row + ", ".join(_point(z) for z in p.platform) + f"   (+/- {p.enclosure_radius:.1e})")
 
 
 def _basis(args: argparse.Namespace) -> None:
     from .core.ideal import VARIABLE_NAMES, position_ideal
     from .exact.groebner import reduced_basis
 
-    basis = reduced_basis(position_ideal(parse_legs(args.legs), _geometry(args.geometry)))
+    legs, geometry = parse_legs(args.legs), _geometry(args.geometry)
+    basis = reduced_basis(position_ideal(legs, geometry))
     status = ("inconsistent" if list(basis.exprs) == [1] else
               "finite" if basis.is_zero_dimensional else "positive-dimensional")
     if args.json:
-        _emit(json.dumps({"variables": list(VARIABLE_NAMES), "basis": [str(g) for g in basis.exprs],
-                          "status": status}, indent=2))
+        _emit_json("basis", {**_inputs(legs, geometry), "status": status, "variables": list(VARIABLE_NAMES),
+                             "basis": [str(g) for g in basis.exprs]})
         return
     _emit(f"reduced lex basis over Q(i), {' > '.join(VARIABLE_NAMES)} ({status})")
     for k, g in enumerate(basis.exprs, 1):
@@ -205,9 +196,10 @@ def _basis(args: argparse.Namespace) -> None:
 def _count(args: argparse.Namespace) -> None:
     from .exact.counting import count_real_postures
 
-    count = count_real_postures(parse_legs(args.legs), _geometry(args.geometry))
+    legs, geometry = parse_legs(args.legs), _geometry(args.geometry)
+    count = count_real_postures(legs, geometry)
     if args.json:
-        _emit(json.dumps(count.to_dict(), indent=2))
+        _emit_json("count", {**_inputs(legs, geometry), **count.to_dict()})
         return
     if count.count is None:
         _emit(count.describe())
@@ -220,10 +212,10 @@ def _count(args: argparse.Namespace) -> None:
             _emit(f"{_fixed(alpha):>{width}} {root.multiplicity:>5}")
 
 
-def _map_range(values: Sequence[str], name: str) -> tuple[float, float]:
-    lo, hi = (float(positive_rational(v, name)) for v in values)
+def _map_range(values: Sequence[str], name: str) -> tuple[Fraction, Fraction]:
+    lo, hi = (positive_rational(v, name) for v in values)
     if not lo < hi:
-        raise InputError(f"{name} must be increasing, got {lo:g} {hi:g}")
+        raise InputError(f"{name} must be increasing, got {float(lo):g} {float(hi):g}")
     return lo, hi
 
 
@@ -248,9 +240,12 @@ def _map(args: argparse.Namespace) -> None:
     if not (n_text.isascii() and n_text.isdigit() and len(n_text) <= 6):
         raise InputError(f"--n must be an integer written in the digits 0-9, got {n_text!r:.40}")
     geometry = _geometry(args.geometry)
-    sa = float(positive_rational(args.sa, "--sa"))
-    sb_range = _map_range(args.sb_range, "--sb-range")
-    sc_range = _map_range(args.sc_range, "--sc-range")
+    sa_exact = positive_rational(args.sa, "--sa")
+    sb_exact = _map_range(args.sb_range, "--sb-range")
+    sc_exact = _map_range(args.sc_range, "--sc-range")
+    sa = float(sa_exact)
+    sb_range = (float(sb_exact[0]), float(sb_exact[1]))
+    sc_range = (float(sc_exact[0]), float(sc_exact[1]))
     fmt = _map_target(args.out, args.json)
     # Imported here: the compiled kernel and matplotlib would slow every other command's start.
     import numpy as np
@@ -275,14 +270,14 @@ def _map(args: argparse.Namespace) -> None:
         raise InputError(f"cannot write {args.out!r}: {err.strerror or err}") from None
     # Continua (count -1, see rpr3.numeric.batch) are reported apart, not binned.
     histogram = np.bincount(counts[counts >= 0].ravel(), minlength=7)
-    summary = {"out": args.out, "svg": args.out, "format": fmt, "n": n, "sa": sa,
-               "sb_range": list(sb_range), "sc_range": list(sc_range),
-               "counts": {str(k): int(v) for k, v in enumerate(histogram)},
-               "resolved": modes.resolved, "continuum": int(modes.continuum.sum())}
+    counts = {str(k): int(v) for k, v in enumerate(histogram)}
     if args.json:
-        _emit(json.dumps(summary, indent=2))
+        _emit_json("map", {"geometry": geometry.to_dict(), "sa": str(sa_exact),
+                           "sb_range": [str(x) for x in sb_exact], "sc_range": [str(x) for x in sc_exact],
+                           "n": n, "out": args.out, "format": fmt, "counts": counts,
+                           "resolved": modes.resolved, "continuum": int(modes.continuum.sum())})
         return
-    shares = ", ".join(f"{k}: {v}" for k, v in summary["counts"].items() if v)  # type: ignore[union-attr]
+    shares = ", ".join(f"{k}: {v}" for k, v in counts.items() if v)
     _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}")
 
 

@@ -22,8 +22,10 @@ def test_count_json(capsys, tmp_path) -> None:
                                     "platform": {"a": "1", "b": "6/5+8/5*I", "c": "2*I"}}))
     code, out, _ = run(capsys, "count", "--legs", "4", "7", "6", "--geometry", str(geometry), "--json")
     data = json.loads(out)
-    assert code == 0 and data["count"] == 3 and data["multiplicities"] == [1, 2, 1]
-    assert data["separating"] and data["circle_roots_equal_postures"] and data["singular"] == 1
+    assert code == 0 and data["count"] == 3 and [r["multiplicity"] for r in data["circle_roots"]] == [1, 2, 1]
+    assert [r["singular"] for r in data["circle_roots"]] == [False, True, False]
+    assert data["separating"] and data["circle_roots_equal_postures"] and data["singular_count"] == 1
+    assert data["legs"] == ["4", "7", "6"] and data["geometry"]["platform"]["b"] == "6/5 + 8*I/5"
 
 
 def test_count_table(capsys) -> None:

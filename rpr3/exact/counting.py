@@ -158,7 +158,19 @@ class ModeCount:
                 f"on the unit circle {'happen to match' if k == self.count else 'do not count them'}")
 
     def to_dict(self) -> dict[str, object]:
-        """The JSON form printed by ``python -m rpr3 count --json``."""
+        """The JSON form printed by ``python -m rpr3 count --json`` (schema ``rpr3/schemas/count.json``).
+
+        ``singular`` is a bool per circle root and ``singular_count`` their
+        number, as in ``solve``; both are ``None`` when ``cisbar_alpha`` does
+        not separate the solutions (a multiple root may then be two postures).
+
+        Examples
+        --------
+        >>> from rpr3.core.designs import SINGULAR_GEOMETRY
+        >>> d = count_real_postures([4, 7, 6], SINGULAR_GEOMETRY).to_dict()
+        >>> d["count"], d["singular_count"], [r["singular"] for r in d["circle_roots"]]
+        (3, 1, [False, True, False])
+        """
         e, u = self.eliminant, self.self_inversive_factor
         return {
             "status": self.status,
@@ -166,15 +178,19 @@ class ModeCount:
             "message": self.describe(),
             "method": self.method,
             "separating": self.separating,
-            "circle_roots": [{"alpha": a, "multiplicity": r.multiplicity}
+            "circle_roots": [{"alpha": a, "multiplicity": r.multiplicity,
+                              "singular": r.multiplicity > 1 if self.separating else None}
                              for a, r in zip(self.alphas, self.circle_roots)],
-            "multiplicities": self.multiplicities,
-            "singular": self.singular,
+            "singular_count": self.singular,
             "circle_roots_equal_postures": self.count == len(self.circle_roots),
             "eliminant": None if e is None else {
                 "variable": str(VARIABLES[-1]), "coefficients": [str(c) for c in e.all_coeffs()]},
+            "self_inversive": u is not None,
             "self_inversive_factor": None if u is None else str(u),
         }
+
+    def __repr__(self) -> str:
+        return f"ModeCount(status={self.status!r}, count={self.count}, method={self.method!r})"
 
 
 def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> ModeCount:

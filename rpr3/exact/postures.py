@@ -221,7 +221,14 @@ class Solution:
         return f"{n} real posture{'s' if n != 1 else ''} of {len(self.variety)} complex solutions{extra}"
 
     def to_dict(self) -> dict[str, object]:
-        """The JSON form printed by ``python -m rpr3 solve --json``."""
+        """The JSON form printed by ``python -m rpr3 solve --json`` (schema ``rpr3/schemas/solve.json``).
+
+        Examples
+        --------
+        >>> d = solve([2, "7/2", "5/2"]).to_dict()
+        >>> d["legs"], d["status"], d["singular_count"], [p["singular"] for p in d["postures"]]
+        (['2', '7/2', '5/2'], 'finite', 0, [False, False])
+        """
         e, u = self.shape.eliminant, self.self_inversive_factor
         return {
             "status": self.status,
@@ -239,6 +246,7 @@ class Solution:
             "roots": [{"value": [r.value.real, r.value.imag], "multiplicity": r.multiplicity,
                        "on_unit_circle": r.on_circle} for r in self.roots_certified],
             "complex_solutions": len(self.variety),
+            "singular_count": sum(p.singular for p in self.postures),
             "postures": [p.to_dict() for p in self.postures],
         }
 

@@ -68,6 +68,10 @@ class ShapeData:
     method: str = "closed form"
     fallback_reason: str | None = None
 
+    def __repr__(self) -> str:
+        degree = None if self.eliminant is None else self.eliminant.degree()
+        return f"ShapeData(status={self.status!r}, variable={self.variable}, degree={degree}, method={self.method!r})"
+
 
 def separating_shape(legs: Sequence[Fraction], geometry: Geometry, method: str = "fast") -> ShapeData:
     """The shape data of the forward problem, from the closed form when it applies.

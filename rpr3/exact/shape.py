@@ -100,6 +100,9 @@ class ShapeBasis:
     spurious: GaussPoly
     parts: SexticParts
 
+    def __repr__(self) -> str:
+        return f"ShapeBasis(degree={self.eliminant.degree()}, consistent={self.is_consistent})"
+
     @property
     def is_consistent(self) -> bool:
         return self.eliminant.degree() > 0

@@ -179,6 +179,10 @@ class BatchSolution:
         """The triples the kernel flagged: the same as :attr:`resolved`."""
         return self.resolved
 
+    def __repr__(self) -> str:
+        return (f"BatchSolution(N={len(self.count)}, postures={int(self.count[self.count > 0].sum())}, "
+                f"resolved={int(self.resolved.sum())}, continuum={int(self.continuum.sum())})")
+
 
 def _check_legs(legs: object) -> np.ndarray:
     arr = np.ascontiguousarray(legs, dtype=float)
