@@ -56,10 +56,11 @@ The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`).
 from __future__ import annotations
 
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
 
-import numba
 import numpy as np
 
 from .kernel import solve_kernel
@@ -85,6 +86,8 @@ CONTINUUM = -1
 #: examples put their postures: a double root exactly on a grid point would
 #: show up as two sign changes of rounding noise.
 _OFFSET = (math.sqrt(5) - 1) / 2
+#: Fewer rows than this per thread are not worth a thread.
+_MIN_ROWS_PER_THREAD = 2048
 
 
 @dataclass(frozen=True)
@@ -236,15 +239,21 @@ def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, 
         *[_buffer(getattr(old, k), shape, float, f"out.{k}") for k in ("alpha", "theta_a", "theta_b", "theta_c")],
         _buffer(old.platform, shape + (3,), complex, "out.platform"), _buffer(old.residual, shape, float, "out.residual"),
         _buffer(old.resolved, (n,), bool, "out.resolved"), _buffer(old.continuum, (n,), bool, "out.continuum"))
-    previous = numba.get_num_threads()
-    if workers is not None:
-        numba.set_num_threads(max(1, min(workers, numba.config.NUMBA_NUM_THREADS)))
-    try:
-        solve_kernel(arr, model.trig, model.first, model.second, tabs, points, model.p, model.d, model.base,
-                     SUBDIVIDE, MAX_DEPTH, store, out.count, out.alpha, out.theta_a, out.theta_b,
-                     out.theta_c, out.platform, out.residual, out.resolved)
-    finally:
-        numba.set_num_threads(previous)
+    posture_arrays = (out.alpha, out.theta_a, out.theta_b, out.theta_c, out.platform, out.residual)
+
+    def run_rows(rows: slice) -> None:
+        # Row slices of C-contiguous arrays stay C-contiguous: one compiled signature for all.
+        solve_kernel(arr[rows], model.trig, model.first, model.second, tabs, points, model.p, model.d, model.base,
+                     SUBDIVIDE, MAX_DEPTH, store, out.count[rows],
+                     *[a[rows] if store else a for a in posture_arrays], out.resolved[rows])
+
+    threads = min(max(1, workers or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
+    if threads <= 1:
+        run_rows(slice(0, n))
+    else:  # the kernel releases the interpreter lock: one slice of rows per thread
+        bounds = np.linspace(0, n, threads + 1).astype(int)
+        with ThreadPoolExecutor(threads) as pool:
+            list(pool.map(run_rows, [slice(lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:])]))
     resolve_flagged(arr, out.count, out.resolved, geometry)
     np.equal(out.count, CONTINUUM, out=out.continuum)
     return out

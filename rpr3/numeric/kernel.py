@@ -1,6 +1,7 @@
 """The compiled per-triple kernel of :mod:`rpr3.numeric.batch` (numba).
 
-One call handles a whole batch in parallel; for each leg triple it finds the
+One call handles a batch (or a slice of one: :mod:`rpr3.numeric.batch` runs
+slices in threads, the kernel releasing the interpreter lock); for each leg triple it finds the
 roots of ``F(theta)`` on certified cells of a grid (see :mod:`rpr3.numeric.batch`
 for the mathematics), polishes them with a bracketed Halley iteration, and
 turns each into a posture by the closed-form back-substitution, refined by
@@ -10,6 +11,17 @@ by two comparisons, a few need local derivative bounds, fewer still a
 subdivision.  Vectorised numpy pays for the worst case on every cell and,
 with thousands of small array operations per batch, cannot use a second
 core (the interpreter lock); this kernel does neither.
+
+Compilation: every function is compiled once and cached on disk
+(``cache=True``: next to this file, or in numba's per-user cache folder when
+the installation is read-only, or in ``NUMBA_CACHE_DIR``).  Three choices keep
+the first call of a fresh installation short (measured with an empty cache:
+about 10 s of compilation before, 4.5 s now, import included; 0.1 s once
+cached): the kernel is serial and ``nogil`` (the threads of
+:func:`rpr3.numeric.batch.solve_batch` use the cores) rather than numba's
+``parallel=True``; no helper is force-inlined and none builds a Python
+wrapper; the helpers called with literal integers have explicit signatures,
+so that each is compiled once instead of once per literal.
 
 Examples
 --------
@@ -22,16 +34,23 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, types
 
 __all__ = ["MAX_ROOTS", "solve_kernel"]
+
+#: Options of the helper functions, called from compiled code only: no Python or C wrapper to build.
+_HELPER = {"cache": True, "error_model": "numpy", "no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+# Explicit signatures for the helpers called with literal integers: without one, numba
+# compiles a specialisation per literal (``_dot`` four times, ``_local`` four times).
+_f64, _i64, _vec = types.float64, types.int64, types.float64[::1]
+_mat, _tabs, _ends = types.float64[:, ::1], types.float64[:, :, ::1], types.UniTuple(types.float64, 4)
 
 _EPS = float(np.finfo(np.float64).eps)
 #: Room for roots per triple: six at most, more only from rounding near double roots.
 MAX_ROOTS = 16
 #: Pending cells per triple before giving up on a subdivision (then: flagged).
 _STACK = 256
-#: Triples per parallel block (scratch buffers are per block).
+#: Triples per block of the kernel loop (scratch buffers are per block).
 _BLOCK = 256
 #: Roots of one triple closer than this (radians) are one root seen twice: rounding
 #: splits a double root of F into two up to a few 1e-7 apart.
@@ -52,7 +71,7 @@ _NEAR = 1e-9
 _COND = 1e-11
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(**_HELPER)
 def _eval4(c, th):
     """``F, F', F'', F'''`` of the trigonometric polynomial ``c`` at ``th``."""
     cs, sn = math.cos(th), math.sin(th)
@@ -68,7 +87,7 @@ def _eval4(c, th):
             -(h1 + 4.0 * h2 + 9.0 * h3), -(d1 + 8.0 * d2 + 27.0 * d3))
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(**_HELPER)
 def _hermite_start(lo, hi, f0, f1, d0, d1):
     """Zero of the cubic Hermite interpolant of ``F`` on ``[lo, hi]`` (two Newton steps from the secant point).
 
@@ -88,7 +107,7 @@ def _hermite_start(lo, hi, f0, f1, d0, d1):
     return lo + x * h
 
 
-@njit(cache=True, error_model="numpy")
+@njit(_f64(_vec, _f64, _f64, _f64, _f64, _i64, _f64), **_HELPER)
 def _zero(c, lo, hi, flo, fhi, order, th):
     """The zero of ``F`` (``order=0``) or ``F'`` (``order=1``) in ``[lo, hi]``, starting at ``th``.
 
@@ -122,7 +141,7 @@ def _zero(c, lo, hi, flo, fhi, order, th):
     return th
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(_f64(_vec, _tabs, _i64, _i64), **_HELPER)
 def _dot(c, tabs, col, k):
     acc = 0.0
     for j in range(7):
@@ -130,7 +149,7 @@ def _dot(c, tabs, col, k):
     return acc
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(types.Tuple((_i64, _i64, types.boolean))(_vec, _f64, _f64, _f64, _f64, _f64, _ends, _ends, _vec, _i64, _mat, _i64, _f64), **_HELPER)
 def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
     """Settle one cell with local bounds; ``g0, g1`` are ``F..F'''`` at its ends.
 
@@ -183,7 +202,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
     return nr, ns + 1, unsure
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**_HELPER)
 def _roots(c, tol, tabs, points, subdivide, max_depth, roots, stack, Fg):
     """Roots of ``F`` for one triple into ``roots`` (``Fg``: scratch for F on the grid); returns ``(count, flagged)``.
 
@@ -252,7 +271,7 @@ def _roots(c, tol, tabs, points, subdivide, max_depth, roots, stack, Fg):
     return nr, flagged
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**_HELPER)
 def _dedupe(roots, nr):
     """Sort ``roots[:nr]`` modulo ``2 pi`` and drop repeats; returns ``(count, dropped)``."""
     two_pi = 2.0 * math.pi
@@ -274,7 +293,7 @@ def _dedupe(roots, nr):
     return m, m < nr
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(**_HELPER)
 def _residual(z, w, s, p, d):
     """``max_k | |O_k - K| - s_k | / s_k``, to first order: ``| |v|**2 - s**2 | / (2 s**2)``."""
     r = abs(z.real * z.real + z.imag * z.imag - s[0] * s[0]) / (2.0 * s[0] * s[0])
@@ -284,7 +303,7 @@ def _residual(z, w, s, p, d):
     return r
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**_HELPER)
 def _refine(z, w, s, p, d):
     """Newton steps on ``|O_k - K|**2 = s_k**2`` in ``(Re z, Im z, alpha)``; returns ``(z, w, residual)``.
 
@@ -317,7 +336,7 @@ def _refine(z, w, s, p, d):
     return z, w, res
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**_HELPER)
 def _postures(theta, s, p, d):
     """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, res1, z2, w2, res2)``.
 
@@ -352,7 +371,7 @@ def _postures(theta, s, p, d):
     return 2, True, za, wa, ra, zb, wb, rb
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(types.boolean(_f64, types.complex128, _vec, types.complex128[::1], _i64, _f64), **_HELPER)
 def _seen(a, z, keep_a, keep_z, m, scale):
     for j in range(m):
         if abs(keep_a[j] - a) < 1e-6 and abs(keep_z[j] - z) < 1e-8 * scale:
@@ -360,7 +379,7 @@ def _seen(a, z, keep_a, keep_z, m, scale):
     return False
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(**_HELPER)
 def _coefficients(s, trig, first, second, c):
     """``F``'s coefficients for legs ``s`` into ``c``, scaled to unit amplitude; returns ``tol``.
 
@@ -392,7 +411,7 @@ def _coefficients(s, trig, first, second, c):
     return 27.0 * 24.0 * _EPS * size / total + 64.0 * _EPS
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide, max_depth, store,
                  count, alpha, theta_a, theta_b, theta_c, platform, residual, flagged):
     """Fill the output arrays, one row per leg triple.
@@ -405,7 +424,7 @@ def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide,
     """
     n = legs.shape[0]
     nan = math.nan
-    for blk in prange((n + _BLOCK - 1) // _BLOCK):
+    for blk in range((n + _BLOCK - 1) // _BLOCK):
         c = np.empty(7)
         Fg = np.empty(points.shape[0])
         roots = np.empty(MAX_ROOTS)
