@@ -72,8 +72,8 @@ def test_six_modes() -> None:
 
 def test_json_form() -> None:
     data = json.loads(json.dumps(count_real_postures(SINGULAR_LEGS, SINGULAR_GEOMETRY).to_dict()))
-    assert data["count"] == 3 and data["multiplicities"] == [1, 2, 1] and data["separating"]
-    assert data["circle_roots_equal_postures"] and data["singular"] == 1
+    assert data["count"] == 3 and [r["multiplicity"] for r in data["circle_roots"]] == [1, 2, 1] and data["separating"]
+    assert data["circle_roots_equal_postures"] and data["singular_count"] == 1
     assert [r["alpha"] for r in data["circle_roots"]] == sorted(r["alpha"] for r in data["circle_roots"])
 
 
