@@ -270,14 +270,14 @@ def _map(args: argparse.Namespace) -> None:
         raise InputError(f"cannot write {args.out!r}: {err.strerror or err}") from None
     # Continua (count -1, see rpr3.numeric.batch) are reported apart, not binned.
     histogram = np.bincount(counts[counts >= 0].ravel(), minlength=7)
-    counts = {str(k): int(v) for k, v in enumerate(histogram)}
+    samples = {str(k): int(v) for k, v in enumerate(histogram)}
     if args.json:
         _emit_json("map", {"geometry": geometry.to_dict(), "sa": str(sa_exact),
                            "sb_range": [str(x) for x in sb_exact], "sc_range": [str(x) for x in sc_exact],
-                           "n": n, "out": args.out, "format": fmt, "counts": counts,
+                           "n": n, "out": args.out, "format": fmt, "counts": samples,
                            "resolved": modes.resolved, "continuum": int(modes.continuum.sum())})
         return
-    shares = ", ".join(f"{k}: {v}" for k, v in counts.items() if v)
+    shares = ", ".join(f"{k}: {v}" for k, v in samples.items() if v)
     _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}")
 
 

@@ -60,6 +60,7 @@ import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
+from itertools import pairwise
 
 import numpy as np
 
@@ -253,7 +254,7 @@ def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, 
     else:  # the kernel releases the interpreter lock: one slice of rows per thread
         bounds = np.linspace(0, n, threads + 1).astype(int)
         with ThreadPoolExecutor(threads) as pool:
-            list(pool.map(run_rows, [slice(lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:])]))
+            list(pool.map(run_rows, [slice(lo, hi) for lo, hi in pairwise(bounds)]))
     resolve_flagged(arr, out.count, out.resolved, geometry)
     np.equal(out.count, CONTINUUM, out=out.continuum)
     return out

@@ -32,6 +32,7 @@ Examples
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit, types
@@ -39,7 +40,7 @@ from numba import njit, types
 __all__ = ["MAX_ROOTS", "solve_kernel"]
 
 #: Options of the helper functions, called from compiled code only: no Python or C wrapper to build.
-_HELPER = {"cache": True, "error_model": "numpy", "no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+_HELPER: dict[str, Any] = {"cache": True, "error_model": "numpy", "no_cpython_wrapper": True, "no_cfunc_wrapper": True}
 # Explicit signatures for the helpers called with literal integers: without one, numba
 # compiles a specialisation per literal (``_dot`` four times, ``_local`` four times).
 _f64, _i64, _vec = types.float64, types.int64, types.float64[::1]
