@@ -1,12 +1,22 @@
-from pathlib import Path
+import json
 
 import pytest
 
+from rpr3.cli import main
 from rpr3.paper.transcription import load_paper_values
-
-ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="session")
 def paper_values():
-    return load_paper_values(ROOT / "book" / "data" / "paper-values.json")
+    return load_paper_values()
+
+
+@pytest.fixture
+def cli_json(capsys):
+    """Run ``rpr3 <args> --json`` in-process: its exit status 0 is asserted, its output parsed."""
+    def run(*args):
+        code = main([*args, "--json"])
+        out, err = capsys.readouterr()
+        assert code == 0, err
+        return json.loads(out)
+    return run
