@@ -24,6 +24,7 @@ Examples
 >>> len(sol.postures), sol.certified, sol.self_inversive_factor
 (4, True, QI('1'))
 """
+
 from __future__ import annotations
 
 import importlib
@@ -34,34 +35,56 @@ from ._version import __version__
 #: Public name -> the module that defines it.
 _EXPORTS: dict[str, str] = {
     # errors
-    "Rpr3Error": "rpr3.errors", "InputError": "rpr3.errors", "CertificationError": "rpr3.errors",
+    "Rpr3Error": "rpr3.errors",
+    "InputError": "rpr3.errors",
+    "CertificationError": "rpr3.errors",
     "NumericalFailure": "rpr3.errors",
     # numbers and designs
-    "QI": "rpr3.core.numbers", "gaussian": "rpr3.core.numbers", "positive_rational": "rpr3.core.numbers",
-    "Geometry": "rpr3.core.geometry", "PAPER_GEOMETRY": "rpr3.core.geometry", "PAPER_EXAMPLES": "rpr3.core.geometry",
-    "GEOMETRIES": "rpr3.core.geometry", "geometry_from_dict": "rpr3.core.geometry",
-    "load_geometry": "rpr3.core.geometry", "parse_legs": "rpr3.core.geometry",
+    "QI": "rpr3.core.numbers",
+    "gaussian": "rpr3.core.numbers",
+    "positive_rational": "rpr3.core.numbers",
+    "Geometry": "rpr3.core.geometry",
+    "PAPER_GEOMETRY": "rpr3.core.geometry",
+    "PAPER_EXAMPLES": "rpr3.core.geometry",
+    "GEOMETRIES": "rpr3.core.geometry",
+    "geometry_from_dict": "rpr3.core.geometry",
+    "load_geometry": "rpr3.core.geometry",
+    "parse_legs": "rpr3.core.geometry",
     # the ideal
-    "VARIABLE_NAMES": "rpr3.core.ideal", "VARIABLES": "rpr3.core.ideal", "PositionIdeal": "rpr3.core.ideal",
+    "VARIABLE_NAMES": "rpr3.core.ideal",
+    "VARIABLES": "rpr3.core.ideal",
+    "PositionIdeal": "rpr3.core.ideal",
     "position_ideal": "rpr3.core.ideal",
     # inversion and self-inversive polynomials
-    "invert": "rpr3.exact.inversion", "invert_unit": "rpr3.exact.inversion",
-    "inversion_relation": "rpr3.exact.inversion", "harmonic_ratios": "rpr3.exact.inversion",
+    "invert": "rpr3.exact.inversion",
+    "invert_unit": "rpr3.exact.inversion",
+    "inversion_relation": "rpr3.exact.inversion",
+    "harmonic_ratios": "rpr3.exact.inversion",
     "are_harmonic_conjugates": "rpr3.exact.inversion",
-    "conjugate_reciprocal": "rpr3.exact.selfinversive", "reciprocal": "rpr3.exact.selfinversive",
-    "self_inversive_factor": "rpr3.exact.selfinversive", "is_self_inversive": "rpr3.exact.selfinversive",
-    "is_self_reciprocal": "rpr3.exact.selfinversive", "RootClassification": "rpr3.exact.selfinversive",
+    "conjugate_reciprocal": "rpr3.exact.selfinversive",
+    "reciprocal": "rpr3.exact.selfinversive",
+    "self_inversive_factor": "rpr3.exact.selfinversive",
+    "is_self_inversive": "rpr3.exact.selfinversive",
+    "is_self_reciprocal": "rpr3.exact.selfinversive",
+    "RootClassification": "rpr3.exact.selfinversive",
     "classify_roots": "rpr3.exact.selfinversive",
     # elimination
-    "reduced_basis": "rpr3.exact.groebner", "elimination_basis": "rpr3.exact.groebner",
-    "eliminate": "rpr3.exact.groebner", "Elimination": "rpr3.exact.groebner",
+    "reduced_basis": "rpr3.exact.groebner",
+    "elimination_basis": "rpr3.exact.groebner",
+    "eliminate": "rpr3.exact.groebner",
+    "Elimination": "rpr3.exact.groebner",
     "ExtensionStep": "rpr3.exact.groebner",
     # the certified solve and the exact count
-    "solve": "rpr3.exact.postures", "Solution": "rpr3.exact.postures", "Posture": "rpr3.exact.postures",
-    "is_real_point": "rpr3.exact.postures", "pose_legs": "rpr3.exact.postures",
-    "count_real_postures": "rpr3.exact.counting", "ModeCount": "rpr3.exact.counting",
+    "solve": "rpr3.exact.postures",
+    "Solution": "rpr3.exact.postures",
+    "Posture": "rpr3.exact.postures",
+    "is_real_point": "rpr3.exact.postures",
+    "pose_legs": "rpr3.exact.postures",
+    "count_real_postures": "rpr3.exact.counting",
+    "ModeCount": "rpr3.exact.counting",
     # many leg triples at once (loads the compiled kernel)
-    "count_batch": "rpr3.numeric.batch", "solve_batch": "rpr3.numeric.batch",
+    "count_batch": "rpr3.numeric.batch",
+    "solve_batch": "rpr3.numeric.batch",
 }
 
 __all__ = ["__version__", *_EXPORTS]

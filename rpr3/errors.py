@@ -15,6 +15,7 @@ Examples
 >>> issubclass(InputError, Rpr3Error) and issubclass(InputError, ValueError)
 True
 """
+
 from __future__ import annotations
 
 __all__ = ["Rpr3Error", "InputError", "CertificationError", "NumericalFailure", "NotInShapePosition"]

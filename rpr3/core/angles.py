@@ -5,6 +5,7 @@ Examples
 >>> degrees_of(-1 + 0j), degrees_of(1j), degrees_of(-1 - 1e-300j)
 (180.0, 90.0, 180.0)
 """
+
 from __future__ import annotations
 
 import cmath

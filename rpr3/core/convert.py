@@ -16,10 +16,12 @@ Examples
 >>> qi_from_fmpq(*qi_to_fmpq(QI(1, -2)))
 QI('1 - 2*I')
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 from flint import acb, arb, fmpq
 
@@ -71,7 +73,7 @@ def qi_to_acb(z: QI | tuple[fmpq, fmpq]) -> acb:
     return acb(arb(re), arb(im))
 
 
-def qi_to_sympy(z: QI) -> "sympy.Expr":
+def qi_to_sympy(z: QI) -> sympy.Expr:
     """``z`` as the sympy number ``Rational(re) + Rational(im)*I``."""
     from sympy import I, Rational
 

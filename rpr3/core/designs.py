@@ -9,6 +9,7 @@ Examples
 >>> count_real_postures(SIX_MODE_LEGS, SIX_MODE_GEOMETRY).count
 6
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
@@ -17,12 +18,19 @@ from ..errors import InputError
 from .geometry import GEOMETRIES, Geometry
 
 __all__ = [
-    "SIX_MODE_GEOMETRY", "SIX_MODE_LEGS",
-    "SINGULAR_GEOMETRY", "SINGULAR_LEGS",
-    "NON_SEPARATING_GEOMETRY", "NON_SEPARATING_LEGS",
-    "GENERAL_GEOMETRY", "GENERAL_LEGS", "TEN_DIGIT_LEGS",
-    "TRANSLATION_GEOMETRY", "TRANSLATION_LEGS",
-    "DESIGNS", "geometry_named",
+    "SIX_MODE_GEOMETRY",
+    "SIX_MODE_LEGS",
+    "SINGULAR_GEOMETRY",
+    "SINGULAR_LEGS",
+    "NON_SEPARATING_GEOMETRY",
+    "NON_SEPARATING_LEGS",
+    "GENERAL_GEOMETRY",
+    "GENERAL_LEGS",
+    "TEN_DIGIT_LEGS",
+    "TRANSLATION_GEOMETRY",
+    "TRANSLATION_LEGS",
+    "DESIGNS",
+    "geometry_named",
 ]
 
 #: Six real assembly modes, all simple.  Found by scanning integer legs with

@@ -6,12 +6,14 @@ its orientation ``cis_alpha`` and the position of ``O_a``, so that the
 platform joints sit at ``O_k = O_a + (k - a) * cis_alpha``.  Leg ``k`` runs
 from base joint ``K`` to ``O_k`` with length ``s_k``.
 """
+
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from ..errors import InputError
 from .numbers import MAX_DIGITS, QI, gaussian, positive_rational
@@ -72,15 +74,16 @@ class Geometry:
                 object.__setattr__(self, name, gaussian(getattr(self, name)))
             except InputError as err:
                 raise InputError(f"joint {name}: {err}") from None
-        for label, (p, q, r) in (("base", (self.A, self.B, self.C)),
-                                 ("platform", (self.a, self.b, self.c))):
-            if p == q or q == r or p == r:
+        for label, (p, q, r) in (("base", (self.A, self.B, self.C)), ("platform", (self.a, self.b, self.c))):
+            if p in (q, r) or q == r:
                 raise InputError(f"two {label} joints coincide")
 
     def is_collinear(self) -> tuple[bool, bool]:
         """Whether the base joints, and the platform joints, lie on one line (exactly)."""
-        return tuple(((q - p).conjugate() * (r - p)).im == 0  # type: ignore[return-value]
-                     for p, q, r in (self.base, self.platform))
+        return tuple(
+            ((q - p).conjugate() * (r - p)).im == 0  # type: ignore[return-value]
+            for p, q, r in (self.base, self.platform)
+        )
 
     @property
     def d_ab(self) -> QI:
@@ -110,7 +113,7 @@ class Geometry:
     def platform(self) -> tuple[QI, QI, QI]:
         return (self.a, self.b, self.c)
 
-    def scaled(self, factor: object) -> "Geometry":
+    def scaled(self, factor: object) -> Geometry:
         """The same design with every length multiplied by the positive rational ``factor``."""
         k = positive_rational(factor, "scale factor")
         return Geometry(*(z * k for z in self.base + self.platform))
@@ -175,7 +178,9 @@ def as_geometry(value: object) -> Geometry:
         return geometry_by_name(value)
     if isinstance(value, Mapping):
         return geometry_from_dict(value)
-    raise InputError(f"geometry must be a Geometry, a name ({', '.join(GEOMETRIES)}) or a dict, got {type(value).__name__}")
+    raise InputError(
+        f"geometry must be a Geometry, a name ({', '.join(GEOMETRIES)}) or a dict, got {type(value).__name__}"
+    )
 
 
 def geometry_from_dict(data: object) -> Geometry:
@@ -203,7 +208,7 @@ def geometry_from_dict(data: object) -> Geometry:
         for k in keys:
             v = block[k]
             if isinstance(v, bool) or not isinstance(v, (str, int, float)):
-                raise InputError(f"{part}.{k} must be a number or a string such as \"3+7*I\"")
+                raise InputError(f'{part}.{k} must be a number or a string such as "3+7*I"')
             try:
                 values[k] = gaussian(v)
             except InputError as err:
@@ -263,5 +268,6 @@ def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:
     if isinstance(values, (str, bytes, set, frozenset, Mapping)) or not hasattr(values, "__len__"):
         raise InputError(f"expected a sequence of three leg lengths s_a s_b s_c, got {type(values).__name__}")
     if getattr(values, "ndim", 1) != 1 or len(values) != 3:
-        raise InputError(f"expected three leg lengths s_a s_b s_c, got {len(values) if getattr(values, 'ndim', 1) == 1 else 'an array'}")
+        got = len(values) if getattr(values, "ndim", 1) == 1 else "an array"
+        raise InputError(f"expected three leg lengths s_a s_b s_c, got {got}")
     return tuple(positive_rational(v, f"leg s_{k}") for v, k in zip(values, "abc"))  # type: ignore[return-value]

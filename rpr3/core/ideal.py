@@ -16,22 +16,29 @@ cis_beta``), ``d_ab = B - A`` and ``d_ac = C - A``.  Each barred variable is
 an independent unknown; that it is the conjugate of its partner is a property
 of the real solutions, not an equation.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import sympy
-from sympy import Poly, QQ_I, conjugate, expand, symbols
+from sympy import QQ_I, Poly, conjugate, expand, symbols
 
-from .geometry import Geometry, PAPER_GEOMETRY, parse_legs
+from .geometry import PAPER_GEOMETRY, Geometry, parse_legs
 
 __all__ = ["VARIABLE_NAMES", "VARIABLES", "PositionIdeal", "position_ideal", "as_poly", "leading_variable"]
 
 #: Variable names in the paper's lex order, highest first.
 VARIABLE_NAMES: tuple[str, ...] = (
-    "cis_a", "cis_b", "cis_c", "cis_alpha",
-    "cisbar_a", "cisbar_b", "cisbar_c", "cisbar_alpha",
+    "cis_a",
+    "cis_b",
+    "cis_c",
+    "cis_alpha",
+    "cisbar_a",
+    "cisbar_b",
+    "cisbar_c",
+    "cisbar_alpha",
 )
 #: The eight unknowns as sympy symbols, in the same order.
 VARIABLES: tuple[sympy.Symbol, ...] = symbols(VARIABLE_NAMES)

@@ -11,6 +11,7 @@ the ASCII digits ``0-9`` count as digits.
 This module imports neither sympy nor mpmath: the solve path stays light.
 :class:`QI` still works inside sympy expressions through ``_sympy_``.
 """
+
 from __future__ import annotations
 
 import math
@@ -51,7 +52,7 @@ class QI:
     True
     """
 
-    __slots__ = ("re", "im")
+    __slots__ = ("im", "re")
     re: Fraction
     im: Fraction
 
@@ -159,8 +160,15 @@ class QI:
         if self.im == 0:
             return str(self.re)
         b = abs(self.im)
-        imag = "I" if b == 1 else (f"{b.numerator}*I" if b.denominator == 1 else
-                                   (f"I/{b.denominator}" if b.numerator == 1 else f"{b.numerator}*I/{b.denominator}"))
+        imag = (
+            "I"
+            if b == 1
+            else (
+                f"{b.numerator}*I"
+                if b.denominator == 1
+                else (f"I/{b.denominator}" if b.numerator == 1 else f"{b.numerator}*I/{b.denominator}")
+            )
+        )
         if self.re == 0:
             return imag if self.im > 0 else "-" + imag
         return f"{self.re} {'+' if self.im > 0 else '-'} {imag}"
@@ -171,7 +179,7 @@ class QI:
     def __reduce__(self) -> tuple[type, tuple[Fraction, Fraction]]:
         return (QI, (self.re, self.im))
 
-    def _sympy_(self):  # noqa: ANN202 -- sympy's hook; imports sympy only when sympy asks
+    def _sympy_(self):
         from .convert import qi_to_sympy
 
         return qi_to_sympy(self)

@@ -1,1 +1,4 @@
-"""Exact and certified computation: Groebner bases, the self-inversive eliminant, certified roots, counts, the certified solve."""
+"""Exact and certified computation.
+
+Groebner bases, the self-inversive eliminant, certified roots, exact counts and the certified solve.
+"""

@@ -15,10 +15,12 @@ because the coefficient of ``tau**n`` in ``P`` is ``f(1)``.  Sturm's theorem
 then counts the distinct real roots of a rational polynomial with rational
 arithmetic only: no floating point decides anything here.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 
 import sympy
 from sympy import QQ, QQ_I, I, Poly, Rational
@@ -114,7 +116,7 @@ def sturm_count(P: Poly) -> int:
 
     def changes(signs: list[int]) -> int:
         signs = [s for s in signs if s]
-        return sum(a != b for a, b in zip(signs, signs[1:]))
+        return sum(a != b for a, b in pairwise(signs))
 
     seq = sympy.sturm(P)
     at_plus = [sympy.sign(q.LC()) for q in seq]

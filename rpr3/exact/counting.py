@@ -27,21 +27,22 @@ with one orientation), a circle root can carry two real postures or a pair
 of non-real ones; :func:`count_real_postures` detects this and counts on the
 quotient algebra instead (:mod:`rpr3.exact.quotient`).
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import sympy
 from sympy import QQ_I, Poly
 
+from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
+from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
 from .circle import CircleRoot, circle_roots, count_circle_roots
 from .groebner import elimination_basis, reduced_basis
-from .shape import NotInShapePosition, shape_basis
-from ..core.geometry import Geometry, PAPER_GEOMETRY, parse_legs
-from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
-from .selfinversive import self_inversive_factor
 from .quotient import real_point_count
+from .selfinversive import self_inversive_factor
+from .shape import NotInShapePosition, shape_basis
 
 __all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "exact_count", "is_shape_basis"]
 
@@ -67,7 +68,8 @@ def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
     perm = []
     for g in gens:
         image = Poly.from_dict(
-            {m[n:] + m[:n]: QQ_I.convert(sympy.conjugate(c)) for m, c in g.terms()}, *VARIABLES, domain=QQ_I)
+            {m[n:] + m[:n]: QQ_I.convert(sympy.conjugate(c)) for m, c in g.terms()}, *VARIABLES, domain=QQ_I
+        )
         matches = [k for k, h in enumerate(gens) if h == image]
         if not matches:
             raise ValueError("the conjugation symmetry does not permute the generators")
@@ -148,14 +150,20 @@ class ModeCount:
         k = len(self.circle_roots)
         if self.separating:
             extra = f"; {self.singular} of them singular (multiple root)" if self.singular else ""
-            return (f"{self.count} real assembly mode{'s' if self.count != 1 else ''}: the distinct roots of the "
-                    f"eliminant on the unit circle, cisbar_alpha separating the solutions{extra}")
+            return (
+                f"{self.count} real assembly mode{'s' if self.count != 1 else ''}: the distinct roots of the "
+                f"eliminant on the unit circle, cisbar_alpha separating the solutions{extra}"
+            )
         if self.count is None:
-            return (f"cisbar_alpha does not separate the solutions and no separating real form was found; "
-                    f"the eliminant has {k} distinct roots on the unit circle")
-        return (f"{self.count} real assembly mode{'s' if self.count != 1 else ''}, counted on the quotient algebra: "
-                f"cisbar_alpha does not separate the solutions, so the {k} distinct roots of the eliminant "
-                f"on the unit circle {'happen to match' if k == self.count else 'do not count them'}")
+            return (
+                f"cisbar_alpha does not separate the solutions and no separating real form was found; "
+                f"the eliminant has {k} distinct roots on the unit circle"
+            )
+        return (
+            f"{self.count} real assembly mode{'s' if self.count != 1 else ''}, counted on the quotient algebra: "
+            f"cisbar_alpha does not separate the solutions, so the {k} distinct roots of the eliminant "
+            f"on the unit circle {'happen to match' if k == self.count else 'do not count them'}"
+        )
 
     def to_dict(self) -> dict[str, object]:
         """The JSON form printed by ``python -m rpr3 count --json`` (schema ``rpr3/schemas/count.json``).
@@ -178,13 +186,19 @@ class ModeCount:
             "message": self.describe(),
             "method": self.method,
             "separating": self.separating,
-            "circle_roots": [{"alpha": a, "multiplicity": r.multiplicity,
-                              "singular": r.multiplicity > 1 if self.separating else None}
-                             for a, r in zip(self.alphas, self.circle_roots)],
+            "circle_roots": [
+                {
+                    "alpha": a,
+                    "multiplicity": r.multiplicity,
+                    "singular": r.multiplicity > 1 if self.separating else None,
+                }
+                for a, r in zip(self.alphas, self.circle_roots)
+            ],
             "singular_count": self.singular,
             "circle_roots_equal_postures": self.count == len(self.circle_roots),
-            "eliminant": None if e is None else {
-                "variable": str(VARIABLES[-1]), "coefficients": [str(c) for c in e.all_coeffs()]},
+            "eliminant": None
+            if e is None
+            else {"variable": str(VARIABLES[-1]), "coefficients": [str(c) for c in e.all_coeffs()]},
             "self_inversive": u is not None,
             "self_inversive_factor": None if u is None else str(u),
         }

@@ -14,18 +14,19 @@ extended Euclidean algorithm over Q(i) (:meth:`GaussPoly.invmod`) or one
 non-unit shows up as a non-constant gcd or a singular matrix rather than as
 a wrong answer.
 """
+
 from __future__ import annotations
 
-from typing import Any, Union
+from typing import Any
 
 from flint import fmpq, fmpq_mat, fmpq_poly
 
 from ..core.convert import fmpq_pair_to_qq_i, qi_to_fmpq
-from ..core.numbers import QI, gaussian
+from ..core.numbers import QI, gaussian  # noqa: F401  (QI: the doctests build constants with it)
 
 __all__ = ["GaussPoly", "gaussian_parts"]
 
-Scalar = Union[int, fmpq]
+Scalar = int | fmpq
 
 
 def gaussian_parts(z: object) -> tuple[fmpq, fmpq]:
@@ -55,14 +56,14 @@ class GaussPoly:
     (2, (1, -1))
     """
 
-    __slots__ = ("re", "im")
+    __slots__ = ("im", "re")
 
     def __init__(self, re: fmpq_poly, im: fmpq_poly | None = None) -> None:
         self.re = re
         self.im = fmpq_poly(0) if im is None else im
 
     @classmethod
-    def const(cls, z: object) -> "GaussPoly":
+    def const(cls, z: object) -> GaussPoly:
         """The constant polynomial ``z`` (a Gaussian rational, or its parts)."""
         if isinstance(z, tuple):
             a, b = z
@@ -73,37 +74,37 @@ class GaussPoly:
         return cls(fmpq_poly([a]), fmpq_poly([b]))
 
     @classmethod
-    def gen(cls) -> "GaussPoly":
+    def gen(cls) -> GaussPoly:
         """The indeterminate ``t``."""
         return cls(fmpq_poly([0, 1]))
 
     @classmethod
-    def from_coeffs(cls, coeffs: list[tuple[fmpq, fmpq]]) -> "GaussPoly":
+    def from_coeffs(cls, coeffs: list[tuple[fmpq, fmpq]]) -> GaussPoly:
         """From ``[(re_0, im_0), (re_1, im_1), ...]``, lowest degree first."""
         return cls(fmpq_poly([c[0] for c in coeffs]), fmpq_poly([c[1] for c in coeffs]))
 
     # -- ring operations ---------------------------------------------------
     @staticmethod
-    def _lift(other: "GaussPoly | Scalar") -> "GaussPoly":
+    def _lift(other: GaussPoly | Scalar) -> GaussPoly:
         return other if isinstance(other, GaussPoly) else GaussPoly.const(other)
 
-    def __add__(self, other: "GaussPoly | Scalar") -> "GaussPoly":
+    def __add__(self, other: GaussPoly | Scalar) -> GaussPoly:
         o = self._lift(other)
         return GaussPoly(self.re + o.re, self.im + o.im)
 
     __radd__ = __add__
 
-    def __neg__(self) -> "GaussPoly":
+    def __neg__(self) -> GaussPoly:
         return GaussPoly(-self.re, -self.im)
 
-    def __sub__(self, other: "GaussPoly | Scalar") -> "GaussPoly":
+    def __sub__(self, other: GaussPoly | Scalar) -> GaussPoly:
         o = self._lift(other)
         return GaussPoly(self.re - o.re, self.im - o.im)
 
-    def __rsub__(self, other: Scalar) -> "GaussPoly":
+    def __rsub__(self, other: Scalar) -> GaussPoly:
         return self._lift(other) - self
 
-    def __mul__(self, other: "GaussPoly | Scalar") -> "GaussPoly":
+    def __mul__(self, other: GaussPoly | Scalar) -> GaussPoly:
         if not isinstance(other, GaussPoly):
             return GaussPoly(self.re * other, self.im * other)
         # Four products, not Karatsuba's three: sums of parts with different
@@ -120,11 +121,11 @@ class GaussPoly:
 
     __hash__ = None  # type: ignore[assignment]
 
-    def shift(self, k: int) -> "GaussPoly":
+    def shift(self, k: int) -> GaussPoly:
         """``t**k * self``."""
         return GaussPoly(self.re.left_shift(k), self.im.left_shift(k))
 
-    def scale(self, a: fmpq, b: fmpq) -> "GaussPoly":
+    def scale(self, a: fmpq, b: fmpq) -> GaussPoly:
         """``(a + i b) * self``."""
         return GaussPoly(self.re * a - self.im * b, self.im * a + self.re * b)
 
@@ -149,16 +150,16 @@ class GaussPoly:
         re, im = (self.re.coeffs() + zero)[:n], (self.im.coeffs() + zero)[:n]
         return list(zip(re, im))
 
-    def conjugate(self) -> "GaussPoly":
+    def conjugate(self) -> GaussPoly:
         """The polynomial with conjugated coefficients."""
         return GaussPoly(self.re, -self.im)
 
-    def conjugate_reciprocal(self) -> "GaussPoly":
+    def conjugate_reciprocal(self) -> GaussPoly:
         """``f*(t) = t**n conj(f(1/conj(t)))``, ``n`` the degree."""
         n = self.degree()
         return GaussPoly.from_coeffs([(a, -b) for a, b in reversed(self.coeffs())]) if n >= 0 else self
 
-    def monic(self) -> "GaussPoly":
+    def monic(self) -> GaussPoly:
         """``self`` divided by its leading coefficient."""
         a, b = self.coeff(self.degree())
         norm = a * a + b * b
@@ -172,7 +173,7 @@ class GaussPoly:
         return value
 
     # -- arithmetic modulo a monic polynomial ------------------------------
-    def divrem(self, m: "GaussPoly") -> tuple["GaussPoly", "GaussPoly"]:
+    def divrem(self, m: GaussPoly) -> tuple[GaussPoly, GaussPoly]:
         """Quotient and remainder of ``self`` by ``m`` (nonzero, usually monic).
 
         The remainder depends only on the ideal ``(m)``: dividing by a
@@ -204,11 +205,11 @@ class GaussPoly:
         q = GaussPoly(g.re // norm, g.im // norm)
         return q, self - q * m
 
-    def rem(self, m: "GaussPoly") -> "GaussPoly":
+    def rem(self, m: GaussPoly) -> GaussPoly:
         """Remainder of ``self`` modulo ``m`` (nonzero, usually monic)."""
         return self.divrem(m)[1] if self.degree() >= m.degree() else self
 
-    def gcd(self, other: "GaussPoly") -> "GaussPoly":
+    def gcd(self, other: GaussPoly) -> GaussPoly:
         """The monic greatest common divisor (Euclid over the field Q(i)).
 
         Examples
@@ -223,11 +224,11 @@ class GaussPoly:
             a, b = b, a.rem(b)
         return a.monic()
 
-    def mulmod(self, other: "GaussPoly", m: "GaussPoly") -> "GaussPoly":
+    def mulmod(self, other: GaussPoly, m: GaussPoly) -> GaussPoly:
         """``self * other`` modulo the monic ``m``."""
         return (self * other).rem(m)
 
-    def invmod(self, m: "GaussPoly") -> "GaussPoly | None":
+    def invmod(self, m: GaussPoly) -> GaussPoly | None:
         """The inverse of ``self`` modulo ``m`` (nonzero, usually monic), or ``None`` if none exists.
 
         The extended Euclidean algorithm over Q(i), recursively: with ``f = self
@@ -257,7 +258,7 @@ class GaussPoly:
         u = m.rem(f).invmod(f)
         return None if u is None else (1 - u * m).divrem(f)[0]
 
-    def divmod_many(self, numerators: list["GaussPoly"], m: "GaussPoly") -> "list[GaussPoly] | None":
+    def divmod_many(self, numerators: list[GaussPoly], m: GaussPoly) -> list[GaussPoly] | None:
         """``[g / self mod m for g in numerators]``, or ``None`` if ``self`` is not a unit mod ``m``.
 
         Multiplication by ``self`` on ``Q(i)[t]/(m)``, a Q-vector space with
@@ -307,11 +308,11 @@ class GaussPoly:
         t = sympy.Symbol("t") if t is None else t
         return sympy.Poly.from_list(list(reversed(self.to_qq_i())), t, domain=sympy.QQ_I).as_expr()
 
-    def derivative(self) -> "GaussPoly":
+    def derivative(self) -> GaussPoly:
         """``d/dt`` of ``self``."""
         return GaussPoly(self.re.derivative(), self.im.derivative())
 
-    def exquo(self, other: "GaussPoly") -> "GaussPoly":
+    def exquo(self, other: GaussPoly) -> GaussPoly:
         """``self / other`` for a divisor ``other`` (not necessarily monic)."""
         a, b = other.coeff(other.degree())
         norm = a * a + b * b
@@ -320,7 +321,7 @@ class GaussPoly:
             raise ArithmeticError("not an exact division")
         return q.scale(a / norm, -b / norm)
 
-    def squarefree_factors(self) -> list[tuple["GaussPoly", int]]:
+    def squarefree_factors(self) -> list[tuple[GaussPoly, int]]:
         """Yun's square-free factorisation over Q(i): ``[(F_k, k)]`` with ``self ~ prod F_k**k``.
 
         Each ``F_k`` is monic, square-free and coprime to the others; the

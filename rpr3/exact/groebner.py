@@ -19,14 +19,15 @@ candidates it gives are kept only where every other element of ``G_{l-1}``
 vanishes too.  Roots are computed with mpmath at :data:`WORKING_DIGITS`
 digits from the exact coefficients.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import mpmath
 import sympy
-from sympy import Poly, QQ_I, groebner
+from sympy import QQ_I, Poly, groebner
 
 from ..core.convert import qi_from_sympy, qi_to_mpc
 from ..core.ideal import VARIABLES, PositionIdeal
@@ -139,7 +140,7 @@ def _specialise(poly: Poly, level: int, values: tuple[mpmath.mpc, ...]) -> list[
     out = [mpmath.mpc(0)] * (degree + 1)
     for monom, coeff in zip(poly.monoms(), poly.coeffs()):
         term = qi_to_mpc(qi_from_sympy(coeff))
-        for exp, v in zip(monom[level + 1:], values):
+        for exp, v in zip(monom[level + 1 :], values):
             if exp:
                 term *= v**exp
         out[degree - monom[level]] += term
@@ -255,10 +256,15 @@ def eliminate(ideal: PositionIdeal, method: str = "fast") -> Elimination:
             g_l = elimination_basis(basis, level)
             new = [p for p in g_l if p.degree(VARIABLES[level]) > 0]
             points = _extend(new, level, points)
-            result.steps.append(ExtensionStep(
-                level=level, variable=VARIABLES[level], basis=g_l, new_elements=new,
-                points=[tuple(complex(v) for v in p) for p in points],
-            ))
+            result.steps.append(
+                ExtensionStep(
+                    level=level,
+                    variable=VARIABLES[level],
+                    basis=g_l,
+                    new_elements=new,
+                    points=[tuple(complex(v) for v in p) for p in points],
+                )
+            )
         result._exact_points = points
     return result
 
@@ -268,7 +274,11 @@ def _extend(new: list[Poly], level: int, points: list[tuple[mpmath.mpc, ...]]) -
     # A zero-dimensional lex basis has an element whose leading monomial is a
     # pure power of x; its leading coefficient is a constant, so its roots
     # contain the new coordinate of every extension.
-    monic = [p for p in new if p.LM(order="lex").exponents == (0,) * level + (p.degree(x),) + (0,) * (len(VARIABLES) - level - 1)]
+    monic = [
+        p
+        for p in new
+        if p.LM(order="lex").exponents == (0,) * level + (p.degree(x),) + (0,) * (len(VARIABLES) - level - 1)
+    ]
     pivot = min(monic, key=lambda p: p.degree(x))
     extended: list[tuple[mpmath.mpc, ...]] = []
     if level == len(VARIABLES) - 1:

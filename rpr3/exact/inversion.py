@@ -8,11 +8,11 @@ Each function is exact when any argument is exact -- a sympy expression, a
 (read by :func:`rpr3.core.numbers.gaussian`, never evaluated) -- and vectorised
 on numpy input otherwise.
 """
+
 from __future__ import annotations
 
-from typing import Any
-
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
 import sympy

@@ -22,13 +22,15 @@ joints ``O_k = K + s_k cis_k``.  No fixed precision and no tolerance decide
 anything on this path, and it imports neither sympy nor mpmath unless the
 closed form does not apply (then sympy's Buchberger runs).
 """
+
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
-from typing import Any, Sequence
+from typing import Any
 
 from flint import acb, acb_poly, arb, ctx, fmpq
 
@@ -43,7 +45,14 @@ __all__ = ["Posture", "Solution", "solve", "is_real_point", "pose_legs", "VARIAB
 
 #: The eight unknowns in the paper's lex order (as :data:`rpr3.core.ideal.VARIABLE_NAMES`, without sympy).
 VARIABLE_NAMES: tuple[str, ...] = (
-    "cis_a", "cis_b", "cis_c", "cis_alpha", "cisbar_a", "cisbar_b", "cisbar_c", "cisbar_alpha",
+    "cis_a",
+    "cis_b",
+    "cis_c",
+    "cis_alpha",
+    "cisbar_a",
+    "cisbar_b",
+    "cisbar_c",
+    "cisbar_alpha",
 )
 
 
@@ -100,8 +109,7 @@ class Posture:
 
     def __repr__(self) -> str:
         flag = ", singular" if self.singular else ""
-        return ("Posture(theta_a={:.2f}, theta_b={:.2f}, theta_c={:.2f}, alpha={:.2f}{})"
-                .format(*self.angles, flag))
+        return "Posture(theta_a={:.2f}, theta_b={:.2f}, theta_c={:.2f}, alpha={:.2f}{})".format(*self.angles, flag)
 
 
 def is_real_point(point: Sequence[complex], tol: float = 1e-9) -> bool:
@@ -237,14 +245,18 @@ class Solution:
             "legs": [str(s) for s in self.legs],
             "geometry": self.geometry.to_dict(),
             "method": self.shape.method,
-            "eliminant": None if e is None else {
+            "eliminant": None
+            if e is None
+            else {
                 "variable": self.variable,
                 "coefficients": [str(qi_from_fmpq(a, b)) for a, b in reversed(e.coeffs())],
             },
             "self_inversive": u is not None,
             "self_inversive_factor": None if u is None else str(u),
-            "roots": [{"value": [r.value.real, r.value.imag], "multiplicity": r.multiplicity,
-                       "on_unit_circle": r.on_circle} for r in self.roots_certified],
+            "roots": [
+                {"value": [r.value.real, r.value.imag], "multiplicity": r.multiplicity, "on_unit_circle": r.on_circle}
+                for r in self.roots_certified
+            ],
             "complex_solutions": len(self.variety),
             "singular_count": sum(p.singular for p in self.postures),
             "postures": [p.to_dict() for p in self.postures],
@@ -281,14 +293,14 @@ def _normalize(angle: float) -> float:
     return 180.0 if angle == -180.0 else angle
 
 
-def _posture(values: list[acb], legs: Sequence[Fraction], geometry: Geometry, root: CertifiedRoot,
-             final: bool) -> Posture | None:
+def _posture(
+    values: list[acb], legs: Sequence[Fraction], geometry: Geometry, root: CertifiedRoot, final: bool
+) -> Posture | None:
     """The posture at one circle root, or ``None`` if a number does not round yet."""
     reported: list[float] = []
     error = 0.0
     degrees = [_degrees(values[k]) for k in range(4)]
-    joints = [qi_to_acb(k) + arb(fraction_to_fmpq(s)) * values[i]
-              for i, (k, s) in enumerate(zip(geometry.base, legs))]
+    joints = [qi_to_acb(k) + arb(fraction_to_fmpq(s)) * values[i] for i, (k, s) in enumerate(zip(geometry.base, legs))]
     for x in degrees + [part for j in joints for part in (j.real, j.imag)]:
         r = _report(x, final)
         if r is None:
@@ -300,8 +312,14 @@ def _posture(values: list[acb], legs: Sequence[Fraction], geometry: Geometry, ro
     # float() of the exact upper bound may round down by half an ulp: step up once.
     radius = math.nextafter(error, math.inf) if error else 0.0
     point = tuple(_midpoint(v) for v in values)
-    return Posture(*angles, platform=platform, point=point,  # type: ignore[arg-type]
-                   singular=root.multiplicity > 1, multiplicity=root.multiplicity, enclosure_radius=radius)
+    return Posture(
+        *angles,
+        platform=platform,
+        point=point,  # type: ignore[arg-type]
+        singular=root.multiplicity > 1,
+        multiplicity=root.multiplicity,
+        enclosure_radius=radius,
+    )
 
 
 def _horner(f: GaussPoly, z: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
@@ -368,8 +386,11 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
             coords = [_acb(h) for h in shape.coordinates]
             variety, postures = [], []
             for root in roots:
-                values = ([qi_to_acb(_horner(h, root.exact)) for h in shape.coordinates] if root.exact
-                          else [h(root.ball) for h in coords])
+                values = (
+                    [qi_to_acb(_horner(h, root.exact)) for h in shape.coordinates]
+                    if root.exact
+                    else [h(root.ball) for h in coords]
+                )
                 variety.append(tuple(_midpoint(v) for v in values))
                 if root.on_circle:
                     postures.append(_posture(values, legs, geometry, root, final))

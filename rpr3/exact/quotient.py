@@ -17,6 +17,7 @@ matrix ``M_h`` whose eigenvalues are the values of ``h`` at the points of
   posture, so the distinct real roots of that polynomial count the real
   postures (Sturm).
 """
+
 from __future__ import annotations
 
 from functools import reduce
@@ -25,8 +26,8 @@ import sympy
 from sympy import QQ, QQ_I, Poly
 from sympy.polys.matrices import DomainMatrix
 
-from .circle import sturm_count
 from ..core.ideal import VARIABLES
+from .circle import sturm_count
 
 __all__ = ["standard_monomials", "multiplication_matrices", "point_count", "real_point_count"]
 
@@ -63,7 +64,7 @@ def standard_monomials(basis: sympy.GroebnerBasis) -> list[tuple[int, ...]]:
     while frontier:
         m = frontier.pop()
         for k in range(n):
-            nxt = m[:k] + (m[k] + 1,) + m[k + 1:]
+            nxt = m[:k] + (m[k] + 1,) + m[k + 1 :]
             if nxt not in found and standard(nxt):
                 found.add(nxt)
                 frontier.append(nxt)
@@ -86,7 +87,7 @@ def multiplication_matrices(basis: sympy.GroebnerBasis) -> tuple[list[tuple[int,
     index = {m: j for j, m in enumerate(mons)}
     gens, dom = basis.gens, basis.domain
     mats = []
-    for k, x in enumerate(gens):
+    for x in gens:
         cols = []
         for m in mons:
             image = Poly(x * Poly.from_dict({m: 1}, *gens).as_expr(), *gens, domain=dom)

@@ -31,12 +31,13 @@ Examples
 >>> circle_root_count((t - 2) * (t - GaussPoly.const("1/2")) * (t + 1) * (t + 1))
 1
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 from fractions import Fraction
+from functools import lru_cache
 
 from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_poly, nmod_poly
 
@@ -176,7 +177,7 @@ def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, 
             refined = [_newton(poly, slope, z) for z in poly.roots(maxprec=8 * ctx.prec)]
         out.extend((z, k, index, None) for z in refined)
     for i, (z, *_) in enumerate(out):
-        for w, *_ in out[i + 1:]:
+        for w, *_ in out[i + 1 :]:
             if z.overlaps(w):
                 raise ValueError("root balls of different factors overlap")
     return out
@@ -288,7 +289,8 @@ def certified_roots(f: GaussPoly, *, circle: bool = True, prec: int = START_PREC
                     continue
                 if sum(flags) != expected:
                     raise CertificationError(
-                        f"{sum(flags)} roots proven on the unit circle, but the Cayley count is {expected}")
+                        f"{sum(flags)} roots proven on the unit circle, but the Cayley count is {expected}"
+                    )
             return [CertifiedRoot(z, k, flag, index, exact) for (z, k, index, exact), flag in zip(isolated, flags)]
         raise CertificationError(f"roots not isolated below {MAX_PREC} bits of precision")
     finally:

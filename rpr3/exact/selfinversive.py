@@ -7,10 +7,11 @@ self-inversive when ``f* = u f`` for a constant ``u`` (then ``|u| = 1``), and
 self-reciprocal when ``f+ = f``.  The roots of a self-inversive polynomial are
 closed under inversion in the unit circle, ``z -> 1/conj(z)``.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 import sympy

@@ -22,11 +22,13 @@ Examples
 >>> data.status, data.variable, data.eliminant.degree(), data.method
 ('finite', 7, 4, 'closed form')
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any, Sequence
+from typing import Any
 
 from ..core.convert import fraction_to_fmpq, qq_i_to_fmpq_pair
 from ..core.geometry import Geometry
@@ -163,8 +165,9 @@ def _radical_shape(exprs: list[Any], bases: dict[int, Any], reason: str | None) 
         chi = mats[-1].charpoly()  # multiplication by the last generator, v
         eliminant = GaussPoly.from_coeffs([qq_i_to_fmpq_pair(c) for c in reversed(chi)])
         coords = [h[order.index(x)] if x != VARIABLES[v] else GaussPoly.gen() for x in VARIABLES]
-        return ShapeData("finite", v, eliminant.monic(), tuple(coords),
-                         f"buchberger on the radical ({VARIABLES[v]} last)", reason)
+        return ShapeData(
+            "finite", v, eliminant.monic(), tuple(coords), f"buchberger on the radical ({VARIABLES[v]} last)", reason
+        )
     raise CertificationError("no barred coordinate separates the solutions of this forward problem")
 
 

@@ -35,11 +35,13 @@ Leg lengths enter only through their squares, ``S`` is quadratic in them:
 :func:`sextic_tensor` gives the coefficients once per geometry for the
 vectorised solver of :mod:`rpr3.numeric.batch`.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 from flint import fmpq
 
@@ -51,11 +53,20 @@ from .gausspoly import GaussPoly, gaussian_parts
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
 
-__all__ = ["SexticParts", "sextic_parts", "exact_sextic_parts", "leading_coefficient", "unimodular_factor", "sextic_tensor", "LEG_MONOMIALS"]
+__all__ = [
+    "SexticParts",
+    "sextic_parts",
+    "exact_sextic_parts",
+    "leading_coefficient",
+    "unimodular_factor",
+    "sextic_tensor",
+    "LEG_MONOMIALS",
+]
 
 
-def _parts(t: Any, p: tuple[Any, Any], d: tuple[Any, Any], cp: tuple[Any, Any], cd: tuple[Any, Any],
-           ua: Any, ub: Any, uc: Any) -> tuple[Any, Any, Any, Any]:
+def _parts(
+    t: Any, p: tuple[Any, Any], d: tuple[Any, Any], cp: tuple[Any, Any], cd: tuple[Any, Any], ua: Any, ub: Any, uc: Any
+) -> tuple[Any, Any, Any, Any]:
     """``(S, N_x, N_y, D)`` from the ring operations alone.
 
     ``t`` is the indeterminate of whatever ring the caller works in (python-flint
@@ -98,8 +109,10 @@ class SexticParts:
 
 @lru_cache(maxsize=64)
 def _geometry_parts(geometry: Geometry) -> tuple[tuple[tuple[fmpq, fmpq], ...], tuple[tuple[fmpq, fmpq], ...]]:
-    return ((gaussian_parts(geometry.p_ab), gaussian_parts(geometry.p_ac)),
-            (gaussian_parts(geometry.d_ab), gaussian_parts(geometry.d_ac)))
+    return (
+        (gaussian_parts(geometry.p_ab), gaussian_parts(geometry.p_ac)),
+        (gaussian_parts(geometry.d_ab), gaussian_parts(geometry.d_ac)),
+    )
 
 
 def sextic_parts(legs: Sequence[object], geometry: Geometry) -> SexticParts:
@@ -132,8 +145,16 @@ def _leg_free_parts(geometry: Geometry) -> tuple[GaussPoly, ...]:
     P = [t.scale(a, -b) - GaussPoly.const((c, -e)) for (a, b), (c, e) in zip(p, d)]
     q = [GaussPoly.const(z) - t.scale(*w) for z, w in zip(p, d)]
     D = P[0] * q[1] - P[1] * q[0]
-    return (D, q[0].shift(1), q[1].shift(1), P[0].shift(1), P[1].shift(1),
-            q[0] * q[1] * (P[0] - P[1]), P[0] * P[1] * (q[1] - q[0]), (D * D).shift(1))
+    return (
+        D,
+        q[0].shift(1),
+        q[1].shift(1),
+        P[0].shift(1),
+        P[1].shift(1),
+        q[0] * q[1] * (P[0] - P[1]),
+        P[0] * P[1] * (q[1] - q[0]),
+        (D * D).shift(1),
+    )
 
 
 def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> SexticParts:
@@ -191,7 +212,7 @@ LEG_MONOMIALS: tuple[tuple[int, int, int], ...] = tuple(
 
 
 @lru_cache(maxsize=32)
-def sextic_tensor(geometry: Geometry) -> "np.ndarray":
+def sextic_tensor(geometry: Geometry) -> np.ndarray:
     """Complex coefficients of ``S`` as a polynomial in ``t`` and the squared legs.
 
     Returns
@@ -223,6 +244,6 @@ def sextic_tensor(geometry: Geometry) -> "np.ndarray":
     poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
     out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
-    for (k, i, j, l), coeff in poly.terms():
-        out[row[(i, j, l)], k] = complex(coeff)
+    for (k, *legs), coeff in poly.terms():
+        out[row[tuple(legs)], k] = complex(coeff)
     return out

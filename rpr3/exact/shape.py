@@ -30,12 +30,13 @@ ideal is not in shape position with respect to ``cisbar_alpha`` and
 :func:`shape_basis` raises :class:`NotInShapePosition`;
 :func:`rpr3.exact.groebner.reduced_basis` then runs sympy's Buchberger instead.
 """
+
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-
-from typing import Any, Sequence
+from typing import Any
 
 from flint import fmpq, fmpz
 
@@ -169,7 +170,7 @@ def _over_t(f: GaussPoly, E: GaussPoly) -> GaussPoly:
     a, b = f.coeff(0)
     c, d = E.coeff(0)
     norm = c * c + d * d
-    g = f - E.scale((a * c + b * d) / norm, (b * c - a * d) / norm)   # g(0) = 0
+    g = f - E.scale((a * c + b * d) / norm, (b * c - a * d) / norm)  # g(0) = 0
     return GaussPoly(g.re.right_shift(1), g.im.right_shift(1))
 
 
@@ -274,7 +275,8 @@ def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
         if S2.gcd(Nx).gcd(Ny).degree() > 0:
             raise NotInShapePosition(
                 "the denominator D and both numerators vanish at a root of the sextic: "
-                "cisbar_alpha does not separate the solutions there")
+                "cisbar_alpha does not separate the solutions there"
+            )
         if E.degree() == 0:
             return ShapeBasis(eliminant=E, coordinates=(), spurious=S2, parts=parts)
         M = S.divrem(S2)[0]
@@ -287,12 +289,16 @@ def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
     s_a, s_b, s_c = parts.legs
     (p_b, p_c), (d_b, d_c) = parts.p, parts.d_base
     one = GaussPoly.const(1)
-    cis = [sa_x * (1 / s_a),
-           (sa_x + inv_t.scale(*p_b) - one.scale(*d_b)) * (1 / s_b),
-           (sa_x + inv_t.scale(*p_c) - one.scale(*d_c)) * (1 / s_c),
-           inv_t]
-    cisbar = [sa_y * (1 / s_a),
-              (sa_y + t.scale(p_b[0], -p_b[1]) - one.scale(d_b[0], -d_b[1])) * (1 / s_b),
-              (sa_y + t.scale(p_c[0], -p_c[1]) - one.scale(d_c[0], -d_c[1])) * (1 / s_c)]
+    cis = [
+        sa_x * (1 / s_a),
+        (sa_x + inv_t.scale(*p_b) - one.scale(*d_b)) * (1 / s_b),
+        (sa_x + inv_t.scale(*p_c) - one.scale(*d_c)) * (1 / s_c),
+        inv_t,
+    ]
+    cisbar = [
+        sa_y * (1 / s_a),
+        (sa_y + t.scale(p_b[0], -p_b[1]) - one.scale(d_b[0], -d_b[1])) * (1 / s_b),
+        (sa_y + t.scale(p_c[0], -p_c[1]) - one.scale(d_c[0], -d_c[1])) * (1 / s_c),
+    ]
     coordinates = tuple(h.rem(E) for h in cis + cisbar)
     return ShapeBasis(eliminant=E, coordinates=coordinates, spurious=S2, parts=parts)

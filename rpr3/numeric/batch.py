@@ -53,6 +53,7 @@ is at most ``1e-10`` (a root of ``F`` with no posture flags the triple).
 
 The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`).
 """
+
 from __future__ import annotations
 
 import math
@@ -64,14 +65,24 @@ from itertools import pairwise
 
 import numpy as np
 
-from .kernel import solve_kernel
-from ..exact.counting import exact_count
-from ..core.geometry import Geometry, PAPER_GEOMETRY
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
+from ..exact.counting import exact_count
 from ..exact.sextic import LEG_MONOMIALS, sextic_tensor
+from .kernel import solve_kernel
 
-__all__ = ["GRID", "SUBDIVIDE", "MAX_DEPTH", "MAX_POSTURES", "CONTINUUM", "BatchSolution", "solve_batch",
-           "count_batch", "count_batch_resolved", "resolve_flagged"]
+__all__ = [
+    "GRID",
+    "SUBDIVIDE",
+    "MAX_DEPTH",
+    "MAX_POSTURES",
+    "CONTINUUM",
+    "BatchSolution",
+    "solve_batch",
+    "count_batch",
+    "count_batch_resolved",
+    "resolve_flagged",
+]
 
 #: Grid cells on the circle for the first certification pass.
 GRID = 32
@@ -95,19 +106,19 @@ _MIN_ROWS_PER_THREAD = 2048
 class _Model:
     """Per-geometry constants of the solver."""
 
-    trig: np.ndarray        # (monomials, 7): leg monomials -> (a0, a1, b1, a2, b2, a3, b3)
-    first: np.ndarray       # each leg monomial is ext[first] * ext[second],
-    second: np.ndarray      # ext = (s_a^2, s_b^2, s_c^2, 1)
-    p: np.ndarray           # (2,) complex: p_b, p_c
-    d: np.ndarray           # (2,) complex: d_b, d_c
-    base: np.ndarray        # (3,) complex: A, B, C
+    trig: np.ndarray  # (monomials, 7): leg monomials -> (a0, a1, b1, a2, b2, a3, b3)
+    first: np.ndarray  # each leg monomial is ext[first] * ext[second],
+    second: np.ndarray  # ext = (s_a^2, s_b^2, s_c^2, 1)
+    p: np.ndarray  # (2,) complex: p_b, p_c
+    d: np.ndarray  # (2,) complex: d_b, d_c
+    base: np.ndarray  # (3,) complex: A, B, C
 
 
 @lru_cache(maxsize=16)
 def _model(geometry: Geometry) -> _Model:
-    e = sextic_tensor(geometry)                    # coefficients of t**0..t**6
+    e = sextic_tensor(geometry)  # coefficients of t**0..t**6
     trig = np.empty((e.shape[0], 7))
-    trig[:, 0] = e[:, 3].real                      # t**-3 S(t) on |t| = 1, e_{3-m} = conj(e_{3+m})
+    trig[:, 0] = e[:, 3].real  # t**-3 S(t) on |t| = 1, e_{3-m} = conj(e_{3+m})
     for m in (1, 2, 3):
         trig[:, 2 * m - 1] = 2 * e[:, 3 + m].real
         trig[:, 2 * m] = -2 * e[:, 3 + m].imag
@@ -130,7 +141,7 @@ def _tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     """
     points = (np.arange(cells + 1) + _OFFSET) * (2 * math.pi / cells)
     m = np.array([0, 1, 1, 2, 2, 3, 3])
-    phase = np.array([0, 0, 1, 0, 1, 0, 1]) * (math.pi / 2)        # sin x = cos(x - pi/2)
+    phase = np.array([0, 0, 1, 0, 1, 0, 1]) * (math.pi / 2)  # sin x = cos(x - pi/2)
     tabs = np.empty((cells + 1, 4, 7))
     for k in range(4):
         # d^k/dt^k cos(m t - phase) = m**k cos(m t - phase + k pi/2)
@@ -184,8 +195,10 @@ class BatchSolution:
         return self.resolved
 
     def __repr__(self) -> str:
-        return (f"BatchSolution(N={len(self.count)}, postures={int(self.count[self.count > 0].sum())}, "
-                f"resolved={int(self.resolved.sum())}, continuum={int(self.continuum.sum())})")
+        return (
+            f"BatchSolution(N={len(self.count)}, postures={int(self.count[self.count > 0].sum())}, "
+            f"resolved={int(self.resolved.sum())}, continuum={int(self.continuum.sum())})"
+        )
 
 
 def _check_legs(legs: object) -> np.ndarray:
@@ -202,8 +215,9 @@ def _buffer(out: np.ndarray | None, shape: tuple[int, ...], dtype: type, name: s
     if out is None:
         return np.empty(shape, dtype=dtype)
     if out.shape != shape or out.dtype != np.dtype(dtype) or not out.flags.c_contiguous:
-        raise ValueError(f"{name} must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, "
-                         f"got {out.dtype} {out.shape}")
+        raise ValueError(
+            f"{name} must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, got {out.dtype} {out.shape}"
+        )
     return out
 
 
@@ -228,25 +242,50 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
         count[i] = CONTINUUM if exact is None else exact
 
 
-def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, out: BatchSolution | None,
-         count: np.ndarray | None, exact: bool = True) -> BatchSolution:
+def _run(
+    arr: np.ndarray,
+    geometry: Geometry,
+    store: bool,
+    workers: int | None,
+    out: BatchSolution | None,
+    count: np.ndarray | None,
+    exact: bool = True,
+) -> BatchSolution:
     model = _model(geometry)
     points, tabs = _tables(GRID)
     n = len(arr)
     shape = (n, MAX_POSTURES) if store else (0, MAX_POSTURES)
     old = out if out is not None else BatchSolution(*[None] * 10)
     out = BatchSolution(
-        arr, _buffer(old.count if count is None else count, (n,), np.int64, "out.count"),
+        arr,
+        _buffer(old.count if count is None else count, (n,), np.int64, "out.count"),
         *[_buffer(getattr(old, k), shape, float, f"out.{k}") for k in ("alpha", "theta_a", "theta_b", "theta_c")],
-        _buffer(old.platform, shape + (3,), complex, "out.platform"), _buffer(old.residual, shape, float, "out.residual"),
-        _buffer(old.resolved, (n,), bool, "out.resolved"), _buffer(old.continuum, (n,), bool, "out.continuum"))
+        _buffer(old.platform, shape + (3,), complex, "out.platform"),
+        _buffer(old.residual, shape, float, "out.residual"),
+        _buffer(old.resolved, (n,), bool, "out.resolved"),
+        _buffer(old.continuum, (n,), bool, "out.continuum"),
+    )
     posture_arrays = (out.alpha, out.theta_a, out.theta_b, out.theta_c, out.platform, out.residual)
 
     def run_rows(rows: slice) -> None:
         # Row slices of C-contiguous arrays stay C-contiguous: one compiled signature for all.
-        solve_kernel(arr[rows], model.trig, model.first, model.second, tabs, points, model.p, model.d, model.base,
-                     SUBDIVIDE, MAX_DEPTH, store, out.count[rows],
-                     *[a[rows] if store else a for a in posture_arrays], out.resolved[rows])
+        solve_kernel(
+            arr[rows],
+            model.trig,
+            model.first,
+            model.second,
+            tabs,
+            points,
+            model.p,
+            model.d,
+            model.base,
+            SUBDIVIDE,
+            MAX_DEPTH,
+            store,
+            out.count[rows],
+            *[a[rows] if store else a for a in posture_arrays],
+            out.resolved[rows],
+        )
 
     threads = min(max(1, workers or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
     if threads <= 1:
@@ -261,8 +300,9 @@ def _run(arr: np.ndarray, geometry: Geometry, store: bool, workers: int | None, 
     return out
 
 
-def solve_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
-                out: BatchSolution | None = None) -> BatchSolution:
+def solve_batch(
+    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: BatchSolution | None = None
+) -> BatchSolution:
     """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``), with exact counts.
 
     Parameters
@@ -294,8 +334,9 @@ def solve_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: i
     return _run(_check_legs(legs), geometry, True, workers, out, None)
 
 
-def count_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
-                out: np.ndarray | None = None) -> np.ndarray:
+def count_batch(
+    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: np.ndarray | None = None
+) -> np.ndarray:
     """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
 
     :data:`CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
@@ -312,8 +353,14 @@ def count_batch(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: i
     return _run(_check_legs(legs), geometry, False, workers, None, out).count
 
 
-def count_batch_resolved(legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None,
-                         out: np.ndarray | None = None, exact: bool = True) -> tuple[np.ndarray, np.ndarray]:
+def count_batch_resolved(
+    legs: object,
+    geometry: Geometry = PAPER_GEOMETRY,
+    *,
+    workers: int | None = None,
+    out: np.ndarray | None = None,
+    exact: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
     """``(count, resolved)``: :func:`count_batch` and which rows were re-solved exactly.
 
     ``exact=False`` skips the re-solve: ``count`` is then the kernel's own on

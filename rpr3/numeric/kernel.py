@@ -29,6 +29,7 @@ Examples
 >>> solve_batch([[2, 3.5, 2.5]]).count.tolist()
 [2]
 """
+
 from __future__ import annotations
 
 import math
@@ -67,8 +68,9 @@ _DOUBLE = 64.0 * _EPS
 _NEAR = 1e-9
 #: Largest error bound ``tol`` on the computed ``F, F', F'', F'''`` (unit amplitude)
 #: that is trusted: 10 times below :data:`_NEAR`, so no extremum test that passes
-#: can be decided by rounding (the bound is pessimistic: typically 1e-12 .. 1e-11).  A larger ``tol`` (cancellation in the coefficients,
-#: or ``F = 0`` identically: a continuum) flags the triple.
+#: can be decided by rounding (the bound is pessimistic: typically 1e-12 .. 1e-11).
+#: A larger ``tol`` (cancellation in the coefficients, or ``F = 0`` identically:
+#: a continuum) flags the triple.
 _COND = 1e-10
 
 
@@ -84,8 +86,7 @@ def _eval4(c, th):
     d1 = c[2] * cs - c[1] * sn
     d2 = c[4] * c2 - c[3] * s2
     d3 = c[6] * c3 - c[5] * s3
-    return (c[0] + h1 + h2 + h3, d1 + 2.0 * d2 + 3.0 * d3,
-            -(h1 + 4.0 * h2 + 9.0 * h3), -(d1 + 8.0 * d2 + 27.0 * d3))
+    return (c[0] + h1 + h2 + h3, d1 + 2.0 * d2 + 3.0 * d3, -(h1 + 4.0 * h2 + 9.0 * h3), -(d1 + 8.0 * d2 + 27.0 * d3))
 
 
 @njit(**_HELPER)
@@ -132,7 +133,7 @@ def _zero(c, lo, hi, flo, fhi, order, th):
             step = 2.0 * f * df / den
             nxt = th - step
             if lo <= nxt <= hi:
-                if abs(step) <= 1e-6:       # cubic convergence: the error is now ~1e-18
+                if abs(step) <= 1e-6:  # cubic convergence: the error is now ~1e-18
                     return nxt
                 th = nxt
                 continue
@@ -150,7 +151,12 @@ def _dot(c, tabs, col, k):
     return acc
 
 
-@njit(types.Tuple((_i64, _i64, types.boolean))(_vec, _f64, _f64, _f64, _f64, _f64, _ends, _ends, _vec, _i64, _mat, _i64, _f64), **_HELPER)
+@njit(
+    types.Tuple((_i64, _i64, types.boolean))(
+        _vec, _f64, _f64, _f64, _f64, _f64, _ends, _ends, _vec, _i64, _mat, _i64, _f64
+    ),
+    **_HELPER,
+)
 def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
     """Settle one cell with local bounds; ``g0, g1`` are ``F..F'''`` at its ends.
 
@@ -173,7 +179,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
     monotone = (not cD) and sD > 0.5 * h2 * m3
     one_extremum = cD and sD > h2 * h / 6.0 * B4
     if unsure:
-        pass                                        # no certificate: subdivide (and flag)
+        pass  # no certificate: subdivide (and flag)
     elif cF:
         if monotone or one_extremum or sF > h2 * h / 6.0 * m3:
             if nr < MAX_ROOTS:
@@ -185,7 +191,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, roots, nr, stack, ns, depth):
         if one_extremum:
             at = _zero(c, lo, hi, D0, D1, 1, _hermite_start(lo, hi, D0, D1, g0[2], g1[2]))
             fe = _eval4(c, at)[0]
-            if abs(fe) <= _DOUBLE:                  # F touches zero: a double root
+            if abs(fe) <= _DOUBLE:  # F touches zero: a double root
                 if nr < MAX_ROOTS:
                     roots[nr] = at
                 return nr + 1, ns, True
@@ -230,13 +236,20 @@ def _roots(c, tol, tabs, points, subdivide, max_depth, roots, stack, Fg):
         cF = (F0 >= 0.0) != (F1 >= 0.0)
         sF = abs(F0) + abs(F1)
         if not cF and sF > room2:
-            continue                                # no room for two roots: most cells end here
+            continue  # no room for two roots: most cells end here
         D0, D1 = _dot(c, tabs, col, 1), _dot(c, tabs, col + 1, 1)
         monotone = ((D0 >= 0.0) == (D1 >= 0.0)) and abs(D0) + abs(D1) > flat_d and min(abs(D0), abs(D1)) > tol
         if cF and (monotone or sF > room3):
             if nr < MAX_ROOTS:
-                roots[nr] = _zero(c, points[col], points[col + 1], F0, F1, 0,
-                                  _hermite_start(points[col], points[col + 1], F0, F1, D0, D1))
+                roots[nr] = _zero(
+                    c,
+                    points[col],
+                    points[col + 1],
+                    F0,
+                    F1,
+                    0,
+                    _hermite_start(points[col], points[col + 1], F0, F1, D0, D1),
+                )
             nr += 1
         elif cF or not monotone:
             g0 = (F0, D0, _dot(c, tabs, col, 2), _dot(c, tabs, col, 3))
@@ -278,7 +291,7 @@ def _dedupe(roots, nr):
     two_pi = 2.0 * math.pi
     for k in range(nr):
         roots[k] = roots[k] % two_pi
-    for k in range(1, nr):                          # insertion sort: nr <= 16
+    for k in range(1, nr):  # insertion sort: nr <= 16
         x, j = roots[k], k - 1
         while j >= 0 and roots[j] > x:
             roots[j + 1] = roots[j]
@@ -360,7 +373,7 @@ def _postures(theta, s, p, d):
     P, r = (P0, r0) if abs(P0) >= abs(P1) else (P1, r1)
     if abs(P) == 0.0:
         return 0, True, 0j, w, math.inf, 0j, w, math.inf
-    foot = (r / (2.0 * abs(P) ** 2)) * P                     # nearest point of the line Re(conj(z) P) = r / 2
+    foot = (r / (2.0 * abs(P) ** 2)) * P  # nearest point of the line Re(conj(z) P) = r / 2
     reach = s[0] * s[0] - abs(foot) ** 2
     if reach < -1e-9 * s[0] * s[0]:
         return 0, True, 0j, w, math.inf, 0j, w, math.inf
@@ -374,7 +387,8 @@ def _postures(theta, s, p, d):
 
 @njit(types.boolean(_f64, types.complex128, _vec, types.complex128[::1], _i64, _f64), **_HELPER)
 def _seen(a, z, keep_a, keep_z, m, scale):
-    for j in range(m):
+    # An explicit loop: numba compiles no generator inside any().
+    for j in range(m):  # noqa: SIM110
         if abs(keep_a[j] - a) < 1e-6 and abs(keep_z[j] - z) < 1e-8 * scale:
             return True
     return False
@@ -413,8 +427,28 @@ def _coefficients(s, trig, first, second, c):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide, max_depth, store,
-                 count, alpha, theta_a, theta_b, theta_c, platform, residual, flagged):
+def solve_kernel(
+    legs,
+    trig,
+    first,
+    second,
+    tabs,
+    points,
+    p,
+    d,
+    base,
+    subdivide,
+    max_depth,
+    store,
+    count,
+    alpha,
+    theta_a,
+    theta_b,
+    theta_c,
+    platform,
+    residual,
+    flagged,
+):
     """Fill the output arrays, one row per leg triple.
 
     ``trig[m, j]`` maps leg monomial ``m = ext[first[m]] * ext[second[m]]``,
@@ -452,7 +486,7 @@ def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide,
             for k in range(nr):
                 found, dependent, z1, w1, r1, z2, w2, r2 = _postures(roots[k], s, p, d)
                 if dependent:
-                    flag = True                    # t (nearly) fails to separate: 0, 1 or 2 postures, by rounding
+                    flag = True  # t (nearly) fails to separate: 0, 1 or 2 postures, by rounding
                 for q in range(found):
                     z, w, res = (z1, w1, r1) if q == 0 else (z2, w2, r2)
                     if not res <= _POSTURE_OK or m == MAX_ROOTS:
@@ -460,10 +494,15 @@ def solve_kernel(legs, trig, first, second, tabs, points, p, d, base, subdivide,
                         continue
                     a = math.degrees(math.atan2(w.imag, w.real))
                     if _seen(a, z, keep_a, keep_z, m, s[0]):
-                        continue                   # the dependent branch met a posture twice
-                    j = m - 1                      # insertion by alpha
+                        continue  # the dependent branch met a posture twice
+                    j = m - 1  # insertion by alpha
                     while j >= 0 and keep_a[j] > a:
-                        keep_a[j + 1], keep_z[j + 1], keep_w[j + 1], keep_r[j + 1] = keep_a[j], keep_z[j], keep_w[j], keep_r[j]
+                        keep_a[j + 1], keep_z[j + 1], keep_w[j + 1], keep_r[j + 1] = (
+                            keep_a[j],
+                            keep_z[j],
+                            keep_w[j],
+                            keep_r[j],
+                        )
                         j -= 1
                     keep_a[j + 1], keep_z[j + 1], keep_w[j + 1], keep_r[j + 1] = a, z, w, res
                     m += 1

@@ -7,6 +7,7 @@ samples it with :func:`rpr3.numeric.batch.count_batch_resolved` (exact counts:
 the samples the fast kernel doubts are re-solved exactly);
 :func:`rpr3.plot.maps.assembly_mode_map` draws it.
 """
+
 from __future__ import annotations
 
 import math
@@ -14,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.geometry import PAPER_GEOMETRY, Geometry  # noqa: F401  (PAPER_GEOMETRY: the doctests use it)
 from .batch import CONTINUUM, count_batch_resolved
-from ..core.geometry import Geometry, PAPER_GEOMETRY
 
 __all__ = ["MAX_SAMPLES", "ModeCounts", "assembly_mode_counts"]
 
@@ -55,8 +56,9 @@ def _check(sa: float, sb_range: tuple[float, float], sc_range: tuple[float, floa
             raise ValueError(f"{name} must satisfy 0 < low < high, got ({lo!r}, {hi!r})")
 
 
-def assembly_mode_counts(geometry: Geometry, sa: float, sb_range: tuple[float, float],
-                         sc_range: tuple[float, float], n: int) -> ModeCounts:
+def assembly_mode_counts(
+    geometry: Geometry, sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int
+) -> ModeCounts:
     """The exact counts over ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
 
     Examples
