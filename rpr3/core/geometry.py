@@ -36,7 +36,7 @@ _PLATFORM_KEYS = ("a", "b", "c")
 MAX_GEOMETRY_FILE_BYTES = 4096
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Geometry:
     """Base joints ``A, B, C`` and platform joints ``a, b, c`` in Q(i).
 
@@ -68,10 +68,13 @@ class Geometry:
     b: QI
     c: QI
 
-    def __post_init__(self) -> None:
-        for name in _BASE_KEYS + _PLATFORM_KEYS:
+    # The constructor accepts anything ``gaussian`` reads, while the fields
+    # hold the converted ``QI`` values; so ``__init__`` is written out (the
+    # dataclass still generates ``__eq__``, ``__hash__`` and ``__repr__``).
+    def __init__(self, A: object, B: object, C: object, a: object, b: object, c: object) -> None:
+        for name, value in zip(_BASE_KEYS + _PLATFORM_KEYS, (A, B, C, a, b, c)):
             try:
-                object.__setattr__(self, name, gaussian(getattr(self, name)))
+                object.__setattr__(self, name, gaussian(value))
             except InputError as err:
                 raise InputError(f"joint {name}: {err}") from None
         for label, (p, q, r) in (("base", (self.A, self.B, self.C)), ("platform", (self.a, self.b, self.c))):
@@ -80,10 +83,8 @@ class Geometry:
 
     def is_collinear(self) -> tuple[bool, bool]:
         """Whether the base joints, and the platform joints, lie on one line (exactly)."""
-        return tuple(
-            ((q - p).conjugate() * (r - p)).im == 0  # type: ignore[return-value]
-            for p, q, r in (self.base, self.platform)
-        )
+        base, platform = (((q - p).conjugate() * (r - p)).im == 0 for p, q, r in (self.base, self.platform))
+        return (base, platform)
 
     @property
     def d_ab(self) -> QI:
@@ -270,4 +271,5 @@ def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:
     if getattr(values, "ndim", 1) != 1 or len(values) != 3:
         got = len(values) if getattr(values, "ndim", 1) == 1 else "an array"
         raise InputError(f"expected three leg lengths s_a s_b s_c, got {got}")
-    return tuple(positive_rational(v, f"leg s_{k}") for v, k in zip(values, "abc"))  # type: ignore[return-value]
+    s_a, s_b, s_c = (positive_rational(v, f"leg s_{k}") for v, k in zip(values, "abc"))
+    return (s_a, s_b, s_c)

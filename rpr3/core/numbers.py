@@ -19,7 +19,7 @@ import re
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Rational as _RationalABC
-from typing import Union
+from typing import SupportsComplex, SupportsFloat, SupportsIndex, Union, cast
 
 from ..errors import InputError
 
@@ -112,7 +112,7 @@ class QI:
     def __pos__(self) -> QI:
         return self
 
-    def __pow__(self, k: int) -> QI:
+    def __pow__(self, k: object) -> QI:
         if not isinstance(k, int) or isinstance(k, bool):
             return NotImplemented
         base, out = (self, QI(1)) if k >= 0 else (1 / self, QI(1))
@@ -324,14 +324,16 @@ def _numpy_scalar(value: object) -> QI:
     kind = getattr(getattr(value, "dtype", None), "kind", None)
     if getattr(value, "ndim", 1) != 0 or kind is None:
         raise InputError(f"not a number: {_short(value)}")
+    # ``value`` is a numpy scalar (numpy is not imported here): its dtype kind
+    # says which conversion protocol it supports.
     if kind in "iu":
-        return QI(int(value))  # type: ignore[call-overload]
+        return QI(int(cast(SupportsIndex, value)))
     if kind == "f":
-        if not math.isfinite(float(value)):  # type: ignore[arg-type]
+        if not math.isfinite(float(cast(SupportsFloat, value))):
             raise InputError(f"not a finite number: {value}")
         return _parse_string(str(value))
     if kind == "c":
-        return gaussian(complex(value))  # type: ignore[arg-type]
+        return gaussian(complex(cast(SupportsComplex, value)))
     raise InputError(f"not a number: {_short(value)}")
 
 
