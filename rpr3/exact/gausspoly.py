@@ -200,9 +200,9 @@ class GaussPoly:
             a, b = (a * c + b * d) / norm, (b * c - a * d) / norm
             return GaussPoly.const((a, b)), self - m.scale(a, b)
         # f conj(m) = q N + R with N = m conj(m): q is also the quotient of f by m.
-        norm = m.re * m.re + m.im * m.im
+        norm_poly = m.re * m.re + m.im * m.im
         g = self * GaussPoly(m.re, -m.im)
-        q = GaussPoly(g.re // norm, g.im // norm)
+        q = GaussPoly(g.re // norm_poly, g.im // norm_poly)
         return q, self - q * m
 
     def rem(self, m: GaussPoly) -> GaussPoly:
@@ -278,7 +278,7 @@ class GaussPoly:
         """
         n = m.degree()
         column = self.rem(m)
-        rows = [[0] * (2 * n) for _ in range(2 * n)]
+        rows: list[list[fmpq | int]] = [[0] * (2 * n) for _ in range(2 * n)]
         for k in range(n):
             # column k: self * t**k; column n + k: i * self * t**k
             for j, (a, b) in enumerate(column.coeffs()):
@@ -286,12 +286,13 @@ class GaussPoly:
                 rows[j][n + k], rows[n + j][n + k] = -b, a
             if k + 1 < n:
                 column = column.shift(1).rem(m)
-        rhs = [[0] * len(numerators) for _ in range(2 * n)]
+        rhs: list[list[fmpq | int]] = [[0] * len(numerators) for _ in range(2 * n)]
         for c, g in enumerate(numerators):
             for j, (a, b) in enumerate(g.rem(m).coeffs()):
                 rhs[j][c], rhs[n + j][c] = a, b
         try:
-            sol = fmpq_mat(rows).solve(fmpq_mat(rhs), algorithm="dixon")
+            # positional: python-flint's stub marks ``algorithm`` positional-only
+            sol = fmpq_mat(rows).solve(fmpq_mat(rhs), "dixon")
         except ZeroDivisionError:
             return None
         return [GaussPoly(fmpq_poly(col[:n]), fmpq_poly(col[n:])) for col in sol.transpose().tolist()]

@@ -109,7 +109,8 @@ class Posture:
 
     def __repr__(self) -> str:
         flag = ", singular" if self.singular else ""
-        return "Posture(theta_a={:.2f}, theta_b={:.2f}, theta_c={:.2f}, alpha={:.2f}{})".format(*self.angles, flag)
+        a, b, c, alpha = self.angles
+        return f"Posture(theta_a={a:.2f}, theta_b={b:.2f}, theta_c={c:.2f}, alpha={alpha:.2f}{flag})"
 
 
 def is_real_point(point: Sequence[complex], tol: float = 1e-9) -> bool:
@@ -307,15 +308,18 @@ def _posture(
             return None
         reported.append(r[0])
         error = max(error, r[1])
-    angles = [_normalize(a) for a in reported[:4]]
-    platform = tuple(complex(reported[4 + 2 * i], reported[5 + 2 * i]) for i in range(3))
+    theta_a, theta_b, theta_c, alpha = (_normalize(a) for a in reported[:4])
+    o_a, o_b, o_c = (complex(reported[4 + 2 * i], reported[5 + 2 * i]) for i in range(3))
     # float() of the exact upper bound may round down by half an ulp: step up once.
     radius = math.nextafter(error, math.inf) if error else 0.0
     point = tuple(_midpoint(v) for v in values)
     return Posture(
-        *angles,
-        platform=platform,
-        point=point,  # type: ignore[arg-type]
+        theta_a,
+        theta_b,
+        theta_c,
+        alpha,
+        platform=(o_a, o_b, o_c),
+        point=point,
         singular=root.multiplicity > 1,
         multiplicity=root.multiplicity,
         enclosure_radius=radius,
@@ -384,7 +388,8 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
             roots = certified_roots(shape.eliminant, prec=prec)
             ctx.prec = prec
             coords = [_acb(h) for h in shape.coordinates]
-            variety, postures = [], []
+            variety: list[tuple[complex, ...]] = []
+            postures: list[Posture | None] = []
             for root in roots:
                 values = (
                     [qi_to_acb(_horner(h, root.exact)) for h in shape.coordinates]
@@ -401,7 +406,8 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
         ctx.prec = saved
     solution.roots_certified = roots
     solution.variety = variety
-    solution.postures = sorted(postures, key=lambda p: p.angles)  # type: ignore[arg-type, return-value]
+    # the loop above only ends when every posture is settled (none is None)
+    solution.postures = sorted((p for p in postures if p is not None), key=lambda p: p.angles)
     return solution
 
 

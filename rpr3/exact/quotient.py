@@ -21,6 +21,7 @@ matrix ``M_h`` whose eigenvalues are the values of ``h`` at the points of
 from __future__ import annotations
 
 from functools import reduce
+from typing import Any
 
 import sympy
 from sympy import QQ, QQ_I, Poly
@@ -100,12 +101,12 @@ def multiplication_matrices(basis: sympy.GroebnerBasis) -> tuple[list[tuple[int,
     return mons, mats
 
 
-def _monomial_matrix(mats: list[DomainMatrix], m: tuple[int, ...], size: int, dom: object) -> DomainMatrix:
+def _monomial_matrix(mats: list[DomainMatrix], m: tuple[int, ...], size: int, dom: Any) -> DomainMatrix:
     factors = [mats[k] ** e for k, e in enumerate(m) if e]
     return reduce(lambda a, b: a * b, factors, DomainMatrix.eye(size, dom))
 
 
-def _trace_rank(mons: list[tuple[int, ...]], mats: list[DomainMatrix], dom: object) -> int:
+def _trace_rank(mons: list[tuple[int, ...]], mats: list[DomainMatrix], dom: Any) -> int:
     size = len(mons)
     mono_mats = [_monomial_matrix(mats, m, size, dom) for m in mons]
     trace = [[sum((a * b).diagonal(), dom.zero) for b in mono_mats] for a in mono_mats]

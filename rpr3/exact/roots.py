@@ -38,6 +38,7 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
+from typing import cast
 
 from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_poly, nmod_poly
 
@@ -281,16 +282,17 @@ def certified_roots(f: GaussPoly, *, circle: bool = True, prec: int = START_PREC
                 p *= 2
                 continue
             balls = [z for z, *_ in isolated]
-            flags: list[bool] | list[None] | None = [None] * len(balls)
+            flags: list[bool | None] = [None] * len(balls)
             if circle:
-                flags = _circle_flags(balls)
-                if flags is None:
+                proven = _circle_flags(balls)
+                if proven is None:
                     p *= 2
                     continue
-                if sum(flags) != expected:
+                if sum(proven) != expected:
                     raise CertificationError(
-                        f"{sum(flags)} roots proven on the unit circle, but the Cayley count is {expected}"
+                        f"{sum(proven)} roots proven on the unit circle, but the Cayley count is {expected}"
                     )
+                flags = list(proven)
             return [CertifiedRoot(z, k, flag, index, exact) for (z, k, index, exact), flag in zip(isolated, flags)]
         raise CertificationError(f"roots not isolated below {MAX_PREC} bits of precision")
     finally:
@@ -359,7 +361,10 @@ def circle_root_count(f: GaussPoly) -> int:
     P, m = cayley_real_form(f)
     count = int(m > 0)
     if P.degree() > 0:
-        count += sum(1 for z, _ in P.numer().complex_roots() if z.imag.is_zero())
+        # python-flint's stub says ``list[acb]``; fmpz_poly.complex_roots returns
+        # (root, multiplicity) pairs.
+        roots = cast("list[tuple[acb, int]]", P.numer().complex_roots())
+        count += sum(1 for z, _ in roots if z.imag.is_zero())
     return count
 
 

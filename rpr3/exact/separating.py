@@ -30,11 +30,13 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-from ..core.convert import fraction_to_fmpq, qq_i_to_fmpq_pair
+from flint import fmpq
+
+from ..core.convert import qq_i_to_fmpq_pair
 from ..core.geometry import Geometry
 from ..errors import CertificationError, NotInShapePosition
 from .gausspoly import GaussPoly
-from .sextic import exact_sextic_parts
+from .sextic import exact_sextic_parts, legs_to_fmpq
 from .shape import shape_basis_of, split_spurious
 
 __all__ = ["ShapeData", "separating_shape", "circle_eliminant", "BARRED_ORDER"]
@@ -174,7 +176,8 @@ def _radical_shape(exprs: list[Any], bases: dict[int, Any], reason: str | None) 
 def _univariate(terms: list[tuple[tuple[int, ...], Any]], last: int) -> GaussPoly:
     """``sum c t**e`` from sympy terms that involve only the last generator."""
     degree = max(m[last] for m, _ in terms)
-    coeffs = [(0, 0)] * (degree + 1)
+    zero = fmpq(0)
+    coeffs: list[tuple[fmpq, fmpq]] = [(zero, zero)] * (degree + 1)
     for m, c in terms:
         coeffs[m[last]] = qq_i_to_fmpq_pair(c)
     return GaussPoly.from_coeffs(coeffs)
@@ -218,7 +221,7 @@ def circle_eliminant(legs: Sequence[Fraction], geometry: Geometry) -> GaussPoly 
     >>> circle_eliminant((Fraction(2), Fraction(7, 2), Fraction(5, 2)), PAPER_GEOMETRY).degree()
     4
     """
-    parts = exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in legs), geometry)
+    parts = exact_sextic_parts(legs_to_fmpq(legs), geometry)
     S, D = parts.sextic, parts.d
     if S.gcd(D).degree() == 0:
         return S.monic()

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
@@ -108,7 +109,9 @@ class SexticParts:
 
 
 @lru_cache(maxsize=64)
-def _geometry_parts(geometry: Geometry) -> tuple[tuple[tuple[fmpq, fmpq], ...], tuple[tuple[fmpq, fmpq], ...]]:
+def _geometry_parts(
+    geometry: Geometry,
+) -> tuple[tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]], tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]]:
     return (
         (gaussian_parts(geometry.p_ab), gaussian_parts(geometry.p_ac)),
         (gaussian_parts(geometry.d_ab), gaussian_parts(geometry.d_ac)),
@@ -125,7 +128,13 @@ def sextic_parts(legs: Sequence[object], geometry: Geometry) -> SexticParts:
     >>> s.degree(), s.conjugate_reciprocal() == s
     (6, True)
     """
-    return exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in parse_legs(legs)), geometry)
+    return exact_sextic_parts(legs_to_fmpq(parse_legs(legs)), geometry)
+
+
+def legs_to_fmpq(legs: Sequence[Fraction | int]) -> tuple[fmpq, fmpq, fmpq]:
+    """Three parsed leg lengths ``(s_a, s_b, s_c)`` as ``fmpq``, exactly."""
+    s_a, s_b, s_c = (fraction_to_fmpq(v) for v in legs)
+    return (s_a, s_b, s_c)
 
 
 @lru_cache(maxsize=64)
@@ -173,7 +182,7 @@ def exact_sextic_parts(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> Sextic
     Nx = tq_c * (ua - ub) - tq_b * (ua - uc) + x0
     Ny = tP_b * (ua - uc) - tP_c * (ua - ub) + y0
     S = Nx * Ny - tD2 * ua
-    return SexticParts(sextic=S, n_x=Nx, n_y=Ny, d=D, legs=s, p=p, d_base=d)  # type: ignore[arg-type]
+    return SexticParts(sextic=S, n_x=Nx, n_y=Ny, d=D, legs=s, p=p, d_base=d)
 
 
 def leading_coefficient(geometry: Geometry) -> QI:

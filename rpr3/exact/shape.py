@@ -40,11 +40,10 @@ from typing import Any
 
 from flint import fmpq, fmpz
 
-from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..errors import NotInShapePosition
 from .gausspoly import GaussPoly
-from .sextic import SexticParts, exact_sextic_parts
+from .sextic import SexticParts, exact_sextic_parts, legs_to_fmpq
 
 __all__ = ["NotInShapePosition", "ShapeBasis", "shape_basis", "shape_basis_of", "split_spurious"]
 
@@ -261,7 +260,7 @@ def _gi_neg(x: tuple) -> tuple:
 
 def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
     """:func:`shape_basis` from already-parsed legs (``Fraction``) and a geometry, without sympy."""
-    parts = exact_sextic_parts(tuple(fraction_to_fmpq(v) for v in legs), geometry)
+    parts = exact_sextic_parts(legs_to_fmpq(legs), geometry)
     S, Nx, Ny, D = parts.sextic, parts.n_x, parts.n_y, parts.d
     # s_a cisbar_a = -N_y/D, s_a cis_a = -N_x/(t D), cis_alpha = 1/t, modulo E.
     # The work is modulo M, a multiple of E by a unit: S (or S / S2) has far
