@@ -255,20 +255,29 @@ def _run(
     points, tabs = _tables(GRID)
     n = len(arr)
     shape = (n, MAX_POSTURES) if store else (0, MAX_POSTURES)
-    old = out if out is not None else BatchSolution(*[None] * 10)
+    given = out
+
+    def old(name: str) -> np.ndarray | None:
+        """The caller's array ``out.<name>``, or ``None`` without an ``out``."""
+        return None if given is None else getattr(given, name)
+
     out = BatchSolution(
         arr,
-        _buffer(old.count if count is None else count, (n,), np.int64, "out.count"),
-        *[_buffer(getattr(old, k), shape, float, f"out.{k}") for k in ("alpha", "theta_a", "theta_b", "theta_c")],
-        _buffer(old.platform, shape + (3,), complex, "out.platform"),
-        _buffer(old.residual, shape, float, "out.residual"),
-        _buffer(old.resolved, (n,), bool, "out.resolved"),
-        _buffer(old.continuum, (n,), bool, "out.continuum"),
+        _buffer(old("count") if count is None else count, (n,), np.int64, "out.count"),
+        _buffer(old("alpha"), shape, float, "out.alpha"),
+        _buffer(old("theta_a"), shape, float, "out.theta_a"),
+        _buffer(old("theta_b"), shape, float, "out.theta_b"),
+        _buffer(old("theta_c"), shape, float, "out.theta_c"),
+        _buffer(old("platform"), shape + (3,), complex, "out.platform"),
+        _buffer(old("residual"), shape, float, "out.residual"),
+        _buffer(old("resolved"), (n,), bool, "out.resolved"),
+        _buffer(old("continuum"), (n,), bool, "out.continuum"),
     )
     posture_arrays = (out.alpha, out.theta_a, out.theta_b, out.theta_c, out.platform, out.residual)
 
     def run_rows(rows: slice) -> None:
         # Row slices of C-contiguous arrays stay C-contiguous: one compiled signature for all.
+        alpha, theta_a, theta_b, theta_c, platform, residual = (a[rows] if store else a for a in posture_arrays)
         solve_kernel(
             arr[rows],
             model.trig,
@@ -283,7 +292,12 @@ def _run(
             MAX_DEPTH,
             store,
             out.count[rows],
-            *[a[rows] if store else a for a in posture_arrays],
+            alpha,
+            theta_a,
+            theta_b,
+            theta_c,
+            platform,
+            residual,
             out.resolved[rows],
         )
 

@@ -46,7 +46,8 @@ class ModeCounts:
     continuum: np.ndarray
 
 
-def _check(sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int) -> None:
+def _check(sa: float, sb_range: tuple[float, ...], sc_range: tuple[float, ...], n: object) -> None:
+    # the ranges as the caller's iterables read them (their length is checked here), ``n`` as given
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 2 <= n <= MAX_SAMPLES:
         raise ValueError(f"n must be an integer from 2 to {MAX_SAMPLES}, got {n!r}")
     if not (math.isfinite(sa) and sa > 0):
