@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from itertools import pairwise
 
 import sympy
 from sympy import QQ, QQ_I, I, Poly, Rational
@@ -100,10 +99,9 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
 
 
 def sturm_count(P: Poly) -> int:
-    """Number of distinct real roots of the rational polynomial ``P`` (Sturm).
+    """Number of distinct real roots of the rational polynomial ``P``.
 
-    The sign changes of the Sturm sequence at ``-oo`` and ``+oo`` are read
-    from leading coefficients and degrees.
+    sympy's ``Poly.count_roots`` counts them exactly (Sturm sequences over Q).
 
     Examples
     --------
@@ -111,17 +109,7 @@ def sturm_count(P: Poly) -> int:
     >>> sturm_count(Poly((x - 1)**2 * (x**2 - 2) * (x**2 + 1), x))
     3
     """
-    if P.degree() <= 0:
-        return 0
-
-    def changes(signs: list[int]) -> int:
-        signs = [s for s in signs if s]
-        return sum(a != b for a, b in pairwise(signs))
-
-    seq = sympy.sturm(P)
-    at_plus = [sympy.sign(q.LC()) for q in seq]
-    at_minus = [sympy.sign(q.LC()) * (-1) ** q.degree() for q in seq]
-    return changes(at_minus) - changes(at_plus)
+    return int(P.count_roots()) if P.degree() > 0 else 0
 
 
 def count_circle_roots(f: Poly) -> int:
