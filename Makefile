@@ -2,7 +2,9 @@
 #
 #   make book   build the Jupyter Book into _build/html (fails on any warning
 #               or cell error)
-#   make test   make book, then pytest over tests/ and strict nbval over book/
+#   make test   strict nbval over book/ (the one execution of each notebook),
+#               pytest over tests/ and rpr3/, and the browser test over a book
+#               built from the outputs stored in the notebooks (not re-run)
 #   make bench  run benchmarks/bench.py (writes benchmarks/results.md, .json)
 #   make lint   ruff check and mypy (installed into .venv on first use; not
 #               part of `make test`)
@@ -33,7 +35,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 JB_FLAGS := --builder html -W -n --keep-going --all
 
-.PHONY: book test bench lint clean venv
+.PHONY: book book-stored test bench lint clean venv
 
 venv: $(STAMP)
 
@@ -66,10 +68,23 @@ $(STAMP): requirements.txt pyproject.toml
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . $(JB_FLAGS)
 
-# Strict nbval (outputs stored in the notebooks must match a fresh run);
-# tests/nbval_sanitize.cfg masks only output that changes from run to run.
+# `make test` executes every notebook once, in strict nbval: the outputs
+# stored in the notebooks must match a fresh run (tests/nbval_sanitize.cfg
+# masks only output that changes from run to run). The book the browser test
+# opens is built from those stored outputs (execute_notebooks: 'off' in a
+# copy of _config.yml), so it shows exactly what nbval checked. `make book`
+# stays a real build that executes every notebook.
 # pytest's exit code 5 ("no tests collected") is turned into a failure.
-test: book
+STORED_CONFIG := _build/_config.stored.yml
+
+book-stored: $(STAMP)
+	@mkdir -p _build
+	sed "s/^  execute_notebooks: force$$/  execute_notebooks: 'off'/" _config.yml > $(STORED_CONFIG)
+	@grep -q "^  execute_notebooks: 'off'$$" $(STORED_CONFIG) || \
+	  { echo "error: no 'execute_notebooks: force' line in _config.yml" >&2; exit 1; }
+	$(VENV)/bin/jupyter-book build . --config $(STORED_CONFIG) $(JB_FLAGS)
+
+test: book-stored
 	@rc=0; \
 	$(PY) -m pytest --nbval --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg --doctest-modules book/ tests/ rpr3/ || rc=$$?; \

@@ -57,7 +57,11 @@ SCREENSHOT_SECOND = [
     "book/polynomials.html",
     "book/api.html",
 ]
-TIMEOUT_MS = 20_000
+# Limits for waits on concrete events (page load, MathJax's startup promise,
+# each image's load/error event). Generous: the test shares two cores with
+# other jobs, and a limit only matters when something is really stuck.
+TIMEOUT_MS = 90_000
+EVENT_LIMIT_MS = 60_000
 
 
 def _pages() -> list[str]:
@@ -140,10 +144,10 @@ def _is_local(url: str) -> bool:
 
 
 _WAIT_MATHJAX = """
-async () => {
+async (limit) => {
   if (!window.MathJax || !window.MathJax.startup) return 'no-mathjax';
-  await window.MathJax.startup.promise;
-  return 'ok';
+  const late = new Promise(res => setTimeout(() => res('timeout'), limit));
+  return Promise.race([window.MathJax.startup.promise.then(() => 'ok'), late]);
 }
 """
 
@@ -165,13 +169,13 @@ _CHECK_MATH = r"""
 """
 
 _CHECK_MEDIA = """
-async () => {
+async (limit) => {
   const imgs = Array.from(document.images);
   for (const img of imgs) img.loading = 'eager';
   await Promise.all(imgs.map(img => img.complete ? null : new Promise(res => {
     img.addEventListener('load', res, {once: true});
     img.addEventListener('error', res, {once: true});
-    setTimeout(res, 10000);
+    setTimeout(res, limit);
   })));
   const bad = [];
   for (const img of imgs)
@@ -233,16 +237,14 @@ def test_page_is_offline_and_renders(page_path, server, browser):
             # index.html: a meta refresh to the root page; check where it lands.
             page.wait_for_url(f"**/{redirect.group(1)}")
             page.wait_for_load_state("load")
-        page.wait_for_load_state("networkidle")
 
         math = {"count": 0, "typeset": 0, "bad": []}
         if page.locator(".math").count() or "mathjax" in raw:
-            state = page.evaluate(_WAIT_MATHJAX)
+            state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
             math = page.evaluate(_CHECK_MATH)
             if math["count"] and state != "ok":
-                math["bad"].insert(0, "page has math but MathJax is not loaded")
-        media = page.evaluate(_CHECK_MEDIA)
-        page.wait_for_load_state("networkidle")
+                math["bad"].insert(0, f"page has math but MathJax did not finish: {state}")
+        media = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
 
         if page_path in _screenshot_pages():
             SHOTS.mkdir(parents=True, exist_ok=True)
@@ -270,7 +272,7 @@ def test_intro_math_is_typeset(server, browser):
     page = context.new_page()
     try:
         page.goto(f"{server}/{SCREENSHOT_FIRST}", wait_until="load")
-        assert page.evaluate(_WAIT_MATHJAX) == "ok"
+        assert page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS) == "ok"
         assert page.locator(".math mjx-container").count() >= 1
     finally:
         context.close()
