@@ -117,6 +117,11 @@ sphinx:
     mathjax_path: mathjax/tex-chtml.js
     autodoc_member_order: bysource
     autodoc_typehints: signature
+    # Readable signatures: defaults as written in the source (no
+    # `<function ...>` reprs), and constants without their (long) values.
+    autodoc_preserve_defaults: true
+    autodoc_default_options:
+      no-value: true
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     # NumPy-style "x : three positive rationals" types are prose, not class
@@ -129,4 +134,7 @@ sphinx:
     # those, and only those; references into rpr3 must resolve.
     nitpick_ignore_regex:
       - ["py:.*", "(sympy|mpmath|numpy|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json)(\\..*)?"]
-      - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf)"]
+      - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf|fmpq|fmpz|fmpq_poly|fmpz_poly|acb)"]
+      # Annotations naming rpr3 classes imported only for type checking, and
+      # a private TypeVar: the text stays, unlinked.
+      - ["py:class", "(QI|GaussPoly|rpr3\\.plot\\.style\\._F)"]

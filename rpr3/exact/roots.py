@@ -58,7 +58,7 @@ __all__ = [
 
 #: First working precision in bits; it doubles on demand.
 START_PREC = 64
-#: Precision cap: past it a question that should be decidable raises CertificationError.
+#: Precision cap; past it a question that should be decidable raises CertificationError.
 MAX_PREC = 1 << 14
 
 

@@ -158,7 +158,7 @@ class BatchSolution:
         ``count`` was re-solved by :func:`rpr3.exact.counting.exact_count`.
         Their posture columns are still the kernel's floating-point ones and
         may hold fewer or more postures than ``count`` (at a double root, say);
-        solve such a triple with :func:`rpr3.solve` if its postures matter.
+        solve such a triple with :func:`~rpr3.exact.postures.solve` if its postures matter.
     continuum : ndarray
         Booleans, shape ``(N,)``: ``count == CONTINUUM``.
     """
@@ -176,7 +176,7 @@ class BatchSolution:
 
     @property
     def flagged(self) -> np.ndarray:
-        """The triples the kernel flagged: the same as :attr:`resolved`."""
+        """The triples the kernel flagged (the same as :attr:`resolved`)."""
         return self.resolved
 
 

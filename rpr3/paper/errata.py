@@ -6,7 +6,7 @@ The printed values are read by :mod:`rpr3.paper.transcription` from their transc
 :func:`check_paper` solves the paper's two examples with
 :func:`rpr3.exact.postures.solve` (it never solves anything itself) and compares
 every printed number with the recomputed value, one category after the other
-(:data:`CATEGORIES`):
+(:data:`.CATEGORIES`):
 
 - :mod:`rpr3.paper.errata_basis`: the input data, the counts stated in words,
   the Groebner basis coefficients of Appendices A and B and their in-text copies;
@@ -26,7 +26,7 @@ Printed points are paired with the recomputed ones they stand for by
 claims.
 
 This module is the entry point; it also re-exports the names the book's chapters
-import from it (:data:`ERRATUM_KINDS`, :func:`classify_decimal`,
+import from it (:data:`.ERRATUM_KINDS`, :func:`classify_decimal`,
 :func:`classify_complex`, :func:`classify_pair`, :func:`match_printed`,
 :func:`vertex_tolerance`, :func:`drawn_platform`, :func:`check_conclusions`).
 
@@ -89,7 +89,7 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
     Returns
     -------
     PaperCheck
-        Every :class:`Check` in the order of :data:`CATEGORIES`.
+        Every :class:`Check` in the order of :data:`.CATEGORIES`.
 
     Examples
     --------

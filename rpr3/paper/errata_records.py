@@ -8,7 +8,7 @@ from .errata_rules import ERRATUM_KINDS
 
 __all__ = ["CATEGORIES", "Erratum", "Check", "PaperCheck"]
 
-#: The categories of printed values, in the order :func:`check_paper` checks them.
+#: The categories of printed values, in the order :func:`.check_paper` checks them.
 CATEGORIES = (
     "input data",
     "counts stated in words",
@@ -41,11 +41,11 @@ class Erratum:
     recomputed : str
         The recomputed value at the paper's precision (exact for coefficients).
     kind : str
-        One of :data:`ERRATUM_KINDS`.
+        One of :data:`.ERRATUM_KINDS`.
     evidence : str
         A short sentence, built from numbers, that supports the verdict.
     category : str
-        One of :data:`CATEGORIES`.
+        One of :data:`.CATEGORIES`.
     """
 
     where: str
@@ -56,7 +56,7 @@ class Erratum:
     category: str = ""
 
     def to_dict(self) -> dict[str, str]:
-        """The JSON form written by :func:`write_errata`."""
+        """The JSON form written by :func:`.write_errata`."""
         return asdict(self)
 
 
@@ -90,12 +90,12 @@ class Check:
 
 @dataclass
 class PaperCheck:
-    """Every comparison :func:`check_paper` made, and the solutions it used.
+    """Every comparison :func:`.check_paper` made, and the solutions it used.
 
     Attributes
     ----------
     checks : list of Check
-        In the order of :data:`CATEGORIES`, then of the paper.
+        In the order of :data:`.CATEGORIES`, then of the paper.
     solutions : dict
         ``{"example1": Solution, "example2": Solution}`` from :func:`rpr3.exact.postures.solve`.
     """
@@ -116,6 +116,6 @@ class PaperCheck:
         return out
 
     def kinds(self) -> dict[str, int]:
-        """Number of errata of each kind, every kind of :data:`ERRATUM_KINDS` listed."""
+        """Number of errata of each kind, every kind of :data:`.ERRATUM_KINDS` listed."""
         return {k: sum(e.kind == k for e in self.errata) for k in ERRATUM_KINDS}
 

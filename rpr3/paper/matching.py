@@ -86,8 +86,8 @@ def match_printed(printed: Sequence[Any], candidates: Sequence[Any],
         ``score(printed_point, candidate)``, smaller is better.  By default
         points are sequences of printed complex numbers and of recomputed
         ones: the fewer coordinates that disagree at the paper's rounding
-        (:func:`classify_complex`), then the smaller distance, wins.  For
-        angles use :func:`posture_distance`.
+        (:func:`~rpr3.paper.errata_rules.classify_complex`), then the smaller distance, wins.  For
+        angles use :func:`.posture_distance`.
 
     Returns
     -------

@@ -25,7 +25,7 @@ from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
 __all__ = ["ROOT_STYLES", "CIRCLE_SCALE_IN", "power_of_a_point_figure", "unit_circle_roots_figure"]
 
-#: Marker styles of successive root sets: black circles, then gray squares
+#: Marker styles of successive root sets; black circles, then gray squares
 #: (Fig. 2), then further shapes for more sets.
 ROOT_STYLES: tuple[dict[str, Any], ...] = (
     {"marker": "o", "color": "black", "markeredgecolor": "black"},
@@ -37,7 +37,7 @@ ROOT_STYLES: tuple[dict[str, Any], ...] = (
 )
 ROOT_MARKERSIZE = 5.0
 
-#: Inches per world unit: the paper draws Figs. 1-2 at 2 cm per unit.
+#: Inches per world unit; the paper draws Figs. 1-2 at 2 cm per unit.
 CIRCLE_SCALE_IN = 0.75
 
 

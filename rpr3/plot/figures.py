@@ -3,13 +3,13 @@
 A facade kept for callers written before the split; new code imports from the
 module that holds each builder:
 
-- :mod:`rpr3.plot.style`: :data:`PAPER_STYLE` and :func:`save_svg`;
+- :mod:`rpr3.plot.style`: :data:`.PAPER_STYLE` and :func:`save_svg`;
 - :mod:`rpr3.plot.circle`: :func:`power_of_a_point_figure` (Fig. 1) and
   :func:`unit_circle_roots_figure` (Fig. 2);
 - :mod:`rpr3.plot.postures`: :func:`posture_axes` and :func:`postures_figure`
   (Figs. 3 and 4);
 - :mod:`rpr3.plot.modemap_figure`: :func:`assembly_mode_map_figure`,
-  :data:`COUNT_COLORS`, :data:`MAX_REAL_POSTURES`.
+  :data:`.COUNT_COLORS`, :data:`.MAX_REAL_POSTURES`.
 
 Examples
 --------

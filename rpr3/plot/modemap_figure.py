@@ -1,7 +1,7 @@
 """The assembly-mode map: the number of real postures over a grid of ``(s_b, s_c)``.
 
 :func:`assembly_mode_map_figure` draws counts computed elsewhere (e.g. by
-:mod:`rpr3.numeric.modemap`) in the fixed colours :data:`COUNT_COLORS`.
+:mod:`rpr3.numeric.modemap`) in the fixed colours :data:`.COUNT_COLORS`.
 """
 from __future__ import annotations
 
@@ -76,7 +76,7 @@ def assembly_mode_map_figure(
     ``s_c = np.linspace(*sc_range, counts.shape[0])[i]`` (the layout of
     ``np.meshgrid(sb, sc)``); each sample is the centre of its pixel.  The
     colour legend is a discrete colour bar listing every count 0 to 6, in the
-    fixed colours :data:`COUNT_COLORS`, whether or not a count occurs, so that
+    fixed colours :data:`.COUNT_COLORS`, whether or not a count occurs, so that
     maps for different ``s_a`` read alike.
 
     Parameters
