@@ -115,6 +115,9 @@ sphinx:
     # Markdown that cells display (tables, math) is parsed as MyST, as the chapters write it.
     nb_render_markdown_format: myst
     mathjax_path: mathjax/tex-chtml.js
+    # The book's own static files: layout CSS and the offline explorer.
+    html_static_path: ["book/_static"]
+    html_css_files: ["rpr3-book.css"]
     autodoc_member_order: bysource
     autodoc_typehints: signature
     # Readable signatures: defaults as written in the source (no

@@ -13,7 +13,11 @@ The book must work with no network at all. For each page in ``_build/html``
   has a non-empty box, and every ``<svg>`` inside a figure or cell output has
   a non-empty box.
 
-Screenshots of the intro and one other page go to ``_build/screenshots/``.
+At 1280 px nothing in a page's main column scrolls sideways (code, tables,
+display math, cell outputs). At 390 px (a phone) the page itself does not
+scroll sideways and every figure spans the column. Full-page screenshots of
+every page at both widths go to ``_build/screenshots/`` (``NAME-1280.png``,
+``NAME-390.png``).
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -49,14 +53,8 @@ CHROMIUM_ARGS = [
 ]
 LOCAL_HOSTS = {"127.0.0.1", "localhost"}
 HARMLESS_SCHEMES = {"data", "blob", "about"}
-# Pages to photograph: the intro, and the first of the others that exists.
 SCREENSHOT_FIRST = "book/intro.html"
-SCREENSHOT_SECOND = [
-    "book/example1.html",
-    "book/inversion.html",
-    "book/polynomials.html",
-    "book/api.html",
-]
+WIDE, PHONE = 1280, 390
 # Limits for waits on concrete events (page load, MathJax's startup promise,
 # each image's load/error event). Generous: the test shares two cores with
 # other jobs, and a limit only matters when something is really stuck.
@@ -79,13 +77,10 @@ PAGES = _pages()
 NO_BUILD = "no built book in _build/html: run `make book` first"
 
 
-def _screenshot_pages() -> set[str]:
-    pages = {SCREENSHOT_FIRST}
-    for name in SCREENSHOT_SECOND:
-        if name in PAGES:
-            pages.add(name)
-            break
-    return pages
+def _shot(page, page_path: str, width: int) -> None:
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    name = page_path.replace("/", "_").removesuffix(".html") + f"-{width}.png"
+    page.screenshot(path=str(SHOTS / name), full_page=True)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -195,13 +190,47 @@ async (limit) => {
 }
 """
 
+# Elements of the main column that would scroll sideways (1 px of slack for
+# sub-pixel rounding).
+_CHECK_OVERFLOW = """
+() => {
+  const sel = 'main pre, main table, main div.math, main mjx-container[display="true"], '
+            + 'main .cell_output, main .output, main figure';
+  const bad = [];
+  for (const el of document.querySelectorAll(sel)) {
+    if (el.scrollWidth > el.clientWidth + 1) {
+      const what = (el.innerText || el.tagName).trim().replace(/\\s+/g, ' ').slice(0, 60);
+      bad.push(`scrolls sideways (${el.scrollWidth} > ${el.clientWidth} px): ${el.tagName.toLowerCase()} "${what}"`);
+    }
+  }
+  return bad;
+}
+"""
+
+# At phone width: the page does not scroll sideways, and each figure image is
+# as wide as the column it sits in (to 2 px).
+_CHECK_PHONE = """
+() => {
+  const bad = [];
+  const doc = document.documentElement;
+  if (doc.scrollWidth > window.innerWidth + 1)
+    bad.push(`page scrolls sideways: ${doc.scrollWidth} > ${window.innerWidth} px`);
+  for (const img of document.querySelectorAll('main figure img')) {
+    const column = img.closest('figure').getBoundingClientRect().width;
+    const w = img.getBoundingClientRect().width;
+    if (w < column - 2) bad.push(`figure narrower than the column (${w} < ${column} px): ${img.getAttribute('src')}`);
+  }
+  return bad;
+}
+"""
+
 
 @pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
 def test_page_is_offline_and_renders(page_path, server, browser):
     if page_path is None:
         pytest.fail(NO_BUILD)
 
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    context = browser.new_context(viewport={"width": WIDE, "height": 900})
     page = context.new_page()
     page.set_default_timeout(TIMEOUT_MS)
     external: list[str] = []
@@ -245,11 +274,8 @@ def test_page_is_offline_and_renders(page_path, server, browser):
             if math["count"] and state != "ok":
                 math["bad"].insert(0, f"page has math but MathJax did not finish: {state}")
         media = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
-
-        if page_path in _screenshot_pages():
-            SHOTS.mkdir(parents=True, exist_ok=True)
-            name = page_path.replace("/", "_").removesuffix(".html") + ".png"
-            page.screenshot(path=str(SHOTS / name), full_page=True)
+        overflow = page.evaluate(_CHECK_OVERFLOW)
+        _shot(page, page_path, WIDE)
     finally:
         context.close()
 
@@ -257,10 +283,35 @@ def test_page_is_offline_and_renders(page_path, server, browser):
     problems += [f"request leaves the machine: {u}" for u in sorted(set(external))]
     problems += [f"local request failed: {f}" for f in failed]
     problems += [f"JavaScript error: {e}" for e in js_errors]
-    problems += math["bad"] + media["bad"]
+    problems += math["bad"] + media["bad"] + overflow
     assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
     if math["count"]:
         assert math["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+
+
+@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
+def test_page_fits_a_phone(page_path, server, browser):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    context = browser.new_context(viewport={"width": PHONE, "height": 844}, device_scale_factor=1)
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    try:
+        page.goto(f"{server}/{page_path}", wait_until="load")
+        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
+        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
+        if redirect:
+            page.wait_for_url(f"**/{redirect.group(1)}")
+            page.wait_for_load_state("load")
+        if page.locator(".math").count():
+            page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
+        page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+        bad = page.evaluate(_CHECK_PHONE)
+        _shot(page, page_path, PHONE)
+    finally:
+        context.close()
+    assert not bad, f"{page_path} at {PHONE} px:\n  " + "\n  ".join(bad)
 
 
 def test_intro_math_is_typeset(server, browser):

@@ -81,7 +81,8 @@ def test_latex_in_lex_order_with_gaussian_coefficients():
         r"+3 {\overline{\operatorname{cis}}_{\alpha}}",
     ]
     assert latex(0) == "0"
-    assert latex_aligned("g", poly, per_line=2).count(r"&\quad") == 1
+    assert latex_aligned("g", poly).count(r"&\quad") == 0
+    assert latex_aligned("g", poly, max_width=8).count(r"&\quad") == 2
 
 
 def test_markdown_table_takes_cells_as_they_are_by_default():

@@ -46,6 +46,7 @@ __all__ = [
     "latex_terms",
     "latex",
     "latex_aligned",
+    "latex_width",
     "myst_markup",
     "markdown_table",
 ]
@@ -233,26 +234,63 @@ def latex(poly: sympy.Expr | sympy.Poly) -> str:
     return terms[0] + "".join(" " + _spaced(t) for t in terms[1:])
 
 
-def latex_aligned(lhs: str, poly: sympy.Expr | sympy.Poly, per_line: int = 1) -> str:
-    r"""``lhs = poly`` as a LaTeX ``aligned`` block, ``per_line`` terms a line after the first.
+_FRAC = re.compile(r"\\frac\{([^{}]*)\}\{([^{}]*)\}")
+_SCRIPT = re.compile(r"\^\{?[0-9]+\}?")
+_COMMAND = re.compile(r"\\(left|right|operatorname|overline|mathrm|quad)\b")
+_GREEK = re.compile(r"\\[a-zA-Z]+")
 
-    The layout of the paper's appendices, which keeps long Gaussian-rational
-    coefficients readable.
+
+def latex_width(term: str) -> int:
+    r"""Rough rendered width of a LaTeX term, in characters of body text.
+
+    A fraction counts as its wider part, an exponent as one character, a
+    Greek letter as one; spacing, braces and layout commands count nothing.
+    Good enough to break polynomials into lines of similar length.
+
+    Examples
+    --------
+    >>> latex_width(r"+\left(-\frac{14080}{2017} + \frac{2880}{2017} \mathrm{i}\right) x^{3}")
+    17
+    >>> latex_width(r"{\overline{\operatorname{cis}}_{\alpha}}")
+    4
+    """
+    while _FRAC.search(term):
+        term = _FRAC.sub(lambda m: max(m.group(1), m.group(2), key=len), term)
+    term = _SCRIPT.sub("^", _COMMAND.sub("", term))
+    term = _GREEK.sub("a", term)
+    return sum(1 for ch in term if not ch.isspace() and ch not in "{}_&")
+
+
+def latex_aligned(lhs: str, poly: sympy.Expr | sympy.Poly, max_width: int = 40) -> str:
+    r"""``lhs = poly`` as a LaTeX ``aligned`` block, lines about ``max_width`` wide.
+
+    Terms fill a line while its :func:`latex_width` stays within
+    ``max_width`` (a line holds at least one term), so every polynomial of a
+    basis is laid out alike: short ones on one line, long Gaussian-rational
+    coefficients a few terms to a line.
 
     Examples
     --------
     >>> from rpr3.core.ideal import VARIABLES
     >>> print(latex_aligned("g", VARIABLES[0] + VARIABLES[-1]))
+    \begin{aligned}g &= {\operatorname{cis}_{a}} + {\overline{\operatorname{cis}}_{\alpha}}\end{aligned}
+    >>> print(latex_aligned("g", VARIABLES[0] + VARIABLES[-1], max_width=4))
     \begin{aligned}g &= {\operatorname{cis}_{a}}\\
       &\quad + {\overline{\operatorname{cis}}_{\alpha}}\end{aligned}
     """
-    terms = latex_terms(poly)
-    lines = [terms[0]]
-    rest = terms[1:]
-    for k in range(0, len(rest), per_line):
-        chunk = rest[k:k + per_line]
-        lines.append(r"&\quad " + " ".join(_spaced(t) for t in chunk))
-    return r"\begin{aligned}" + f"{lhs} &= " + "\\\\\n  ".join(lines) + r"\end{aligned}"
+    lines: list[list[str]] = []
+    width = 0
+    for term in latex_terms(poly):
+        w = latex_width(term)
+        if lines and width + w <= max_width:
+            lines[-1].append(term)
+            width += w
+        else:
+            lines.append([term])
+            width = w
+    text = [lines[0][0] + "".join(" " + _spaced(t) for t in lines[0][1:])]
+    text += [r"&\quad " + " ".join(_spaced(t) for t in line) for line in lines[1:]]
+    return r"\begin{aligned}" + f"{lhs} &= " + "\\\\\n  ".join(text) + r"\end{aligned}"
 
 
 # --- tables and plain text ---------------------------------------------------------
