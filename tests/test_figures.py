@@ -175,7 +175,12 @@ def test_roots_markers_per_set():
     first, second = one(ax, "Example 1"), one(ax, "Example 2")
     assert len(first.get_xdata()) == 4 and len(second.get_xdata()) == 4
     assert (first.get_marker(), first.get_markerfacecolor()) == ("o", "black")
-    assert (second.get_marker(), second.get_markerfacecolor()) == ("s", "gray")
+    assert (second.get_marker(), second.get_markerfacecolor(), second.get_markeredgecolor()) == (
+        "s", "none", "gray")
+    # Nearly coincident roots of the two sets both stay visible: the first set
+    # is drawn over the second, whose hollow squares are larger.
+    assert first.get_zorder() > second.get_zorder()
+    assert second.get_markersize() > first.get_markersize()
     assert first.get_linestyle() == "None"
     np.testing.assert_allclose(first.get_xdata() + 1j * first.get_ydata(), ROOTS["Example 1"])
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["Example 1", "Example 2"]

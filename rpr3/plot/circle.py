@@ -26,10 +26,14 @@ from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 __all__ = ["ROOT_STYLES", "CIRCLE_SCALE_IN", "power_of_a_point_figure", "unit_circle_roots_figure"]
 
 #: Marker styles of successive root sets; black circles, then gray squares
-#: (Fig. 2), then further shapes for more sets.
+#: (Fig. 2), then further shapes for more sets.  The squares are hollow and a
+#: little larger, and earlier sets are drawn on top, so that roots of two sets
+#: that nearly coincide (example 1's 0.944 +- 0.329i, example 2's
+#: 0.953 +- 0.302i) both stay visible.
 ROOT_STYLES: tuple[dict[str, Any], ...] = (
     {"marker": "o", "color": "black", "markeredgecolor": "black"},
-    {"marker": "s", "color": "gray", "markeredgecolor": "gray"},
+    {"marker": "s", "color": "gray", "markerfacecolor": "none", "markeredgecolor": "gray",
+     "markersize": 7.0, "markeredgewidth": 1.2},
     {"marker": "^", "color": "white", "markeredgecolor": "black"},
     {"marker": "D", "color": "#666666", "markeredgecolor": "#666666"},
     {"marker": "v", "color": "white", "markeredgecolor": "gray"},
@@ -182,9 +186,9 @@ def unit_circle_roots_figure(root_sets: Mapping[str, Sequence[complex]]) -> Figu
                     ha="right", va="top", fontsize=LABEL_FONTSIZE)
 
     handles = []
-    for style, (name, roots) in zip(ROOT_STYLES, sets.items()):
-        (line,) = ax.plot(roots.real, roots.imag, linestyle="none", markersize=ROOT_MARKERSIZE,
-                          label=name, zorder=4, **style)
+    for k, (style, (name, roots)) in enumerate(zip(ROOT_STYLES, sets.items())):
+        (line,) = ax.plot(roots.real, roots.imag, linestyle="none", label=name,
+                          zorder=4 + len(sets) - k, **{"markersize": ROOT_MARKERSIZE, **style})
         handles.append(line)
 
     x_hi, y_hi = re1 + 0.4, im1 + 0.25  # room for the Re and Im labels
