@@ -106,6 +106,8 @@ sphinx:
       # name has dashes); it copies MathJax to _build/html/_static/mathjax at
       # the end of the build and points mathjax_path there.
       - sphinx-mathjax-offline
+      # Build facts and data downloads for book/reproducibility.md.
+      - rpr3.display.buildinfo
     numfig: true
     nitpicky: true
     # myst-nb would otherwise inject require.js and the widget manager from a CDN.

@@ -10,4 +10,7 @@ chapters:
   - file: book/example2
   - file: book/errata
   - file: book/beyond
+  # (book/singularities goes here)
+  - file: book/concordance
+  - file: book/reproducibility
   - file: book/api

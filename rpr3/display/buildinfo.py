@@ -1,0 +1,126 @@
+"""Build facts for the book's reproducibility page: a small Sphinx extension.
+
+The page must say what built it (Python, the direct dependencies, the machine,
+the commit) without storing any of that in a notebook, where it would change
+from run to run. The directive ``rpr3-build-info`` writes those facts when the
+book is built, and ``rpr3-data-downloads`` lists the package's data files as
+download links (read from wherever :mod:`rpr3.paper.transcription` keeps
+them). Enabled by naming this module in the book's ``extensions``.
+
+Examples
+--------
+>>> facts = build_facts(".")
+>>> [name for name, _ in facts][:2]
+['Python', 'Platform']
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import re
+import subprocess
+import sys
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+__all__ = ["build_facts", "direct_dependencies", "git_commit", "setup"]
+
+
+def direct_dependencies(package: str = "rpr3") -> list[tuple[str, str]]:
+    """The runtime requirements of ``package`` with their installed versions.
+
+    Examples
+    --------
+    >>> names = [name for name, _ in direct_dependencies()]
+    >>> "sympy" in names
+    True
+    """
+    try:
+        requires = metadata.requires(package) or []
+    except metadata.PackageNotFoundError:
+        return []
+    out = []
+    for req in requires:
+        if "extra ==" in req:
+            continue
+        name = re.split(r"[\s;<>=!~\[]", req, maxsplit=1)[0]
+        try:
+            version = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            version = "not installed"
+        out.append((name, version))
+    return sorted(set(out), key=lambda nv: nv[0].lower())
+
+
+def git_commit(directory: str | os.PathLike[str]) -> str:
+    """``HEAD`` of the checkout at ``directory``, with ``(modified)`` if dirty, or a note.
+
+    Examples
+    --------
+    >>> isinstance(git_commit("."), str)
+    True
+    """
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(directory), *args], capture_output=True,
+                              text=True, check=True, timeout=30).stdout.strip()
+    try:
+        commit = git("rev-parse", "HEAD")
+        dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
+    except (OSError, subprocess.SubprocessError):
+        return "not available (no git checkout)"
+    return commit + (" (modified)" if dirty else "")
+
+
+def build_facts(directory: str | os.PathLike[str]) -> list[tuple[str, str]]:
+    """What built the book: Python, platform, processor and cores, commit."""
+    return [
+        ("Python", sys.version.split()[0] + f" ({platform.python_implementation()})"),
+        ("Platform", platform.platform()),
+        ("Processor", platform.processor() or platform.machine()),
+        ("Cores", str(os.cpu_count())),
+        ("Commit", git_commit(directory)),
+    ]
+
+
+def _table(header: tuple[str, str], rows: list[tuple[str, str]]) -> list[str]:
+    lines = [".. list-table::", "   :header-rows: 1", "", f"   * - {header[0]}", f"     - {header[1]}"]
+    for a, b in rows:
+        lines += [f"   * - {a}", f"     - ``{b}``"]
+    return lines + [""]
+
+
+def setup(app: Any) -> dict[str, Any]:
+    """Register the directives ``rpr3-build-info`` and ``rpr3-data-downloads``."""
+    from docutils.statemachine import StringList
+    from sphinx.util.docutils import SphinxDirective
+
+    class BuildInfo(SphinxDirective):
+        def run(self) -> list[Any]:
+            lines = _table(("", "this build"), build_facts(self.env.srcdir))
+            lines += _table(("direct dependency", "version"), direct_dependencies())
+            return self._parse(lines)
+
+        def _parse(self, lines: list[str]) -> list[Any]:
+            from docutils import nodes
+
+            box = nodes.container()
+            self.state.nested_parse(StringList(lines, source="rpr3-build-info"), 0, box)
+            return box.children
+
+    class DataDownloads(BuildInfo):
+        def run(self) -> list[Any]:
+            from rpr3.paper.transcription import PAPER_VALUES_PATH
+
+            src = Path(self.env.srcdir).resolve()
+            lines = []
+            for path in sorted(Path(PAPER_VALUES_PATH).resolve().parent.glob("*.json")):
+                self.env.note_dependency(str(path))
+                rel = "/" + path.relative_to(src).as_posix()
+                lines.append(f"* :download:`{path.name} <{rel}>`")
+            return self._parse(lines + [""])
+
+    app.add_directive("rpr3-build-info", BuildInfo)
+    app.add_directive("rpr3-data-downloads", DataDownloads)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
