@@ -216,7 +216,8 @@ _CHECK_PHONE = """
   if (doc.scrollWidth > window.innerWidth + 1)
     bad.push(`page scrolls sideways: ${doc.scrollWidth} > ${window.innerWidth} px`);
   for (const img of document.querySelectorAll('main figure img')) {
-    const column = img.closest('figure').getBoundingClientRect().width;
+    const fig = img.closest('figure'), style = getComputedStyle(fig);
+    const column = fig.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
     const w = img.getBoundingClientRect().width;
     if (w < column - 2) bad.push(`figure narrower than the column (${w} < ${column} px): ${img.getAttribute('src')}`);
   }

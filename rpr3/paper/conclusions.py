@@ -7,16 +7,18 @@ from typing import Any, Mapping
 import sympy
 from sympy import Poly, QQ_I
 
+from ..core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS
 from ..core.ideal import VARIABLES, leading_variable
 from ..display.formatting import format_complex
 from ..exact.groebner import elimination_basis
 from ..exact.inversion import are_harmonic_conjugates, invert_unit
-from ..exact.postures import is_real_point
+from ..exact.postures import is_real_point, solve
+from ..exact.sextic import unimodular_factor
 from ..exact.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
 from .examples import APPENDIX, EXAMPLES, S_EQ, SECTION, recompute
 from .transcription import parse_printed_polynomial
 
-__all__ = ["Conclusion", "check_conclusions"]
+__all__ = ["Conclusion", "check_conclusions", "check_general_claims"]
 
 @dataclass(frozen=True)
 class Conclusion:
@@ -106,3 +108,52 @@ def check_conclusions(values: Mapping[str, Any], solutions: Mapping[str, Any] | 
                           f"1/conj({z}) = {invert_unit(z)}"))
     return out
 
+
+
+def check_general_claims() -> list[Conclusion]:
+    """The paper's claims about 3-RPR manipulators in general, each tested on one design.
+
+    The paper's conclusion says that the single-variable polynomials are self
+    reciprocal, so that their roots lie on the unit circle or on the real
+    axis (complex conjugates on the circle, harmonic conjugates on the line).
+    Its two examples share a geometry (similar right triangles) for which
+    the eliminant is real. On :data:`~rpr3.core.designs.GENERAL_GEOMETRY` the
+    eliminant is self-inversive, ``E* = u E`` with ``u != 1``, not self
+    reciprocal, and two of its inverse pairs lie off the real axis: the
+    claim does not hold in general. The introduction's "up to six
+    solutions" is met by :data:`~rpr3.core.designs.SIX_MODE_GEOMETRY`.
+
+    Returns
+    -------
+    list of Conclusion
+        The conclusion's claim (not confirmed), and the six-solution bound
+        (confirmed: six real postures).
+
+    Examples
+    --------
+    >>> [c.confirmed for c in check_general_claims()]
+    [False, True]
+    """
+    sol = solve(GENERAL_LEGS, GENERAL_GEOMETRY)
+    e = sol.eliminant
+    u = unimodular_factor(GENERAL_GEOMETRY)
+    classes = classify_roots(sol.roots)
+    off_axis = [(a, b) for a, b in classes.inversive_pairs if abs(complex(a).imag) > 1e-9]
+    holds = bool(is_self_reciprocal(e)) and not off_axis
+    pairs = "; ".join(f"{format_complex(a)} and {format_complex(b)}" for a, b in off_axis)
+    out = [Conclusion(
+        "the single-variable polynomials are self reciprocal, with roots on the unit circle or on "
+        "the real axis", "Sec. 4 (Conclusion)", holds,
+        f"base {', '.join(str(k) for k in GENERAL_GEOMETRY.base)}, platform "
+        f"{', '.join(str(k) for k in GENERAL_GEOMETRY.platform)}, legs "
+        f"{', '.join(str(s) for s in GENERAL_LEGS)}: the eliminant of degree {e.degree()} has "
+        f"non-real coefficients and satisfies E* = u E with u = {u} (self-inversive, not self "
+        f"reciprocal); {len(classes.on_circle)} roots on the circle, and the inverse pairs {pairs} "
+        f"off the real axis")]
+    six = solve(SIX_MODE_LEGS, SIX_MODE_GEOMETRY)
+    out.append(Conclusion(
+        "a 3-RPR may have up to six solutions", "Sec. 1", len(six.postures) == 6,
+        f"base {', '.join(str(k) for k in SIX_MODE_GEOMETRY.base)}, platform "
+        f"{', '.join(str(k) for k in SIX_MODE_GEOMETRY.platform)}, legs "
+        f"{', '.join(str(s) for s in SIX_MODE_LEGS)}: {six.describe()}"))
+    return out

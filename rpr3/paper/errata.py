@@ -57,6 +57,7 @@ from .tikz import drawn_platform, vertex_tolerance
 
 __all__ = [
     "ERRATUM_KINDS",
+    "RANKED_KINDS",
     "CATEGORIES",
     "Erratum",
     "Check",
@@ -71,6 +72,7 @@ __all__ = [
     "find_errata",
     "write_errata",
     "load_errata",
+    "ranked",
     "errata_to_json",
     "check_conclusions",
 ]
@@ -151,6 +153,26 @@ def errata_to_json(errata: Sequence[Erratum]) -> str:
     ]
     """
     return json.dumps([e.to_dict() for e in errata], indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+#: The order of the book's errata table: slips that change a value's digits or
+#: structure first (a typo, a sign, a swapped pair, a lost symbol), then the
+#: noise: rounding in the last digit, then strokes of a drawing.
+RANKED_KINDS = ("unexplained", "typo", "sign slip", "swapped pair", "missing symbol",
+                "rounding slip", "drawing slip")
+
+
+def ranked(errata: Sequence[Erratum]) -> list[Erratum]:
+    """``errata`` in the order of :data:`RANKED_KINDS`, the paper's order within a kind.
+
+    Examples
+    --------
+    >>> from rpr3.paper.transcription import PAPER_VALUES_PATH
+    >>> errata = ranked(load_errata(PAPER_VALUES_PATH.parent / "errata.json"))
+    >>> errata[0].kind, errata[-1].kind
+    ('typo', 'drawing slip')
+    """
+    return sorted(errata, key=lambda e: RANKED_KINDS.index(e.kind))
 
 
 def write_errata(errata: Sequence[Erratum], path: str | Path) -> Path:
