@@ -155,7 +155,7 @@ def errata_to_json(errata: Sequence[Erratum]) -> str:
     return json.dumps([e.to_dict() for e in errata], indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 
-#: The order of the book's errata table: slips that change a value's digits or
+#: The order of the book's errata table; slips that change a value's digits or
 #: structure first (a typo, a sign, a swapped pair, a lost symbol), then the
 #: noise: rounding in the last digit, then strokes of a drawing.
 RANKED_KINDS = ("unexplained", "typo", "sign slip", "swapped pair", "missing symbol",
