@@ -138,7 +138,7 @@ sphinx:
     # third-party objects (mostly from type hints) cannot resolve. Ignore
     # those, and only those; references into rpr3 must resolve.
     nitpick_ignore_regex:
-      - ["py:.*", "(sympy|mpmath|numpy|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json)(\\..*)?"]
+      - ["py:.*", "(sympy|mpmath|numpy|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json|os)(\\..*)?"]
       - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf|fmpq|fmpz|fmpq_poly|fmpz_poly|acb)"]
       # Annotations naming rpr3 classes imported only for type checking, and
       # a private TypeVar: the text stays, unlinked.

@@ -11,6 +11,7 @@ chapters:
   - file: book/errata
   - file: book/beyond
   # (book/singularities goes here)
+  - file: book/explorer
   - file: book/concordance
   - file: book/reproducibility
   - file: book/api

@@ -366,3 +366,70 @@ def test_built_files_reference_nothing_external():
         for m in _CSS_EXTERNAL.finditer(text):
             problems.append(f"{path.relative_to(HTML).as_posix()}: {text[m.start():m.start() + 120]}")
     assert not problems, "external references in the built book:\n  " + "\n  ".join(problems)
+
+
+# Leg triples the explorer is checked on: (design, legs). They avoid singular
+# configurations, and give 2 and 4 (paper's design) and 2, 4, 6 (six-mode).
+EXPLORER_CASES = [
+    ("paper", (2.0, 3.5, 2.5)),
+    ("paper", (3.5, 6.0, 7.5)),
+    ("paper", (4.0, 5.0, 6.0)),
+    ("six-mode", (15.0, 16.0, 17.0)),
+    ("six-mode", (12.0, 20.0, 25.0)),
+    ("six-mode", (10.0, 14.5, 18.0)),
+]
+
+_SET_EXPLORER = """
+([design, legs]) => {
+  const select = document.getElementById('rpr3-design');
+  if (select.value !== design) {
+    select.value = design;
+    select.dispatchEvent(new Event('change'));
+  }
+  ['a', 'b', 'c'].forEach((k, i) => {
+    const s = document.getElementById('rpr3-leg-' + k);
+    s.value = String(legs[i]);
+    s.dispatchEvent(new Event('input'));
+  });
+  return window.rpr3Explorer.state;
+}
+"""
+
+
+def test_explorer_matches_rpr3(server, browser):
+    """The explorer page, driven through its sliders, agrees with rpr3.solve."""
+    page_path = "book/explorer.html"
+    if not (HTML / page_path).is_file():
+        pytest.fail(f"{page_path} missing: run `make book` first")
+    import rpr3
+    from rpr3.display.explorer import EXPLORER_DESIGNS
+
+    context = browser.new_context(viewport={"width": WIDE, "height": 900})
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    problems = []
+    try:
+        page.goto(f"{server}/{page_path}", wait_until="load")
+        page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
+        for design, legs in EXPLORER_CASES:
+            state = page.evaluate(_SET_EXPLORER, [design, list(legs)])
+            assert state["design"] == design and state["legs"] == list(legs)
+            solution = rpr3.solve([str(s) for s in legs], EXPLORER_DESIGNS[design][1])
+            want = [complex(r) for r in solution.roots if abs(abs(complex(r)) - 1) < 1e-7]
+            got = [complex(*t) for t in state["circleRoots"]]
+            # pair each of rpr3's roots with the page's nearest one
+            got = [min(got, key=lambda z, w=w: abs(z - w)) for w in want] if len(got) == len(want) else got
+            if state["count"] != len(solution.postures):
+                problems.append(f"{design} {legs}: {state['count']} postures, rpr3 {len(solution.postures)}")
+            if len(got) != len(want) or any(abs(a - b) > 1e-9 for a, b in zip(got, want)):
+                problems.append(f"{design} {legs}: circle roots {got} != rpr3 {want}")
+            alphas = sorted(p.alpha for p in solution.postures)
+            if len(alphas) == len(state["alphas"]) and any(
+                    abs(a - b) > 1e-7 for a, b in zip(sorted(state["alphas"]), alphas)):
+                problems.append(f"{design} {legs}: alpha {state['alphas']} != rpr3 {alphas}")
+            if (design, legs) == EXPLORER_CASES[-3]:
+                _shot(page, page_path.replace(".html", "-six-modes.html"), WIDE)
+    finally:
+        context.close()
+    assert not problems, "\n".join(problems)

@@ -25,11 +25,32 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-__all__ = ["build_facts", "direct_dependencies", "git_commit", "setup"]
+__all__ = ["BOOK_TOOLS", "build_facts", "direct_dependencies", "git_commit", "installed_version",
+           "setup"]
+
+#: The distribution that installs the package ``rpr3``.
+DISTRIBUTION = "rpr3-gauss"
+#: The tools that build the book (not dependencies of the package).
+BOOK_TOOLS = ("jupyter-book", "myst-nb", "Sphinx", "sphinx-book-theme", "sphinx-proof",
+              "sphinx-mathjax-offline")
 
 
-def direct_dependencies(package: str = "rpr3") -> list[tuple[str, str]]:
-    """The runtime requirements of ``package`` with their installed versions.
+def installed_version(name: str) -> str:
+    """The installed version of distribution ``name``, or ``'not installed'``.
+
+    Examples
+    --------
+    >>> installed_version("no-such-distribution-here")
+    'not installed'
+    """
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return "not installed"
+
+
+def direct_dependencies(distribution: str = DISTRIBUTION) -> list[tuple[str, str]]:
+    """The runtime requirements of ``distribution`` with their installed versions.
 
     Examples
     --------
@@ -38,20 +59,11 @@ def direct_dependencies(package: str = "rpr3") -> list[tuple[str, str]]:
     True
     """
     try:
-        requires = metadata.requires(package) or []
+        requires = metadata.requires(distribution) or []
     except metadata.PackageNotFoundError:
         return []
-    out = []
-    for req in requires:
-        if "extra ==" in req:
-            continue
-        name = re.split(r"[\s;<>=!~\[]", req, maxsplit=1)[0]
-        try:
-            version = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            version = "not installed"
-        out.append((name, version))
-    return sorted(set(out), key=lambda nv: nv[0].lower())
+    names = {re.split(r"[\s;<>=!~\[]", req, maxsplit=1)[0] for req in requires if "extra ==" not in req}
+    return [(name, installed_version(name)) for name in sorted(names, key=str.lower)]
 
 
 def git_commit(directory: str | os.PathLike[str]) -> str:
@@ -85,9 +97,9 @@ def build_facts(directory: str | os.PathLike[str]) -> list[tuple[str, str]]:
 
 
 def _table(header: tuple[str, str], rows: list[tuple[str, str]]) -> list[str]:
-    lines = [".. list-table::", "   :header-rows: 1", "", f"   * - {header[0]}", f"     - {header[1]}"]
-    for a, b in rows:
-        lines += [f"   * - {a}", f"     - ``{b}``"]
+    """A Markdown (MyST) table; the directives are used from MyST pages."""
+    lines = [f"| {header[0]} | {header[1]} |", "|---|---|"]
+    lines += [f"| {a} | `{b}` |" for a, b in rows]
     return lines + [""]
 
 
@@ -99,7 +111,9 @@ def setup(app: Any) -> dict[str, Any]:
     class BuildInfo(SphinxDirective):
         def run(self) -> list[Any]:
             lines = _table(("", "this build"), build_facts(self.env.srcdir))
-            lines += _table(("direct dependency", "version"), direct_dependencies())
+            lines += _table(("dependency of rpr3", "version"), direct_dependencies())
+            lines += _table(("book tool", "version"),
+                            [(name, installed_version(name)) for name in BOOK_TOOLS])
             return self._parse(lines)
 
         def _parse(self, lines: list[str]) -> list[Any]:
@@ -118,7 +132,7 @@ def setup(app: Any) -> dict[str, Any]:
             for path in sorted(Path(PAPER_VALUES_PATH).resolve().parent.glob("*.json")):
                 self.env.note_dependency(str(path))
                 rel = "/" + path.relative_to(src).as_posix()
-                lines.append(f"* :download:`{path.name} <{rel}>`")
+                lines.append(f"- {{download}}`{path.name} <{rel}>`")
             return self._parse(lines + [""])
 
     app.add_directive("rpr3-build-info", BuildInfo)
