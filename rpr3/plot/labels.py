@@ -20,7 +20,7 @@ from matplotlib.axes import Axes
 
 from .style import LABEL_FONTSIZE
 
-__all__ = ["Box", "anchor", "point_label", "widest_gap_direction", "text_size", "text_box",
+__all__ = ["LABEL_CLASH", "LABEL_GAP", "Box", "anchor", "point_label", "widest_gap_direction", "text_size", "text_box",
            "boxes_overlap", "segment_hits_box", "inside_triangle", "LabelPlacer"]
 
 Box = tuple[float, float, float, float]  # x0, y0, x1, y1
@@ -150,12 +150,21 @@ def inside_triangle(p: complex, tri: Sequence[complex]) -> bool:
     return all(v > 0 for v in signs) or all(v < 0 for v in signs)
 
 
+#: Hits that coming within :data:`LABEL_GAP` of an already placed label counts for.
+LABEL_CLASH = 3
+#: Least distance between two labels (world units), so that stacked labels
+#: such as ``O_c`` just above ``A`` do not read as one.
+LABEL_GAP = 0.3
+
+
 class LabelPlacer:
     """Puts each label at the first-preferred candidate that hits the least.
 
     Obstacles are segments (legs, platform sides) and boxes (joint circles,
-    ground blocks, labels already placed); a box whose centre falls inside the
-    platform counts as a hit too.  Sizes are estimated at
+    ground blocks); a box whose centre falls inside the platform counts as a
+    hit too.  Coming within :data:`LABEL_GAP` of a label already placed
+    counts as :data:`LABEL_CLASH` hits: two labels on top of each other read
+    worse than a label crossing a line.  Sizes are estimated at
     ``rpr3.plot.postures.POSTURE_SCALE_IN``, so the choice does not depend on the renderer.
     Examples
     --------
@@ -167,6 +176,7 @@ class LabelPlacer:
     def __init__(self, platform: Sequence[complex]) -> None:
         self.segments: list[tuple[complex, complex]] = []
         self.boxes: list[Box] = []
+        self.labels: list[Box] = []
         self.platform = list(platform)
 
     def hits(self, box: Box) -> int:
@@ -174,6 +184,8 @@ class LabelPlacer:
         grown = (box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad)
         n = sum(segment_hits_box(p, q, grown) for p, q in self.segments)
         n += sum(boxes_overlap(grown, b) for b in self.boxes)
+        apart = (box[0] - LABEL_GAP, box[1] - LABEL_GAP, box[2] + LABEL_GAP, box[3] + LABEL_GAP)
+        n += LABEL_CLASH * sum(boxes_overlap(apart, b) for b in self.labels)
         centre = complex((box[0] + box[2]) / 2, (box[1] + box[3]) / 2)
         return n + inside_triangle(centre, self.platform)
 
@@ -186,5 +198,5 @@ class LabelPlacer:
             box = text_box(at, ha, va, size)
             scored.append((self.hits(box), pref, i, at, ha, va, box))
         _, _, _, at, ha, va, box = min(scored)
-        self.boxes.append(box)
+        self.labels.append(box)
         return at, ha, va, box

@@ -341,6 +341,7 @@ def postures_figure(
     postures: Sequence[Sequence[complex]],
     captions: Sequence[str] | None = None,
     ncols: int | None = None,
+    unit: float = 1.0,
 ) -> Figure:
     """Figs. 3 and 4: one panel per posture, with sub-captions below.
 
@@ -360,6 +361,12 @@ def postures_figure(
         already starts with such a letter, and wrapped to the panel width.
     ncols : int, optional
         Panels per row; defaults to 2 (as in the paper) or fewer.
+    unit : float, optional
+        Design lengths per drawing unit (default 1, the paper's scale).  A
+        design several times the paper's size is drawn with ``unit > 1`` so
+        that joints, blocks and labels keep their size relative to it and
+        the figure stays legible at page width; the grid step is then
+        ``2 * unit`` design units.
 
     Returns
     -------
@@ -370,7 +377,7 @@ def postures_figure(
     ------
     ValueError
         If there is no posture, the captions do not match the postures, or
-        ``ncols`` is not positive.
+        ``ncols`` or ``unit`` is not positive.
 
     Examples
     --------
@@ -388,6 +395,10 @@ def postures_figure(
         ncols = min(2, len(postures))
     if ncols < 1:
         raise ValueError(f"ncols must be positive, got {ncols}")
+    if not (math.isfinite(unit) and unit > 0):
+        raise ValueError(f"unit must be positive, got {unit!r}")
+    base = [complex(b) / unit for b in as_points(base, "base", 3)]
+    postures = [[complex(j) / unit for j in as_points(p, "joints", 3)] for p in postures]
     nrows = math.ceil(len(postures) / ncols)
 
     fig = Figure()
