@@ -1,11 +1,13 @@
-"""Build facts for the book's reproducibility page: a small Sphinx extension.
+"""The book's Sphinx extension: build facts, data downloads, readable signatures.
 
 The page must say what built it (Python, the direct dependencies, the machine,
 the commit) without storing any of that in a notebook, where it would change
 from run to run. The directive ``rpr3-build-info`` writes those facts when the
 book is built, and ``rpr3-data-downloads`` lists the package's data files as
 download links (read from wherever :mod:`rpr3.paper.transcription` keeps
-them). Enabled by naming this module in the book's ``extensions``.
+them). It also tidies the API reference's signatures
+(:func:`readable_signature`). Enabled by naming this module in the book's
+``extensions``.
 
 Examples
 --------
@@ -16,6 +18,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import platform
 import re
@@ -26,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["BOOK_TOOLS", "build_facts", "direct_dependencies", "git_commit", "installed_version",
-           "setup"]
+           "readable_signature", "setup"]
 
 #: The distribution that installs the package ``rpr3``.
 DISTRIBUTION = "rpr3-gauss"
@@ -96,6 +99,42 @@ def build_facts(directory: str | os.PathLike[str]) -> list[tuple[str, str]]:
     ]
 
 
+_TILDE = re.compile(r"~(?=\w+\.)")
+
+
+def readable_signature(obj: Any, signature: str) -> str:
+    """``signature`` without ``<factory>`` defaults or stray ``~`` before type names.
+
+    A dataclass field made by ``default_factory`` shows as ``= list()`` (or
+    whatever the factory is) instead of ``= <factory>``; a type that the
+    signature writes ``~package.module.Name`` (which the page would show
+    with its ``~``) is written out in full, and still links.
+
+    Examples
+    --------
+    >>> @dataclasses.dataclass
+    ... class Box:
+    ...     items: list = dataclasses.field(default_factory=list)
+    >>> readable_signature(Box, "(items: ~typing.List = <factory>)")
+    '(items: typing.List = list())'
+    """
+    if dataclasses.is_dataclass(obj):
+        for f in dataclasses.fields(obj):
+            if f.default_factory is not dataclasses.MISSING and "<factory>" in signature:
+                name = getattr(f.default_factory, "__name__", "factory")
+                signature = signature.replace("<factory>", f"{name}()", 1)
+    return _TILDE.sub("", signature)
+
+
+def _signature(app: Any, what: str, name: str, obj: Any, options: Any, signature: str | None,
+               return_annotation: str | None) -> tuple[str | None, str | None]:
+    if signature:
+        signature = readable_signature(obj, signature)
+    if return_annotation:
+        return_annotation = _TILDE.sub("", return_annotation)
+    return signature, return_annotation
+
+
 def _table(header: tuple[str, str], rows: list[tuple[str, str]]) -> list[str]:
     """A Markdown (MyST) table; the directives are used from MyST pages."""
     lines = [f"| {header[0]} | {header[1]} |", "|---|---|"]
@@ -135,6 +174,7 @@ def setup(app: Any) -> dict[str, Any]:
                 lines.append(f"- {{download}}`{path.name} <{rel}>`")
             return self._parse(lines + [""])
 
+    app.connect("autodoc-process-signature", _signature)
     app.add_directive("rpr3-build-info", BuildInfo)
     app.add_directive("rpr3-data-downloads", DataDownloads)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
