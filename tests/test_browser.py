@@ -194,8 +194,8 @@ async (limit) => {
 # sub-pixel rounding).
 _CHECK_OVERFLOW = """
 () => {
-  const sel = 'main pre, main table, main div.math, main mjx-container[display="true"], '
-            + 'main .cell_output, main .output, main figure';
+  const sel = 'main pre, main table, main .pst-scrollable-table-container, main div.math, '
+            + 'main mjx-container[display="true"], main .cell_output, main .output, main figure';
   const bad = [];
   for (const el of document.querySelectorAll(sel)) {
     if (el.scrollWidth > el.clientWidth + 1) {
