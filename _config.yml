@@ -106,6 +106,8 @@ sphinx:
       # name has dashes); it copies MathJax to _build/html/_static/mathjax at
       # the end of the build and points mathjax_path there.
       - sphinx-mathjax-offline
+      # Build facts and data downloads for book/reproducibility.md.
+      - rpr3.display.buildinfo
     numfig: true
     nitpicky: true
     # myst-nb would otherwise inject require.js and the widget manager from a CDN.
@@ -115,8 +117,16 @@ sphinx:
     # Markdown that cells display (tables, math) is parsed as MyST, as the chapters write it.
     nb_render_markdown_format: myst
     mathjax_path: mathjax/tex-chtml.js
+    # The book's own static files: layout CSS and the offline explorer.
+    html_static_path: ["book/_static"]
+    html_css_files: ["rpr3-book.css"]
     autodoc_member_order: bysource
     autodoc_typehints: signature
+    # Readable signatures: defaults as written in the source (no
+    # `<function ...>` reprs), and constants without their (long) values.
+    autodoc_preserve_defaults: true
+    autodoc_default_options:
+      no-value: true
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     # NumPy-style "x : three positive rationals" types are prose, not class
@@ -128,7 +138,7 @@ sphinx:
     # third-party objects (mostly from type hints) cannot resolve. Ignore
     # those, and only those; references into rpr3 must resolve.
     nitpick_ignore_regex:
-      - ["py:.*", "(sympy|mpmath|numpy|np|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json)(\\..*)?"]
+      - ["py:.*", "(sympy|mpmath|numpy|np|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json|os)(\\..*)?"]
       - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf)"]
       - ["py:.*", "(fmpq|fmpz|fmpq_poly|fmpz_poly|acb|arb|acb_poly|fmpz_mpoly|fmpq_mpoly|fmpz_mpoly_ctx|Figure|Axes|BinaryIO|Any|Callable)"]
       # Names in annotations that autodoc leaves unqualified (postponed evaluation);

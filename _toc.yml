@@ -10,4 +10,8 @@ chapters:
   - file: book/example2
   - file: book/errata
   - file: book/beyond
+  # (book/singularities goes here)
+  - file: book/explorer
+  - file: book/concordance
+  - file: book/reproducibility
   - file: book/api

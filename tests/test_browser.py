@@ -13,7 +13,11 @@ The book must work with no network at all. For each page in ``_build/html``
   has a non-empty box, and every ``<svg>`` inside a figure or cell output has
   a non-empty box.
 
-Screenshots of the intro and one other page go to ``_build/screenshots/``.
+At 1280 px nothing in a page's main column scrolls sideways (code, tables,
+display math, cell outputs). At 390 px (a phone) the page itself does not
+scroll sideways and every figure spans the column. Full-page screenshots of
+every page at both widths go to ``_build/screenshots/`` (``NAME-1280.png``,
+``NAME-390.png``).
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -49,15 +53,13 @@ CHROMIUM_ARGS = [
 ]
 LOCAL_HOSTS = {"127.0.0.1", "localhost"}
 HARMLESS_SCHEMES = {"data", "blob", "about"}
-# Pages to photograph: the intro, and the first of the others that exists.
 SCREENSHOT_FIRST = "book/intro.html"
-SCREENSHOT_SECOND = [
-    "book/example1.html",
-    "book/inversion.html",
-    "book/polynomials.html",
-    "book/api.html",
-]
-TIMEOUT_MS = 20_000
+WIDE, PHONE = 1280, 390
+# Limits for waits on concrete events (page load, MathJax's startup promise,
+# each image's load/error event). Generous: the test shares two cores with
+# other jobs, and a limit only matters when something is really stuck.
+TIMEOUT_MS = 90_000
+EVENT_LIMIT_MS = 60_000
 
 
 def _pages() -> list[str]:
@@ -75,13 +77,10 @@ PAGES = _pages()
 NO_BUILD = "no built book in _build/html: run `make book` first"
 
 
-def _screenshot_pages() -> set[str]:
-    pages = {SCREENSHOT_FIRST}
-    for name in SCREENSHOT_SECOND:
-        if name in PAGES:
-            pages.add(name)
-            break
-    return pages
+def _shot(page, page_path: str, width: int) -> None:
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    name = page_path.replace("/", "_").removesuffix(".html") + f"-{width}.png"
+    page.screenshot(path=str(SHOTS / name), full_page=True)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -140,10 +139,10 @@ def _is_local(url: str) -> bool:
 
 
 _WAIT_MATHJAX = """
-async () => {
+async (limit) => {
   if (!window.MathJax || !window.MathJax.startup) return 'no-mathjax';
-  await window.MathJax.startup.promise;
-  return 'ok';
+  const late = new Promise(res => setTimeout(() => res('timeout'), limit));
+  return Promise.race([window.MathJax.startup.promise.then(() => 'ok'), late]);
 }
 """
 
@@ -165,13 +164,13 @@ _CHECK_MATH = r"""
 """
 
 _CHECK_MEDIA = """
-async () => {
+async (limit) => {
   const imgs = Array.from(document.images);
   for (const img of imgs) img.loading = 'eager';
   await Promise.all(imgs.map(img => img.complete ? null : new Promise(res => {
     img.addEventListener('load', res, {once: true});
     img.addEventListener('error', res, {once: true});
-    setTimeout(res, 10000);
+    setTimeout(res, limit);
   })));
   const bad = [];
   for (const img of imgs)
@@ -191,13 +190,48 @@ async () => {
 }
 """
 
+# Elements of the main column that would scroll sideways (1 px of slack for
+# sub-pixel rounding).
+_CHECK_OVERFLOW = """
+() => {
+  const sel = 'main pre, main table, main .pst-scrollable-table-container, main div.math, '
+            + 'main mjx-container[display="true"], main .cell_output, main .output, main figure';
+  const bad = [];
+  for (const el of document.querySelectorAll(sel)) {
+    if (el.scrollWidth > el.clientWidth + 1) {
+      const what = (el.innerText || el.tagName).trim().replace(/\\s+/g, ' ').slice(0, 60);
+      bad.push(`scrolls sideways (${el.scrollWidth} > ${el.clientWidth} px): ${el.tagName.toLowerCase()} "${what}"`);
+    }
+  }
+  return bad;
+}
+"""
+
+# At phone width: the page does not scroll sideways, and each figure image is
+# as wide as the column it sits in (to 2 px).
+_CHECK_PHONE = """
+() => {
+  const bad = [];
+  const doc = document.documentElement;
+  if (doc.scrollWidth > window.innerWidth + 1)
+    bad.push(`page scrolls sideways: ${doc.scrollWidth} > ${window.innerWidth} px`);
+  for (const img of document.querySelectorAll('main figure img')) {
+    const fig = img.closest('figure'), style = getComputedStyle(fig);
+    const column = fig.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+    const w = img.getBoundingClientRect().width;
+    if (w < column - 2) bad.push(`figure narrower than the column (${w} < ${column} px): ${img.getAttribute('src')}`);
+  }
+  return bad;
+}
+"""
+
 
 @pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
 def test_page_is_offline_and_renders(page_path, server, browser):
     if page_path is None:
         pytest.fail(NO_BUILD)
 
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    context = browser.new_context(viewport={"width": WIDE, "height": 900})
     page = context.new_page()
     page.set_default_timeout(TIMEOUT_MS)
     external: list[str] = []
@@ -233,21 +267,16 @@ def test_page_is_offline_and_renders(page_path, server, browser):
             # index.html: a meta refresh to the root page; check where it lands.
             page.wait_for_url(f"**/{redirect.group(1)}")
             page.wait_for_load_state("load")
-        page.wait_for_load_state("networkidle")
 
         math = {"count": 0, "typeset": 0, "bad": []}
         if page.locator(".math").count() or "mathjax" in raw:
-            state = page.evaluate(_WAIT_MATHJAX)
+            state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
             math = page.evaluate(_CHECK_MATH)
             if math["count"] and state != "ok":
-                math["bad"].insert(0, "page has math but MathJax is not loaded")
-        media = page.evaluate(_CHECK_MEDIA)
-        page.wait_for_load_state("networkidle")
-
-        if page_path in _screenshot_pages():
-            SHOTS.mkdir(parents=True, exist_ok=True)
-            name = page_path.replace("/", "_").removesuffix(".html") + ".png"
-            page.screenshot(path=str(SHOTS / name), full_page=True)
+                math["bad"].insert(0, f"page has math but MathJax did not finish: {state}")
+        media = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+        overflow = page.evaluate(_CHECK_OVERFLOW)
+        _shot(page, page_path, WIDE)
     finally:
         context.close()
 
@@ -255,10 +284,35 @@ def test_page_is_offline_and_renders(page_path, server, browser):
     problems += [f"request leaves the machine: {u}" for u in sorted(set(external))]
     problems += [f"local request failed: {f}" for f in failed]
     problems += [f"JavaScript error: {e}" for e in js_errors]
-    problems += math["bad"] + media["bad"]
+    problems += math["bad"] + media["bad"] + overflow
     assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
     if math["count"]:
         assert math["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+
+
+@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
+def test_page_fits_a_phone(page_path, server, browser):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    context = browser.new_context(viewport={"width": PHONE, "height": 844}, device_scale_factor=1)
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    try:
+        page.goto(f"{server}/{page_path}", wait_until="load")
+        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
+        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
+        if redirect:
+            page.wait_for_url(f"**/{redirect.group(1)}")
+            page.wait_for_load_state("load")
+        if page.locator(".math").count():
+            page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
+        page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+        bad = page.evaluate(_CHECK_PHONE)
+        _shot(page, page_path, PHONE)
+    finally:
+        context.close()
+    assert not bad, f"{page_path} at {PHONE} px:\n  " + "\n  ".join(bad)
 
 
 def test_intro_math_is_typeset(server, browser):
@@ -270,7 +324,7 @@ def test_intro_math_is_typeset(server, browser):
     page = context.new_page()
     try:
         page.goto(f"{server}/{SCREENSHOT_FIRST}", wait_until="load")
-        assert page.evaluate(_WAIT_MATHJAX) == "ok"
+        assert page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS) == "ok"
         assert page.locator(".math mjx-container").count() >= 1
     finally:
         context.close()
@@ -312,3 +366,70 @@ def test_built_files_reference_nothing_external():
         for m in _CSS_EXTERNAL.finditer(text):
             problems.append(f"{path.relative_to(HTML).as_posix()}: {text[m.start():m.start() + 120]}")
     assert not problems, "external references in the built book:\n  " + "\n  ".join(problems)
+
+
+# Leg triples the explorer is checked on: (design, legs). They avoid singular
+# configurations, and give 2 and 4 (paper's design) and 2, 4, 6 (six-mode).
+EXPLORER_CASES = [
+    ("paper", (2.0, 3.5, 2.5)),
+    ("paper", (3.5, 6.0, 7.5)),
+    ("paper", (4.0, 5.0, 6.0)),
+    ("six-mode", (15.0, 16.0, 17.0)),
+    ("six-mode", (12.0, 20.0, 25.0)),
+    ("six-mode", (10.0, 14.5, 18.0)),
+]
+
+_SET_EXPLORER = """
+([design, legs]) => {
+  const select = document.getElementById('rpr3-design');
+  if (select.value !== design) {
+    select.value = design;
+    select.dispatchEvent(new Event('change'));
+  }
+  ['a', 'b', 'c'].forEach((k, i) => {
+    const s = document.getElementById('rpr3-leg-' + k);
+    s.value = String(legs[i]);
+    s.dispatchEvent(new Event('input'));
+  });
+  return window.rpr3Explorer.state;
+}
+"""
+
+
+def test_explorer_matches_rpr3(server, browser):
+    """The explorer page, driven through its sliders, agrees with rpr3.solve."""
+    page_path = "book/explorer.html"
+    if not (HTML / page_path).is_file():
+        pytest.fail(f"{page_path} missing: run `make book` first")
+    import rpr3
+    from rpr3.display.explorer import EXPLORER_DESIGNS
+
+    context = browser.new_context(viewport={"width": WIDE, "height": 900})
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    problems = []
+    try:
+        page.goto(f"{server}/{page_path}", wait_until="load")
+        page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
+        for design, legs in EXPLORER_CASES:
+            state = page.evaluate(_SET_EXPLORER, [design, list(legs)])
+            assert state["design"] == design and state["legs"] == list(legs)
+            solution = rpr3.solve([str(s) for s in legs], EXPLORER_DESIGNS[design][1])
+            want = [complex(r) for r in solution.roots if abs(abs(complex(r)) - 1) < 1e-7]
+            got = [complex(*t) for t in state["circleRoots"]]
+            # pair each of rpr3's roots with the page's nearest one
+            got = [min(got, key=lambda z, w=w: abs(z - w)) for w in want] if len(got) == len(want) else got
+            if state["count"] != len(solution.postures):
+                problems.append(f"{design} {legs}: {state['count']} postures, rpr3 {len(solution.postures)}")
+            if len(got) != len(want) or any(abs(a - b) > 1e-9 for a, b in zip(got, want)):
+                problems.append(f"{design} {legs}: circle roots {got} != rpr3 {want}")
+            alphas = sorted(p.alpha for p in solution.postures)
+            if len(alphas) == len(state["alphas"]) and any(
+                    abs(a - b) > 1e-7 for a, b in zip(sorted(state["alphas"]), alphas)):
+                problems.append(f"{design} {legs}: alpha {state['alphas']} != rpr3 {alphas}")
+            if (design, legs) == EXPLORER_CASES[-3]:
+                _shot(page, page_path.replace(".html", "-six-modes.html"), WIDE)
+    finally:
+        context.close()
+    assert not problems, "\n".join(problems)

@@ -7,7 +7,7 @@ The printed values are read by :mod:`rpr3.paper.transcription` from their transc
 :func:`check_paper` solves the paper's two examples with
 :func:`rpr3.exact.postures.solve` (it never solves anything itself) and compares
 every printed number with the recomputed value, one category after the other
-(:data:`~rpr3.paper.errata_records.CATEGORIES`):
+(:data:`.CATEGORIES`):
 
 - :mod:`rpr3.paper.errata_basis`: the input data, the counts stated in words,
   the Groebner basis coefficients of Appendices A and B and their in-text copies;
@@ -27,7 +27,7 @@ Printed points are paired with the recomputed ones they stand for by
 claims.
 
 This module is the entry point; it also re-exports the names the book's chapters
-import from it (:data:`~rpr3.paper.errata_rules.ERRATUM_KINDS`, :func:`classify_decimal`,
+import from it (:data:`.ERRATUM_KINDS`, :func:`classify_decimal`,
 :func:`classify_complex`, :func:`classify_pair`, :func:`match_printed`,
 :func:`vertex_tolerance`, :func:`drawn_platform`, :func:`check_conclusions`).
 
@@ -59,6 +59,7 @@ from .transcription import packaged_data
 
 __all__ = [
     "ERRATUM_KINDS",
+    "RANKED_KINDS",
     "CATEGORIES",
     "Erratum",
     "Check",
@@ -74,6 +75,7 @@ __all__ = [
     "ERRATA",
     "write_errata",
     "load_errata",
+    "ranked",
     "errata_to_json",
     "check_conclusions",
 ]
@@ -92,7 +94,7 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
     Returns
     -------
     PaperCheck
-        Every :class:`~rpr3.paper.errata_records.Check` in the order of :data:`~rpr3.paper.errata_records.CATEGORIES`.
+        Every :class:`Check` in the order of :data:`.CATEGORIES`.
 
     Examples
     --------
@@ -158,6 +160,25 @@ def errata_to_json(errata: Sequence[Erratum]) -> str:
 
 #: The file name of the packaged errata in ``rpr3/data`` (see :func:`~rpr3.paper.transcription.packaged_data`).
 ERRATA = "errata.json"
+
+
+#: The order of the book's errata table; slips that change a value's digits or
+#: structure first (a typo, a sign, a swapped pair, a lost symbol), then the
+#: noise: rounding in the last digit, then strokes of a drawing.
+RANKED_KINDS = ("unexplained", "typo", "sign slip", "swapped pair", "missing symbol",
+                "rounding slip", "drawing slip")
+
+
+def ranked(errata: Sequence[Erratum]) -> list[Erratum]:
+    """``errata`` in the order of :data:`RANKED_KINDS`, the paper's order within a kind.
+
+    Examples
+    --------
+    >>> errata = ranked(load_errata())
+    >>> errata[0].kind, errata[-1].kind
+    ('typo', 'drawing slip')
+    """
+    return sorted(errata, key=lambda e: RANKED_KINDS.index(e.kind))
 
 
 def write_errata(errata: Sequence[Erratum], path: str | Path) -> Path:

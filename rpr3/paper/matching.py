@@ -87,7 +87,7 @@ def match_printed(printed: Sequence[Any], candidates: Sequence[Any],
         points are sequences of printed complex numbers and of recomputed
         ones: the fewer coordinates that disagree at the paper's rounding
         (:func:`~rpr3.paper.errata_rules.classify_complex`), then the smaller distance, wins.  For
-        angles use :func:`~rpr3.paper.matching.posture_distance`.
+        angles use :func:`.posture_distance`.
 
     Returns
     -------
