@@ -1,58 +1,83 @@
-"""Cusps of the singular curve: three postures meeting in one.
+"""Cusps of the singular curve: three postures meeting in one, all of them, proven.
 
-At a fixed first leg ``s_a`` a cusp is a point ``(u_b, u_c)`` of the
-singular curve of :mod:`rpr3.exact.discriminant` where the Cayley form
-``R(tau; u_b, u_c)`` has a real root of multiplicity three, i.e. a solution
-of the square system ``R = R' = R'' = 0`` (derivatives in ``tau``).
+At a fixed first leg ``s_a`` a cusp is a point ``(u_b, u_c) = (s_b**2, s_c**2)``,
+``u_b, u_c > 0``, where the eliminant ``S(t)`` has a root of multiplicity
+exactly three on the unit circle.  We work with the real Cayley form
+``R(tau; u_b, u_c)`` of :func:`rpr3.exact.discriminant.cayley_form` (real
+roots = circle roots), in a variable ``x``: ``x = tau``, or ``x = tau**2``
+when ``R`` is even in ``tau`` (platforms similar to the base, such as the
+paper's).  A triple root of ``R`` at ``tau_0 != 0`` is a triple root of the
+polynomial ``P(x)`` at ``x_0 = tau_0**2 > 0`` and conversely; roots at
+``tau = 0`` and ``tau = oo`` of an even ``R`` have even multiplicity, never
+three.  A cusp is a real solution of the square system ``P = P' = P'' = 0``.
 
-**Finding every candidate (exact).**  With ``Delta`` the singular curve,
-``r2 = res_tau(R', R'')`` and ``r3 = res_tau(R, R'')`` (both vanish at a
-cusp), every cusp has ``u_b`` among the real roots of
-``gcd(res_uc(Delta, r2), res_uc(Delta, r3))`` and ``u_c`` among those of the
-same with ``u_b`` and ``u_c`` exchanged.  All resultants and gcds are exact
-(python-flint, over Q); the positive real roots are isolated by
-:func:`rpr3.exact.discriminant.positive_real_roots`.
+**Candidates (exact).**  With ``F`` the square-free part of ``disc_x(P)``
+(its factors involving the legs), ``r2 = res_x(P', P'')`` and
+``r3 = res_x(P, P'')``, every cusp has ``u_b`` among the positive real roots
+of ``h_b = gcd(res_uc(F, r2), res_uc(F, r3))`` and ``u_c`` among those of the
+same with the roles exchanged.  The roots are isolated exactly, so each
+candidate box ``I_b x I_c`` holds exactly one root pair ``(u_b*, u_c*)``:
+it is a cusp or not, and it is decided below.
 
-**Deciding each candidate box (proven).**  A box (product of two isolating
-intervals) is discarded when ball arithmetic (arb) shows ``Delta``, ``r2`` or
-``r3`` nonzero on it.  Otherwise a Krawczyk test on ``(R, R', R'')`` in a
-small box around a Newton-refined point proves a unique solution there, and
-``R''' != 0`` on that box proves the multiplicity is exactly three.  A box
-that is neither discarded nor proven raises
-:class:`rpr3.errors.CertificationError`: nothing is guessed.  A triple root
-at ``t = 1`` (``tau = oo``) is excluded beforehand, exactly.
+**Deciding a box (proven, ball arithmetic).**  The real ``x`` line is covered
+by two compact charts, ``|x| <= X0`` for ``P`` and ``|sigma| <= 1/X0`` for the
+reversed polynomial ``sigma**n P(1/sigma)`` (``sigma = 1/x``; a Moebius change
+keeps multiplicities; ``X0 = 13/10`` so that no special value sits on the
+seam).  Each chart is bisected; an interval is dropped as soon as ``P``,
+``P'`` or ``P''`` (coefficients enclosed over the whole box) excludes zero
+on it.  What is left are small clusters.  On each cluster hull (times the
+box) ``P'''`` must exclude zero -- so ``P''`` is monotone there and at most
+one triple root sits in the cluster, and a root there has multiplicity exactly
+three -- and a Krawczyk test on ``(P, P', P'')`` in ``(x, u_b, u_c)`` must
+prove a zero in a box whose ``(u_b, u_c)`` part lies inside the candidate box
+(so it is ``(u_b*, u_c*)``).  A box whose charts are all dropped holds no cusp.
+Anything else is retried with narrower candidate boxes and more precision, and
+if still undecided raises :class:`rpr3.errors.CertificationError`.
+
+The candidates come from the discriminant, so this proves the set of cusps
+at which the triple root is a regular solution of the system (the Krawczyk
+test needs an invertible Jacobian); at such a cusp the discriminant is locally
+reduced, ``4 p**3 + 27 q**2``.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import lru_cache
 
 import mpmath
-from flint import arb, arb_mat, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
+from flint import acb, arb, arb_mat, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError
-from .discriminant import cayley_form, positive_real_roots, singular_curve
+from .discriminant import cayley_form, positive_real_roots, refine_root
 
-__all__ = ["Cusp", "cusps", "cusp_search", "cusp_system"]
+__all__ = ["Cusp", "cusps", "cusp_polynomial"]
 
-TCTX = fmpq_mpoly_ctx.get(("tau", "ub", "uc"), "lex")
+#: ``(x, u_b, u_c)`` with ``x = tau`` or ``tau**2``.
+XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
+_SEAM = fmpq(13, 10)
+_BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
 
 
 @dataclass(frozen=True)
 class Cusp:
-    """A cusp of the singular curve at fixed ``s_a``.
+    """A cusp at fixed ``s_a``: legs, orientation and proven enclosures.
 
     Attributes
     ----------
     sa, sb, sc : float
-        The legs (``sb, sc`` from proven enclosures of width below ``1e-15``).
+        The legs (``sb, sc`` rounded from enclosures of width below ``1e-30``).
     alpha : float
-        The orientation where three postures coalesce, in degrees, ``alpha = -arg(cisbar_alpha)``.
+        The orientation in degrees where three postures coalesce, ``t = cisbar(alpha)``.
     multiplicity : int
         Three (proven).
+    t : flint.acb
+        A ball holding the triple root ``t = cisbar(alpha)`` of ``S``.
+    ub, uc : flint.arb
+        Balls holding ``s_b**2`` and ``s_c**2``.
     """
 
     sa: float
@@ -60,28 +85,44 @@ class Cusp:
     sc: float
     alpha: float
     multiplicity: int = 3
+    t: acb = field(default_factory=lambda: acb(1), compare=False, repr=False)
+    ub: arb = field(default_factory=arb, compare=False, repr=False)
+    uc: arb = field(default_factory=arb, compare=False, repr=False)
 
     def to_dict(self) -> dict[str, float | int]:
+        """``{"sb", "sc", "alpha", "multiplicity"}`` (the JSON of ``python -m rpr3 cusps``)."""
         return {"sb": self.sb, "sc": self.sc, "alpha": self.alpha, "multiplicity": self.multiplicity}
 
 
-def _to_tctx(f: fmpq_mpoly, names: tuple[str, ...]) -> fmpq_mpoly:
-    """Re-home ``f`` (variables ``names``) in ``(tau, ub, uc)``; other variables must be absent."""
-    index = [names.index(v) if v in names else None for v in ("tau", "ub", "uc")]
-    terms = {}
-    for m, c in zip(f.monoms(), f.coeffs()):
-        if any(e for k, e in enumerate(m) if k not in index):
-            raise ValueError("a variable was left unsubstituted")
-        terms[tuple(0 if k is None else m[k] for k in index)] = c
-    return TCTX.from_dict(terms) if terms else TCTX.constant(0)
+@lru_cache(maxsize=32)
+def cusp_polynomial(sa: fmpq, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
+    """``(P(x; u_b, u_c), even)``: ``R`` at ``u_a = s_a**2``, in ``x = tau**2`` when ``R`` is even.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> P, even = cusp_polynomial(fmpq(2), PAPER_GEOMETRY)
+    >>> P.degrees(), even
+    ((2, 2, 2), True)
+    """
+    R = cayley_form(geometry)
+    acc: dict[tuple[int, int, int], fmpq] = {}
+    for m, c in zip(R.monoms(), R.coeffs()):  # several powers of u_a fold onto one monomial
+        key = (m[0], m[2], m[3])
+        acc[key] = acc.get(key, fmpq(0)) + c * (sa * sa) ** int(m[1])
+    even = all(m[0] % 2 == 0 for m, c in acc.items() if c != 0)
+    if even:
+        acc = {(m[0] // 2, m[1], m[2]): c for m, c in acc.items()}
+    return XCTX.from_dict({m: c for m, c in acc.items() if c != 0}), even
 
 
-def cusp_system(sa: object, geometry: Geometry) -> tuple[fmpq_mpoly, fmpq_mpoly]:
-    """``(R, Delta)`` at fixed ``s_a``, in ``(tau, u_b, u_c)``."""
-    a = fraction_to_fmpq(positive_rational(sa))
-    R = _to_tctx(cayley_form(geometry).subs({"ua": a * a}), ("tau", "ua", "ub", "uc"))
-    F = _to_tctx(singular_curve(sa, geometry).polynomial, ("ub", "uc"))
-    return R, F
+def _leg_part(f: fmpq_mpoly, odd: bool = False) -> fmpq_mpoly:
+    """The product of the distinct factors of ``f`` that involve ``u_b`` or ``u_c`` (of odd multiplicity if ``odd``)."""
+    out = XCTX.constant(1)
+    for factor, mult in f.factor()[1]:
+        if any(factor.degrees()[1:]) and (mult % 2 == 1 or not odd):
+            out *= factor
+    return out
 
 
 def _univariate(f: fmpq_mpoly, var: int) -> fmpq_poly:
@@ -91,96 +132,90 @@ def _univariate(f: fmpq_mpoly, var: int) -> fmpq_poly:
     return fmpq_poly(coeffs)
 
 
-def _eval(f: fmpq_mpoly, x: tuple, conv) -> object:
+def _eval(f: fmpq_mpoly, point: tuple, conv) -> object:
     total = conv(fmpq(0))
     for m, c in zip(f.monoms(), f.coeffs()):
         term = conv(c)
-        for v, e in zip(x, m):
+        for v, e in zip(point, m):
             if e:
                 term = term * v ** int(e)
         total = total + term
     return total
 
 
-def _arb(q: fmpq) -> arb:
-    return arb(q)
-
-
 def _mpf(q: fmpq) -> mpmath.mpf:
     return mpmath.mpf(int(q.p)) / int(q.q)
 
 
-def _excludes_zero(x: arb) -> bool:
+def _nonzero(x: arb) -> bool:
     return bool(x > 0 or x < 0)
 
 
-def _boxes(F: fmpq_mpoly, g: fmpq_mpoly, h: fmpq_mpoly) -> list[tuple[fmpq, fmpq, fmpq, fmpq]]:
-    """Boxes ``(blo, bhi, clo, chi)``, ``u_b, u_c > 0``, holding every common zero of ``F, g, h`` (see module docstring)."""
-    hb = F.resultant(g, "uc").gcd(F.resultant(h, "uc"))
-    hc = F.resultant(g, "ub").gcd(F.resultant(h, "ub"))
+def _ball(lo: fmpq, hi: fmpq) -> arb:
+    return arb(lo).union(arb(hi))
+
+
+@lru_cache(maxsize=32)
+def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
+    """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
+    P, _ = cusp_polynomial(sa, geometry)
+    P1 = P.derivative("x")
+    P2 = P1.derivative("x")
+    lead = _coefficient(P, P.degrees()[0])
+    F = _leg_part(P.resultant(P1, "x") / lead, odd=True)  # res = lc * disc: the formal discriminant
+    r2, r3 = _leg_part(P1.resultant(P2, "x")), _leg_part(P.resultant(P2, "x"))
+    hb = F.resultant(r2, "uc").gcd(F.resultant(r3, "uc"))
+    hc = F.resultant(r2, "ub").gcd(F.resultant(r3, "ub"))
     if hb.is_zero() or hc.is_zero():
-        raise CertificationError("the polynomials share a curve: the candidates are not isolated")
-    out = []
-    for blo, bhi in positive_real_roots(_univariate(hb, 1), bits=120):
-        for clo, chi in positive_real_roots(_univariate(hc, 2), bits=120):
-            box = (arb(0), arb((blo + bhi) / 2, float(bhi - blo)), arb((clo + chi) / 2, float(chi - clo)))
-            if not any(_excludes_zero(_eval(f, box, _arb)) for f in (F, g, h)):
-                out.append((blo, bhi, clo, chi))
-    return out
+        raise CertificationError("the discriminant and the triple-root resultants share a curve")
+    return (F, r2, r3), _univariate(hb, 1), _univariate(hc, 2)
 
 
-def _cusps_at_infinity(R: fmpq_mpoly, sa: object) -> list[Cusp]:
-    """Triple roots at ``tau = oo`` (``t = 1``, ``alpha = 0``): the top three coefficients of ``R`` vanish.
+def _reverse(f: fmpq_mpoly, n: int) -> fmpq_mpoly:
+    """``sigma**n f(1/sigma)`` in the first variable."""
+    return XCTX.from_dict({(n - m[0],) + tuple(m[1:]): c for m, c in zip(f.monoms(), f.coeffs())})
 
-    When the second coefficient vanishes identically (symmetric designs such as
-    the paper's) the other two are a square system in ``(u_b, u_c)``, solved and
-    proven like the finite cusps; if the fourth vanishes identically too the
-    point is a root of multiplicity at least four (no cusp); any other
-    coincidence raises.
-    """
-    n = R.degrees()[0]
-    lead = [TCTX.from_dict({(0,) + m[1:]: c for m, c in zip(R.monoms(), R.coeffs()) if m[0] == k} or {(0, 0, 0): 0})
-            for k in (n, n - 1, n - 2, n - 3)]
-    if lead[0].is_constant():
-        return []
-    boxes = _boxes(*lead[:3])
-    if boxes and not lead[1].is_zero():
-        raise CertificationError("a triple root at t = 1 cannot be decided for this geometry")
-    system = [lead[0], lead[2]]
-    out = []
-    for blo, bhi, clo, chi in boxes:
-        x = [_mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)]
-        sub = [g.subs({"tau": 0}) for g in system]
-        sys2 = [TCTX.from_dict({m[1:] + (0,): c for m, c in zip(g.monoms(), g.coeffs())}) for g in sub]
-        jac2 = [[g.derivative(v) for v in ("tau", "ub")] for g in sys2]
-        x = _newton(sys2, jac2, x)
-        box = tuple(arb(mpmath.nstr(v, 60), 1e-39 * (1 + abs(float(v)))) for v in x)
-        if not _krawczyk(sys2, jac2, x, 1e-40):
-            raise CertificationError("a candidate triple root at t = 1 was neither excluded nor proven")
-        if lead[3].is_zero():  # R even in tau: a root of multiplicity >= 4 at t = 1, not a cusp
+
+def _clusters(polys: list[arb_poly], lo: fmpq, hi: fmpq, width: fmpq) -> list[tuple[fmpq, fmpq]]:
+    """Maximal runs of ``[lo, hi]`` (bisected down to ``width``) where no ``polys`` excludes zero."""
+    stack, left = [(lo, hi)], []
+    while stack:
+        a, b = stack.pop()
+        x = _ball(a, b)
+        if any(_nonzero(p(x)) for p in polys):
             continue
-        if not _excludes_zero(_eval(lead[3], (arb(0),) + box, _arb)):
-            raise CertificationError("a root of multiplicity above three at t = 1")
-        out.append(Cusp(float(positive_rational(sa)), math.sqrt(float(x[0])), math.sqrt(float(x[1])), 0.0))
-    return out
+        if b - a <= width:
+            left.append((a, b))
+        else:
+            m = (a + b) / 2
+            stack += [(m, b), (a, m)]
+    left.sort()
+    runs: list[tuple[fmpq, fmpq]] = []
+    for a, b in left:
+        if runs and runs[-1][1] == a:
+            runs[-1] = (runs[-1][0], b)
+        else:
+            runs.append((a, b))
+    return runs
 
 
-def _krawczyk(system: list[fmpq_mpoly], jac: list[list[fmpq_mpoly]], x0: list[mpmath.mpf], rad: float) -> bool:
-    """Prove a unique zero of ``system`` in the box ``x0 +/- rad (1 + |x0|)``."""
+def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -> list[arb] | None:
+    """The box ``x0 +/- rad`` when a Krawczyk test proves a unique zero of ``system`` in it."""
     k = len(system)
-    mid = [arb(mpmath.nstr(v, 60)) for v in x0]
-    mid = [arb(m.mid()) for m in mid]
-    box = [m + arb(0, rad * (1 + abs(float(v)))) for m, v in zip(mid, x0)]
-    fm = arb_mat([[_eval(f, tuple(mid), _arb)] for f in system])
-    J = [[_eval(d, tuple(box), _arb) for d in row] for row in jac]
-    Jm = mpmath.matrix([[_eval(d, tuple(x0), _mpf) for d in row] for row in jac])
-    Y = mpmath.inverse(Jm)
+    jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
+    mid = [arb(mpmath.nstr(v, mpmath.mp.dps)).mid() for v in x0]
+    box = [m + arb(0, float(r)) for m, r in zip(mid, rad)]
+    fm = arb_mat([[_eval(f, tuple(mid), arb)] for f in system])
+    J = arb_mat([[_eval(d, tuple(box), arb) for d in row] for row in jac])
+    Y = mpmath.inverse(mpmath.matrix([[_eval(d, tuple(x0), _mpf) for d in row] for row in jac]))
     Ya = arb_mat([[arb(mpmath.nstr(Y[i, j], 40)).mid() for j in range(k)] for i in range(k)])
-    K = arb_mat([[m] for m in mid]) - Ya * fm + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * arb_mat(J)) * arb_mat([[b - m] for b, m in zip(box, mid)])
-    return all(bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper()) for i in range(k))
+    K = arb_mat([[m] for m in mid]) - Ya * fm + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * J) * arb_mat([[b - m] for b, m in zip(box, mid)])
+    inside = all(bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper()) for i in range(k))
+    return box if inside else None
 
 
-def _newton(system, jac, x: list[mpmath.mpf], steps: int = 40) -> list[mpmath.mpf]:
+def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> list[mpmath.mpf]:
+    jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
     for _ in range(steps):
         f = mpmath.matrix([_eval(g, tuple(x), _mpf) for g in system])
         J = mpmath.matrix([[_eval(d, tuple(x), _mpf) for d in row] for row in jac])
@@ -188,72 +223,115 @@ def _newton(system, jac, x: list[mpmath.mpf], steps: int = 40) -> list[mpmath.mp
     return x
 
 
-def _alpha(tau: float) -> float:
-    # cisbar_alpha = (tau - i)/(tau + i) has argument -2 atan2(1, tau); alpha is minus that
-    angle = 2 * math.degrees(math.atan2(1.0, tau))
-    return angle - 360.0 if angle > 180.0 else angle
+def _coefficient(g: fmpq_mpoly, k: int) -> fmpq_mpoly:
+    """The coefficient of ``x**k`` in ``g``, a polynomial in ``(u_b, u_c)``."""
+    return XCTX.from_dict({(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k} or {(0, 0, 0): 0})
 
 
-def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
-    """The cusps at fixed ``s_a``, all of them, proven; raises if any candidate stays undecided.
-
-    Examples
-    --------
-    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> cusps(15, SIX_MODE_GEOMETRY)  # doctest: +SKIP
-    """
-    found, undecided = cusp_search(sa, geometry)
-    if undecided:
-        raise CertificationError(f"{len(undecided)} candidate cusp box(es) neither excluded nor proven "
-                                 f"near (s_b, s_c) = {[(round(b, 6), round(c, 6)) for b, c in undecided]}")
+def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool) -> list[tuple[arb, int, arb, arb]] | None:
+    """The triple roots ``(x or sigma ball, chart, u_b ball, u_c ball)`` at the box's root pair; None if undecided."""
+    blo, bhi, clo, chi = box
+    B, C = _ball(blo, bhi), _ball(clo, chi)
+    found = []
+    for chart in (0, 1):
+        Q = P if chart == 0 else _reverse(P, P.degrees()[0])
+        system = [Q]
+        for _ in range(3):
+            system.append(system[-1].derivative("x"))
+        balls = [arb_poly([_eval(_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
+                 for g in system]
+        bound = _SEAM if chart == 0 else 1 / _SEAM
+        lo = fmpq(0) if even else -bound
+        for a, b in _clusters(balls[:3], lo, bound, fmpq(1, 2**40)):
+            if not _nonzero(balls[3](_ball(a, b))):
+                return None  # the third derivative may vanish: uniqueness and multiplicity unproven
+            try:
+                x = _newton(system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)])
+            except ZeroDivisionError:
+                return None
+            kbox = _krawczyk(system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16])
+            if kbox is None or not (kbox[1] > B.lower() and kbox[1] < B.upper()
+                                    and kbox[2] > C.lower() and kbox[2] < C.upper()):
+                return None
+            xb = kbox[0]
+            if not (xb > a and xb < b):  # must be the cluster's own root (P'' is monotone on it)
+                return None
+            if even and not xb > 0:
+                return None  # x = 0 has even multiplicity in tau; a tiny positive root cannot be told apart
+            if abs(xb) < bound:
+                found.append((xb, chart, kbox[1], kbox[2]))
+            elif not abs(xb) > bound:
+                return None  # on the seam between the charts
     return found
 
 
-def cusp_search(sa: object, geometry: Geometry) -> tuple[list[Cusp], list[tuple[float, float]]]:
-    """The proven cusps at fixed ``s_a`` (``s_b, s_c > 0``) and the ``(s_b, s_c)`` of undecided candidates.
+def _circle_points(xb: arb, chart: int, even: bool) -> list[acb]:
+    """The roots ``t = (tau - i)/(tau + i)`` of ``S`` behind a chart value (``tau = 1/sigma`` in chart 1)."""
+    taus = [xb.sqrt(), -xb.sqrt()] if even else [xb]
+    if chart == 0:
+        return [acb(r, -1) / acb(r, 1) for r in taus]
+    return [acb(1, -r) / acb(1, r) for r in taus]
+
+
+def _alpha(t: acb) -> float:
+    """``alpha = -arg(t)`` in degrees, in ``(-180, 180]``."""
+    angle = -math.degrees(float(t.arg().mid()))
+    return 180.0 if angle <= -180.0 else angle
+
+
+@lru_cache(maxsize=32)
+def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
+    P, even = cusp_polynomial(sa, geometry)
+    if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
+        return ()
+    polys, hb, hc = _candidates(sa, geometry)
+    F, r2, r3 = polys
+    sqb, sqc = hb / hb.gcd(hb.derivative()), hc / hc.gcd(hc.derivative())
+    pending = [(blo, bhi, clo, chi) for blo, bhi in positive_real_roots(hb, bits=_BITS[0])
+               for clo, chi in positive_real_roots(hc, bits=_BITS[0])]
+    out: list[Cusp] = []
+    old = ctx.prec, mpmath.mp.dps
+    try:
+        for bits in _BITS:
+            ctx.prec = 3 * bits
+            mpmath.mp.dps = ctx.prec // 3
+            undecided = []
+            for blo, bhi, clo, chi in pending:
+                eps = fmpq(1, 2**bits)
+                (blo, bhi), (clo, chi) = refine_root(sqb, blo, bhi, eps), refine_root(sqc, clo, chi, eps)
+                point = (arb(0), _ball(blo, bhi), _ball(clo, chi))
+                if any(_nonzero(_eval(f, point, arb)) for f in (F, r2, r3)):
+                    continue  # not a common zero of the candidate curves
+                roots = _decide(P, (blo, bhi, clo, chi), even)
+                if roots is None:
+                    undecided.append((blo, bhi, clo, chi))
+                    continue
+                for xb, chart, ub, uc in roots:
+                    for t in _circle_points(xb, chart, even):
+                        out.append(Cusp(float(sa), float(ub.sqrt().mid()), float(uc.sqrt().mid()), _alpha(t), 3,
+                                        t, ub, uc))
+            pending = undecided
+            if not pending:
+                break
+    finally:
+        ctx.prec, mpmath.mp.dps = old
+    if pending:
+        raise CertificationError(f"{len(pending)} candidate cusp box(es) neither excluded nor proven near (s_b, s_c) = "
+                                 f"{[(round(float(b) ** 0.5, 6), round(float(c) ** 0.5, 6)) for b, _, c, _ in pending]}")
+    return tuple(sorted(out, key=lambda c: (c.sb, c.sc, c.alpha)))
+
+
+def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
+    """Every cusp at fixed ``s_a`` with ``s_b, s_c > 0``, proven; raises if a candidate stays undecided.
+
+    Raises
+    ------
+    rpr3.errors.CertificationError
+        When a candidate is neither excluded nor proven at the finest precision.
 
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> found, undecided = cusp_search(15, __import__("rpr3.core.designs").core.designs.SIX_MODE_GEOMETRY)  # doctest: +SKIP
+    >>> [(round(c.sb, 6), round(c.sc, 6), round(c.alpha, 4)) for c in cusps(2, PAPER_GEOMETRY)]  # doctest: +SKIP
     """
-    R, F = cusp_system(sa, geometry)
-    R1 = R.derivative("tau")
-    R2 = R1.derivative("tau")
-    R3 = R2.derivative("tau")
-    r2, r3 = R1.resultant(R2, "tau"), R.resultant(R2, "tau")
-    system = [R, R1, R2]
-    jac = [[g.derivative(v) for v in ("tau", "ub", "uc")] for g in system]
-    found: list[Cusp] = []
-    undecided: list[tuple[float, float]] = []
-    old = ctx.prec
-    ctx.prec, mpmath.mp.dps = 320, 80
-    try:
-        found.extend(_cusps_at_infinity(R, sa))
-        for blo, bhi, clo, chi in _boxes(F, r2, r3):
-            try:
-                found.append(_prove(system, jac, R3, blo, bhi, clo, chi, sa))
-            except CertificationError:
-                undecided.append((float(blo) ** 0.5, float(clo) ** 0.5))
-    finally:
-        ctx.prec = old
-    return sorted(found, key=lambda c: (c.sb, c.sc)), undecided
-
-
-def _prove(system, jac, R3, blo, bhi, clo, chi, sa) -> Cusp:
-    ub, uc = (blo + bhi) / 2, (clo + chi) / 2
-    line = _univariate(system[0].subs({"ub": ub, "uc": uc}), 0)
-    taus = [float(r.real.mid()) for r, _ in line.complex_roots()]
-    for tau in sorted(set(taus), key=lambda v: abs(_eval(system[2], (mpmath.mpf(v), _mpf(ub), _mpf(uc)), _mpf))):
-        try:
-            x = _newton(system, jac, [mpmath.mpf(tau), _mpf(ub), _mpf(uc)])
-        except ZeroDivisionError:
-            continue
-        if abs(x[1] - _mpf(ub)) > 1e-20 * (1 + abs(x[1])) or abs(x[2] - _mpf(uc)) > 1e-20 * (1 + abs(x[2])):
-            continue  # Newton left the candidate box
-        if _krawczyk(system, jac, x, 1e-25):
-            box = tuple(arb(mpmath.nstr(v, 60), 1e-24 * (1 + abs(float(v)))) for v in x)
-            if not _excludes_zero(_eval(R3, box, _arb)):
-                raise CertificationError("a root of multiplicity above three")
-            return Cusp(float(positive_rational(sa)), math.sqrt(float(x[1])), math.sqrt(float(x[2])), _alpha(float(x[0])))
-    raise CertificationError("a candidate cusp box was neither excluded nor proven")
+    return list(_cusps(fraction_to_fmpq(positive_rational(sa)), geometry))

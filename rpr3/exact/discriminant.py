@@ -48,7 +48,7 @@ from ..core.numbers import positive_rational
 from .sextic import _geometry_parts, _parts
 
 __all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
-           "positive_real_roots"]
+           "positive_real_roots", "refine_root"]
 
 #: ``(tau, u_a, u_b, u_c)``; ``(u_a, u_b, u_c)``; ``(u_b, u_c)`` and ``(tau, u_b, u_c)``.
 CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
@@ -161,6 +161,32 @@ def _exact(x: object) -> fmpq:
     return fmpq(man) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(man, fmpz(2) ** int(-exp))
 
 
+def refine_root(sqf: fmpq_poly, lo: fmpq, hi: fmpq, eps: fmpq) -> tuple[fmpq, fmpq]:
+    """Bisect ``[lo, hi]`` (a sign change of the square-free ``sqf``, one root) below width ``eps``.
+
+    The interval never shrinks to a point: a rational root met at a midpoint
+    is kept strictly inside, so the result is always an open isolating interval.
+
+    Examples
+    --------
+    >>> lo, hi = refine_root(fmpq_poly([-1, 2]), fmpq(0), fmpq(1), fmpq(1, 100))
+    >>> lo < fmpq(1, 2) < hi, hi - lo < fmpq(1, 100)
+    (True, True)
+    """
+    slo = sqf(lo) > 0
+    while hi - lo >= eps:
+        mid = (lo + hi) / 2
+        sm = sqf(mid)
+        if sm == 0:  # a simple root exactly at mid: keep it strictly inside
+            lo, hi = (lo + mid) / 2, (mid + hi) / 2
+            slo = sqf(lo) > 0
+        elif (sm > 0) == slo:
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
 def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmpq]]:
     """Isolating intervals ``(lo, hi)`` of the positive real roots, of width below ``2**-bits``.
 
@@ -184,20 +210,9 @@ def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmp
         if r.imag != 0 or not r.real > 0:
             continue
         lo, hi = _exact(r.real.lower()), _exact(r.real.upper())
-        slo = sqf(lo)
-        if slo == 0 or sqf(hi) == 0 or (slo > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
+        if sqf(lo) == 0 or sqf(hi) == 0 or (sqf(lo) > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
             raise ArithmeticError("root enclosure without a sign change")
-        while hi - lo > eps:
-            mid = (lo + hi) / 2
-            sm = sqf(mid)
-            if sm == 0:
-                lo = hi = mid
-                break
-            if (sm > 0) == (slo > 0):
-                lo = mid
-            else:
-                hi = mid
-        out.append((lo, hi))
+        out.append(refine_root(sqf, lo, hi, eps))
     return sorted(out)
 
 
