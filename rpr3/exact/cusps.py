@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import mpmath
+import sympy
 from flint import acb, arb, arb_mat, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from ..core.convert import fraction_to_fmpq
@@ -60,6 +61,7 @@ __all__ = ["Cusp", "cusps", "cusp_polynomial"]
 XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
 _SEAM = fmpq(13, 10)
 _BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
+_DEGENERATE_PREC = 2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
 
 
 @dataclass(frozen=True)
@@ -228,7 +230,8 @@ def _coefficient(g: fmpq_mpoly, k: int) -> fmpq_mpoly:
     return XCTX.from_dict({(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k} or {(0, 0, 0): 0})
 
 
-def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool) -> list[tuple[arb, int, arb, arb]] | None:
+def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool,
+            degenerate: tuple[tuple[tuple[arb, arb, arb], ...], ...]) -> list[tuple[arb, int, arb, arb]] | None:
     """The triple roots ``(x or sigma ball, chart, u_b ball, u_c ball)`` at the box's root pair; None if undecided."""
     blo, bhi, clo, chi = box
     B, C = _ball(blo, bhi), _ball(clo, chi)
@@ -250,8 +253,10 @@ def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool) -> li
             except ZeroDivisionError:
                 return None
             kbox = _krawczyk(system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16])
-            if kbox is None or not (kbox[1] > B.lower() and kbox[1] < B.upper()
-                                    and kbox[2] > C.lower() and kbox[2] < C.upper()):
+            inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
+            if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
+                kbox = next((d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None)
+            if kbox is None or not inside(kbox):
                 return None
             xb = kbox[0]
             if not (xb > a and xb < b):  # must be the cluster's own root (P'' is monotone on it)
@@ -302,7 +307,7 @@ def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
                 point = (arb(0), _ball(blo, bhi), _ball(clo, chi))
                 if any(_nonzero(_eval(f, point, arb)) for f in (F, r2, r3)):
                     continue  # not a common zero of the candidate curves
-                roots = _decide(P, (blo, bhi, clo, chi), even)
+                roots = _decide(P, (blo, bhi, clo, chi), even, (_degenerate(sa, geometry, 0), _degenerate(sa, geometry, 1)))
                 if roots is None:
                     undecided.append((blo, bhi, clo, chi))
                     continue
@@ -335,3 +340,106 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
     >>> [(round(c.sb, 6), round(c.sc, 6), round(c.alpha, 4)) for c in cusps(2, PAPER_GEOMETRY)]  # doctest: +SKIP
     """
     return list(_cusps(fraction_to_fmpq(positive_rational(sa)), geometry))
+
+
+
+def _quadratic_form_degeneracy(Q: fmpq_mpoly) -> fmpq_poly:
+    """``D(x) = 4 q_20 q_02 - q_11**2``: where the quadratic part of ``Q`` in ``(u_b, u_c)`` is degenerate."""
+    q = {(int(m[1]), int(m[2])): None for m in Q.monoms()}
+    coeff = {k: _univariate(XCTX.from_dict({m: c for m, c in zip(Q.monoms(), Q.coeffs()) if (m[1], m[2]) == k}) if k in q
+                            else XCTX.constant(0), 0) for k in ((2, 0), (1, 1), (0, 2))}
+    return 4 * coeff[(2, 0)] * coeff[(0, 2)] - coeff[(1, 1)] ** 2
+
+
+def _sympy(f: fmpq_mpoly, gens: tuple) -> sympy.Expr:
+    return sympy.Add(*[sympy.Rational(int(c.p), int(c.q)) * gens[0] ** int(m[0]) * gens[1] ** int(m[1]) * gens[2] ** int(m[2])
+                       for m, c in zip(f.monoms(), f.coeffs())])
+
+
+def _ball_poly(expr: sympy.Poly, values: dict) -> arb:
+    """Evaluate a sympy polynomial with rational coefficients at arb values."""
+    total = arb(0)
+    for mono, c in expr.terms():
+        term = arb(fmpq(int(c.p), int(c.q)))
+        for g, e in zip(expr.gens, mono):
+            if e:
+                term = term * values[g] ** e
+        total += term
+    return total
+
+
+@lru_cache(maxsize=32)
+def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
+    """Triple roots ``(x ball, u_b ball, u_c ball)`` of the chart at which ``D(x) = 0``, decided exactly.
+
+    There the quadratic part of ``Q(x_0; u)`` in the legs is degenerate and the
+    Krawczyk Jacobian is singular (the conic is a double line, ``grad_u Q = 0``
+    on it).  For each irreducible factor ``m`` of ``D`` a lex Groebner basis of
+    ``(m, Q, Q', Q'')`` (sympy, exact over Q) must be triangular:
+    ``m(x)``, a polynomial of degree at most two in ``u_c``, one linear in
+    ``u_b``; its real solutions are then enclosed in balls (signs of the
+    discriminants and leading coefficients proven) and ``Q''' != 0`` proves
+    multiplicity three.  Any other shape raises.
+    """
+    old = ctx.prec
+    ctx.prec = _DEGENERATE_PREC
+    try:
+        return _degenerate_at_prec(sa, geometry, chart)
+    finally:
+        ctx.prec = old
+
+
+def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
+    P, _ = cusp_polynomial(sa, geometry)
+    Q = P if chart == 0 else _reverse(P, P.degrees()[0])
+    x, ub, uc = sympy.symbols("x ub uc")
+    system = [Q]
+    for _ in range(3):
+        system.append(system[-1].derivative("x"))
+    out = []
+    for m, _ in _quadratic_form_degeneracy(Q).factor()[1]:
+        if m.degree() < 1:
+            continue
+        reals = [_ball(lo, hi) for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)]
+        if not reals:
+            continue
+        G = sympy.groebner([_sympy(XCTX.from_dict({(k, 0, 0): c for k, c in enumerate(m.coeffs())}), (x, ub, uc))]
+                           + [_sympy(f, (x, ub, uc)) for f in system[:3]], ub, uc, x, order="lex")
+        polys = [sympy.Poly(g, ub, uc, x) for g in G.exprs]
+        if polys == [sympy.Poly(1, ub, uc, x)]:
+            continue
+        lin = [p for p in polys if p.degree(ub) == 1]
+        mid = [p for p in polys if p.degree(ub) == 0 and p.degree(uc) > 0]
+        if len(polys) != 3 or len(lin) != 1 or len(mid) != 1 or mid[0].degree(uc) > 2 or lin[0].degree(uc) > 1:
+            raise CertificationError("a degenerate triple-root system of unexpected shape")
+        g1, g2 = lin[0], mid[0]
+        for x0 in reals:
+            coeffs = [_ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0}) for k in range(g2.degree(uc) + 1)]
+            for u in _real_quadratic_roots(coeffs):
+                vals = {x: x0, uc: u, ub: arb(0)}
+                lead = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 1), ub, uc, x), vals)
+                rest = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 0), ub, uc, x), vals)
+                if not _nonzero(lead):
+                    raise CertificationError("a degenerate triple root whose leg u_b is not determined")
+                b = -rest / lead
+                third = _eval(system[3], (x0, b, u), arb)
+                if not _nonzero(third):
+                    raise CertificationError("a degenerate root of multiplicity above three")
+                out.append((x0, b, u))
+    return tuple(out)
+
+
+def _real_quadratic_roots(coeffs: list[arb]) -> list[arb]:
+    """Real roots of ``c0 + c1 u (+ c2 u**2)`` with ball coefficients; raises when a sign is undecided."""
+    if len(coeffs) == 2:
+        if not _nonzero(coeffs[1]):
+            raise CertificationError("a degenerate triple root with an undetermined leg")
+        return [-coeffs[0] / coeffs[1]]
+    c0, c1, c2 = coeffs
+    disc = c1 * c1 - 4 * c0 * c2
+    if not _nonzero(c2) or not _nonzero(disc):
+        raise CertificationError("a degenerate triple root with an undecided discriminant")
+    if disc < 0:
+        return []
+    r = disc.sqrt()
+    return [(-c1 - r) / (2 * c2), (-c1 + r) / (2 * c2)]

@@ -187,8 +187,8 @@ def refine_root(sqf: fmpq_poly, lo: fmpq, hi: fmpq, eps: fmpq) -> tuple[fmpq, fm
     return lo, hi
 
 
-def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmpq]]:
-    """Isolating intervals ``(lo, hi)`` of the positive real roots, of width below ``2**-bits``.
+def positive_real_roots(poly: fmpq_poly, bits: int = 60, positive: bool = True) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals ``(lo, hi)`` of the positive (or, ``positive=False``, all) real roots, of width below ``2**-bits``.
 
     ``fmpz_poly.complex_roots`` (arb) isolates the roots of the square-free
     part, real ones with an exactly zero imaginary part; each is then
@@ -207,7 +207,7 @@ def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmp
     out = []
     eps = fmpq(1, fmpz(2) ** bits)
     for r, _ in num.complex_roots():
-        if r.imag != 0 or not r.real > 0:
+        if r.imag != 0 or (positive and not r.real > 0):
             continue
         lo, hi = _exact(r.real.lower()), _exact(r.real.upper())
         if sqf(lo) == 0 or sqf(hi) == 0 or (sqf(lo) > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
