@@ -22,6 +22,7 @@ import sys
 from typing import Any, Callable, Sequence
 
 from ._version import __version__
+from .cli_singular import COMMANDS as SINGULAR_COMMANDS, register as register_singular
 from .core.designs import DESIGNS, geometry_named
 from .core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry, parse_legs
 from .core.numbers import positive_rational
@@ -100,6 +101,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
                    help="the figure file, its format from the extension (.svg, .png, .pdf), "
                         "or - for SVG on standard output; its folder must exist")
     p.add_argument("--json", action="store_true", help="print a JSON summary instead of a line")
+    register_singular(sub)
     return parser
 
 
@@ -287,7 +289,7 @@ def _map(args: argparse.Namespace) -> None:
 
 
 _COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
-    "solve": _solve, "basis": _basis, "count": _count, "map": _map}
+    "solve": _solve, "basis": _basis, "count": _count, "map": _map, **SINGULAR_COMMANDS}
 
 
 def _fail(message: str, usage: str | None, code: int) -> int:
