@@ -14,7 +14,7 @@ import mpmath
 import pytest
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from rpr3.core.designs import SIX_MODE_GEOMETRY
+from rpr3.core.designs import GENERAL_GEOMETRY, SIX_MODE_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
 from rpr3.exact.counting import exact_count
 from rpr3.exact.cusps import cusp_polynomial, cusps
@@ -23,6 +23,8 @@ from rpr3.exact.discriminant import singular_curve
 CT = fmpq_mpoly_ctx.get(("w", "ub", "uc"), "lex")
 SIX_BASE = ((0, 0), (16, 0), (0, 10))
 SIX_PLATFORM = ((0, 0), (17, 0), (13, 16))
+GENERAL_BASE = ((0, 0), (7, 0), (2, 5))
+GENERAL_PLATFORM = ((Fraction(1, 3), 0), (3, -1), (1, 2))
 
 
 def _q(v) -> fmpq:
@@ -85,10 +87,14 @@ def six_mode_cusps():
 
 
 @pytest.mark.slow
-def test_six_mode_cusps_match_the_independent_elimination(six_mode_cusps):
-    found = six_mode_cusps
-    assert len(found) == 10
-    R = reference_polynomial(SIX_BASE, SIX_PLATFORM, 225)
+@pytest.mark.parametrize("geometry, base, platform, sa, count", [
+    (SIX_MODE_GEOMETRY, SIX_BASE, SIX_PLATFORM, 15, 10),
+    (GENERAL_GEOMETRY, GENERAL_BASE, GENERAL_PLATFORM, 3, 4),
+], ids=["six-mode", "general"])
+def test_cusps_match_the_independent_elimination(geometry, base, platform, sa, count):
+    found = cusps(sa, geometry)
+    assert len(found) == count
+    R = reference_polynomial(base, platform, sa * sa)
     derivs = [R]
     for _ in range(3):
         derivs.append(derivs[-1].derivative("w"))

@@ -217,11 +217,16 @@ def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -
 
 
 def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> list[mpmath.mpf]:
+    """Newton's method in mpmath until the step stops shrinking (only a starting point for Krawczyk)."""
     jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
+    tiny = mpmath.mpf(2) ** (-mpmath.mp.prec + 8)
     for _ in range(steps):
         f = mpmath.matrix([_eval(g, tuple(x), _mpf) for g in system])
         J = mpmath.matrix([[_eval(d, tuple(x), _mpf) for d in row] for row in jac])
-        x = list(mpmath.matrix(x) - mpmath.lu_solve(J, f))
+        step = mpmath.lu_solve(J, f)
+        x = list(mpmath.matrix(x) - step)
+        if mpmath.norm(step) <= tiny * (1 + mpmath.norm(mpmath.matrix(x))):
+            break
     return x
 
 
