@@ -1,4 +1,4 @@
-"""``python -m rpr3 cusps``: the cusps of the singular curve at a fixed first leg.
+"""``python -m rpr3 cusps`` and ``track``: cusps at a fixed first leg, postures carried around a loop.
 
 :func:`register` adds the subcommand to the main parser of :mod:`rpr3.cli`
 and :data:`COMMANDS` maps its name to the handler; heavy imports happen inside
@@ -10,6 +10,16 @@ the handler.  The JSON printed with ``--json`` is a contract::
 sorted by ``(sb, sc, alpha)``.  Exit 0 when every candidate was decided
 (the list is then proven complete, see :mod:`rpr3.exact.cusps`), 1 when a
 candidate stayed undecided (a ``CertificationError``), 2 for invalid input.
+
+``track --sa S_A --center SB SC --radius R [--samples N] --json`` prints::
+
+    {"sa": float, "samples": N, "legs": [[sb, sc], ...],
+     "alphas": [[alpha, ...] per sample, ascending, degrees],
+     "paths": [[index at sample 0, 1, ..., N] or null per posture of sample 0],
+     "permutation": {"start index": index after one turn}, "mode_changed": bool}
+
+(see :mod:`rpr3.exact.track`; sample 0 is the sample with the most real
+postures, and sample ``N`` is sample 0 again).  Exit 0 for an answer.
 """
 from __future__ import annotations
 
@@ -37,6 +47,12 @@ def _cusps(args: argparse.Namespace) -> None:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``cusps`` and ``track`` subcommands."""
+    register_cusps(subparsers)
+    register_track(subparsers)
+
+
+def register_cusps(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``cusps`` subcommand."""
     text = "the cusps (triple real roots of the eliminant) at a fixed s_a, every candidate decided"
     p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
@@ -46,5 +62,39 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
+def _track(args: argparse.Namespace) -> None:
+    """Print the postures carried around the loop."""
+    from .cli import _geometry
+    from .errors import InputError
+    from .exact.track import track_loop
+
+    try:
+        samples = int(args.samples)
+    except ValueError:
+        raise InputError(f"--samples must be an integer, got {args.samples!r}") from None
+    loop = track_loop(args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples)
+    if args.json:
+        print(json.dumps(loop.to_dict(), indent=2))
+        return
+    print(f"{len(loop.legs)} samples; real postures at the start: {len(loop.alphas[0])}")
+    for start, end in sorted(loop.permutation.items()):
+        print(f"posture {start} (alpha = {loop.alphas[0][start]:.4f} deg) returns as posture {end} "
+              f"(alpha = {loop.alphas[0][end]:.4f} deg)")
+    print("assembly mode changed" if loop.mode_changed else "no assembly-mode change")
+
+
+def register_track(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``track`` subcommand."""
+    text = "real postures carried, with proof, around a circle of legs (s_b, s_c) at a fixed s_a"
+    p = subparsers.add_parser("track", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
+    p.add_argument("--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop")
+    p.add_argument("--radius", required=True, metavar="R", help="radius of the loop, a positive rational")
+    p.add_argument("--samples", default="48", metavar="N", help="samples on the loop (default 48)")
+    p.add_argument("--geometry", metavar="G", help="a geometry JSON file, - for standard input, or a name (default: paper)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
 #: Subcommand name -> handler, merged into :data:`rpr3.cli._COMMANDS`.
-COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {"cusps": _cusps}
+COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {"cusps": _cusps, "track": _track}

@@ -33,7 +33,7 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 
-from flint import acb, arb, arb_poly, fmpq, fmpq_mpoly, fmpq_poly
+from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_poly
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
@@ -145,15 +145,27 @@ def _alpha(t: acb) -> float:
     return 180.0 if angle <= -180.0 else angle
 
 
-def _carry(coeffs, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -> tuple[int, fmpq, fmpq] | None:
-    """Carry one root from ``lambda = 0`` to ``1`` (module docstring), or None when a step fails."""
+def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -> tuple[int, fmpq, fmpq] | None:
+    """Carry one root from ``lambda = 0`` to ``1`` (module docstring), or None when a step fails.
+
+    ``slopes[chart][k]`` are the partial derivatives of coefficient ``k`` in
+    ``(u_a, u_b, u_c)``; the sign of ``R`` at the ends of ``J`` over a step
+    uses the mean-value form ``R(x; mid) + (Lambda - mid) dR/dlambda(x; Lambda)``,
+    much tighter than evaluating with ball coefficients.
+    """
     lam, h = fmpq(0), fmpq(1, 8)
     d = [b - a for a, b in zip(legs0, legs1)]
     while lam < 1:
         nxt = min(fmpq(1), lam + h)
         L = arb(lam).union(arb(nxt))
         u = tuple((arb(a) + L * e) ** 2 for a, e in zip(legs0, d))
-        poly = arb_poly(_at(coeffs[chart], u))
+        poly = arb_poly(_at(coeffs[chart], u))  # R over the step: for the sign of R'
+        mid = (lam + nxt) / 2
+        centre = arb_poly(_at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d))))
+        rate = arb_poly([sum((2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0))
+                         for row in slopes[chart]])  # dR/dlambda over the step, coefficient-wise
+        half = arb(0, float((nxt - lam) / 2) * (1 + 2**-40))
+        value = lambda x: centre(x) + half * rate(x)  # noqa: E731  # mean-value form: R(x; Lambda)
         exact = fmpq_poly(_at(coeffs[chart], tuple((a + nxt * e) ** 2 for a, e in zip(legs0, d))))
         guess = _predict(exact, lo, hi)
         ok = False
@@ -162,7 +174,7 @@ def _carry(coeffs, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -
             a, b = mid - half, mid + half
             if not _nonzero(poly.derivative()(arb(a).union(arb(b)))):
                 break
-            ends = poly(arb(a)), poly(arb(b))
+            ends = value(arb(a)), value(arb(b))
             if (ends[0] > 0 and ends[1] < 0) or (ends[0] < 0 and ends[1] > 0):
                 ok = True
                 break
@@ -221,8 +233,18 @@ def track_loop(sa: object, center: tuple[object, object], radius: object, geomet
         if sb <= 0 or sc <= 0:
             raise InputError("the loop leaves the positive quadrant of (s_b, s_c)")
         pts.append((sb, sc))
-    R = cayley_form(geometry)
+    old = ctx.prec
+    ctx.prec = 128
+    try:
+        return _track(a, pts, cayley_form(geometry))
+    finally:
+        ctx.prec = old
+
+
+def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Track:
+    samples = len(pts)
     coeffs = (_coefficients(R, 0), _coefficients(R, 1))
+    slopes = tuple([[c.derivative(v) for v in ("ua", "ub", "uc")] for c in cs] for cs in coeffs)
     legs = [(a, fraction_to_fmpq(sb), fraction_to_fmpq(sc)) for sb, sc in pts]
     roots = [_isolate(coeffs, tuple(v * v for v in L)) for L in legs]
     start = max(range(samples), key=lambda k: (len(roots[k]), -k))
@@ -235,7 +257,7 @@ def track_loop(sa: object, center: tuple[object, object], radius: object, geomet
         path, state = [rank[0][i0]], roots[0][i0]
         for k in range(samples):
             nxt = (k + 1) % samples
-            state = _carry(coeffs, *state, legs[k], legs[nxt])
+            state = _carry(coeffs, slopes, *state, legs[k], legs[nxt])
             if state is None:
                 break
             ball = _circle(*state)
