@@ -10,4 +10,5 @@ chapters:
   - file: book/example2
   - file: book/errata
   - file: book/beyond
+  - file: book/singularities
   - file: book/api

@@ -76,7 +76,7 @@ def _orientation_candidates(R) -> list[float]:
 def test_paper_geometry_has_no_cusp_at_all():
     # R is even in tau and quadratic in tau^2 there: a triple root is impossible for every s_a
     for sa in (2, 3, Fraction(7, 2)):
-        P, even = cusp_polynomial(_q(sa), PAPER_GEOMETRY)
+        P, even = cusp_polynomial(sa, PAPER_GEOMETRY)
         assert even and P.degrees()[0] == 2
         assert cusps(sa, PAPER_GEOMETRY) == []
 

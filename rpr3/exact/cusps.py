@@ -96,17 +96,21 @@ class Cusp:
         return {"sb": self.sb, "sc": self.sc, "alpha": self.alpha, "multiplicity": self.multiplicity}
 
 
-@lru_cache(maxsize=32)
-def cusp_polynomial(sa: fmpq, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
+def cusp_polynomial(sa: object, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
     """``(P(x; u_b, u_c), even)``: ``R`` at ``u_a = s_a**2``, in ``x = tau**2`` when ``R`` is even.
 
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> P, even = cusp_polynomial(fmpq(2), PAPER_GEOMETRY)
+    >>> P, even = cusp_polynomial(2, PAPER_GEOMETRY)
     >>> P.degrees(), even
     ((2, 2, 2), True)
     """
+    return _cusp_polynomial(fraction_to_fmpq(positive_rational(sa)), geometry)
+
+
+@lru_cache(maxsize=32)
+def _cusp_polynomial(sa: fmpq, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
     R = cayley_form(geometry)
     acc: dict[tuple[int, int, int], fmpq] = {}
     for m, c in zip(R.monoms(), R.coeffs()):  # several powers of u_a fold onto one monomial
@@ -160,7 +164,7 @@ def _ball(lo: fmpq, hi: fmpq) -> arb:
 @lru_cache(maxsize=32)
 def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
     """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
-    P, _ = cusp_polynomial(sa, geometry)
+    P, _ = _cusp_polynomial(sa, geometry)
     P1 = P.derivative("x")
     P2 = P1.derivative("x")
     lead = _coefficient(P, P.degrees()[0])
@@ -291,7 +295,7 @@ def _alpha(t: acb) -> float:
 
 @lru_cache(maxsize=32)
 def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
-    P, even = cusp_polynomial(sa, geometry)
+    P, even = _cusp_polynomial(sa, geometry)
     if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
         return ()
     polys, hb, hc = _candidates(sa, geometry)
@@ -395,7 +399,7 @@ def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, ar
 
 
 def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
-    P, _ = cusp_polynomial(sa, geometry)
+    P, _ = _cusp_polynomial(sa, geometry)
     Q = P if chart == 0 else _reverse(P, P.degrees()[0])
     x, ub, uc = sympy.symbols("x ub uc")
     system = [Q]
