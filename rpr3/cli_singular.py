@@ -1,4 +1,4 @@
-"""``python -m rpr3 cusps`` and ``track``: cusps at a fixed first leg, postures carried around a loop.
+"""``python -m rpr3 cusps``, ``track`` and ``sweep`` (issue 8): cusps, loops of legs, design sweeps.
 
 :func:`register` adds the subcommand to the main parser of :mod:`rpr3.cli`
 and :data:`COMMANDS` maps its name to the handler; heavy imports happen inside
@@ -20,6 +20,12 @@ candidate stayed undecided (a ``CertificationError``), 2 for invalid input.
 
 (see :mod:`rpr3.exact.track`; sample 0 is the sample with the most real
 postures, and sample ``N`` is sample 0 again).  Exit 0 for an answer.
+
+``sweep --re LO HI --im LO HI --k K --sa S_A --sb-range LO HI --sc-range LO HI
+--n N --csv OUT [--svg OUT] [--workers W | --scheduler ADDRESS] [--cusps]``
+writes the CSV table of :func:`rpr3.numeric.sweep.run_sweep` (columns
+``i,j,c_re,c_im,six_share,max_modes,cusps``) and optionally the design-plane
+figure; a progress bar on standard error when it is a terminal.
 """
 from __future__ import annotations
 
@@ -47,9 +53,10 @@ def _cusps(args: argparse.Namespace) -> None:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add the ``cusps`` and ``track`` subcommands."""
+    """Add the ``cusps``, ``track`` and ``sweep`` subcommands."""
     register_cusps(subparsers)
     register_track(subparsers)
+    register_sweep(subparsers)
 
 
 def register_cusps(subparsers: argparse._SubParsersAction) -> None:
@@ -96,5 +103,53 @@ def register_track(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
+def _sweep(args: argparse.Namespace) -> None:
+    """Run the sweep and write its table (and figure)."""
+    import pathlib
+
+    from .cli import _geometry
+    from .errors import InputError
+    from .numeric.sweep import run_sweep
+
+    try:
+        k, n, workers = int(args.k), int(args.n), int(args.workers)
+        ranges = [tuple(float(v) for v in r) for r in (args.sb_range, args.sc_range)]
+        float(args.sa)
+    except ValueError as err:
+        raise InputError(f"sweep: {err}") from None
+    if k < 2 or n < 2 or workers < 0:
+        raise InputError("sweep: --k and --n must be at least 2, --workers at least 0")
+    result = run_sweep(_geometry(args.geometry), tuple(args.re), tuple(args.im), k, sa=float(args.sa),
+                       sb_range=ranges[0], sc_range=ranges[1], n=n, with_cusps=args.cusps, workers=workers,
+                       scheduler=args.scheduler)
+    pathlib.Path(args.csv).write_text(result.to_csv())
+    if args.svg:
+        from .plot.style import save_svg
+        from .plot.sweep import sweep_figure
+
+        save_svg(sweep_figure(result), args.svg)
+    print(f"wrote {args.csv}: {len(result.rows)} designs")
+
+
+def register_sweep(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``sweep`` subcommand."""
+    text = "a family of designs (platform joint c over a rectangle), one exact feature per design, on Dask"
+    p = subparsers.add_parser("sweep", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--geometry", metavar="G", help="the base design (default: paper)")
+    p.add_argument("--re", nargs=2, required=True, metavar=("LO", "HI"), help="range of Re c")
+    p.add_argument("--im", nargs=2, required=True, metavar=("LO", "HI"), help="range of Im c")
+    p.add_argument("--k", required=True, metavar="K", help="designs per axis")
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed first leg")
+    p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"))
+    p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"))
+    p.add_argument("--n", required=True, metavar="N", help="legs per axis of each design's grid")
+    p.add_argument("--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler to use instead")
+    p.add_argument("--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)")
+    p.add_argument("--csv", required=True, metavar="OUT", help="the CSV table")
+    p.add_argument("--svg", metavar="OUT", help="the design-plane figure")
+
+
 #: Subcommand name -> handler, merged into :data:`rpr3.cli._COMMANDS`.
-COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {"cusps": _cusps, "track": _track}
+COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {"cusps": _cusps, "track": _track, "sweep": _sweep}

@@ -346,7 +346,8 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> [(round(c.sb, 6), round(c.sc, 6), round(c.alpha, 4)) for c in cusps(2, PAPER_GEOMETRY)]  # doctest: +SKIP
+    >>> cusps(2, PAPER_GEOMETRY)  # R is a quadratic in tau**2 there: no triple root for any s_a
+    []
     """
     return list(_cusps(fraction_to_fmpq(positive_rational(sa)), geometry))
 

@@ -218,8 +218,10 @@ def track_loop(sa: object, center: tuple[object, object], radius: object, geomet
 
     Examples
     --------
-    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> loop = track_loop(15, ("14.0032", "6.4880"), "0.05", SIX_MODE_GEOMETRY, samples=8)  # doctest: +SKIP
+    >>> from rpr3.core.designs import GENERAL_GEOMETRY
+    >>> loop = track_loop(3, ("5", "3"), "1/10", GENERAL_GEOMETRY, samples=6)
+    >>> [len(a) for a in loop.alphas], loop.mode_changed
+    ([2, 2, 2, 2, 2, 2], False)
     """
     if not isinstance(samples, int) or samples < 4:
         raise InputError(f"samples must be an integer from 4 up, got {samples!r}")
