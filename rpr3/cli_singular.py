@@ -27,6 +27,7 @@ writes the CSV table of :func:`rpr3.numeric.sweep.run_sweep` (columns
 ``i,j,c_re,c_im,six_share,max_modes,cusps``) and optionally the design-plane
 figure; a progress bar on standard error when it is a terminal.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -45,7 +46,12 @@ def _cusps(args: argparse.Namespace) -> None:
     sa = positive_rational(args.sa)
     found = cusps(sa, _geometry(args.geometry))
     if args.json:
-        print(json.dumps({"sa": float(sa), "count": len(found), "cusps": [c.to_dict() for c in found]}, indent=2))
+        print(
+            json.dumps(
+                {"sa": float(sa), "count": len(found), "cusps": [c.to_dict() for c in found]},
+                indent=2,
+            )
+        )
         return
     print(f"{len(found)} cusp(s) at s_a = {args.sa} (proven, every candidate decided)")
     for c in found:
@@ -64,8 +70,14 @@ def register_cusps(subparsers: argparse._SubParsersAction) -> None:
     text = "the cusps (triple real roots of the eliminant) at a fixed s_a, every candidate decided"
     p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
-    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational")
-    p.add_argument("--geometry", metavar="G", help="a geometry JSON file, - for standard input, or a name (default: paper)")
+    p.add_argument(
+        "--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational"
+    )
+    p.add_argument(
+        "--geometry",
+        metavar="G",
+        help="a geometry JSON file, - for standard input, or a name (default: paper)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
@@ -79,14 +91,18 @@ def _track(args: argparse.Namespace) -> None:
         samples = int(args.samples)
     except ValueError:
         raise InputError(f"--samples must be an integer, got {args.samples!r}") from None
-    loop = track_loop(args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples)
+    loop = track_loop(
+        args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples
+    )
     if args.json:
         print(json.dumps(loop.to_dict(), indent=2))
         return
     print(f"{len(loop.legs)} samples; real postures at the start: {len(loop.alphas[0])}")
     for start, end in sorted(loop.permutation.items()):
-        print(f"posture {start} (alpha = {loop.alphas[0][start]:.4f} deg) returns as posture {end} "
-              f"(alpha = {loop.alphas[0][end]:.4f} deg)")
+        print(
+            f"posture {start} (alpha = {loop.alphas[0][start]:.4f} deg) returns as posture {end} "
+            f"(alpha = {loop.alphas[0][end]:.4f} deg)"
+        )
     print("assembly mode changed" if loop.mode_changed else "no assembly-mode change")
 
 
@@ -96,10 +112,18 @@ def register_track(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("track", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
-    p.add_argument("--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop")
-    p.add_argument("--radius", required=True, metavar="R", help="radius of the loop, a positive rational")
+    p.add_argument(
+        "--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop"
+    )
+    p.add_argument(
+        "--radius", required=True, metavar="R", help="radius of the loop, a positive rational"
+    )
     p.add_argument("--samples", default="48", metavar="N", help="samples on the loop (default 48)")
-    p.add_argument("--geometry", metavar="G", help="a geometry JSON file, - for standard input, or a name (default: paper)")
+    p.add_argument(
+        "--geometry",
+        metavar="G",
+        help="a geometry JSON file, - for standard input, or a name (default: paper)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
@@ -119,9 +143,19 @@ def _sweep(args: argparse.Namespace) -> None:
         raise InputError(f"sweep: {err}") from None
     if k < 2 or n < 2 or workers < 0:
         raise InputError("sweep: --k and --n must be at least 2, --workers at least 0")
-    result = run_sweep(_geometry(args.geometry), tuple(args.re), tuple(args.im), k, sa=float(args.sa),
-                       sb_range=ranges[0], sc_range=ranges[1], n=n, with_cusps=args.cusps, workers=workers,
-                       scheduler=args.scheduler)
+    result = run_sweep(
+        _geometry(args.geometry),
+        tuple(args.re),
+        tuple(args.im),
+        k,
+        sa=float(args.sa),
+        sb_range=ranges[0],
+        sc_range=ranges[1],
+        n=n,
+        with_cusps=args.cusps,
+        workers=workers,
+        scheduler=args.scheduler,
+    )
     pathlib.Path(args.csv).write_text(result.to_csv())
     if args.svg:
         from .plot.style import save_svg
@@ -144,12 +178,20 @@ def register_sweep(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"))
     p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"))
     p.add_argument("--n", required=True, metavar="N", help="legs per axis of each design's grid")
-    p.add_argument("--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2")
+    p.add_argument(
+        "--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2"
+    )
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler to use instead")
-    p.add_argument("--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)")
+    p.add_argument(
+        "--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)"
+    )
     p.add_argument("--csv", required=True, metavar="OUT", help="the CSV table")
     p.add_argument("--svg", metavar="OUT", help="the design-plane figure")
 
 
-#: Subcommand name -> handler, merged into :data:`rpr3.cli._COMMANDS`.
-COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {"cusps": _cusps, "track": _track, "sweep": _sweep}
+#: Subcommand name -> handler, merged into ``rpr3.cli._COMMANDS``.
+COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
+    "cusps": _cusps,
+    "track": _track,
+    "sweep": _sweep,
+}

@@ -7,6 +7,7 @@ legs ``u_b, u_c`` kept symbolic, and eliminates the legs first (resultants in
 ``u_c`` then ``u_b``) -- the opposite order to rpr3, which eliminates the
 orientation first from the Gauss-plane eliminant.
 """
+
 import math
 from fractions import Fraction
 
@@ -44,8 +45,11 @@ def reference_polynomial(base, platform, ua) -> object:
         mr, mi = dr * gr + di * gi, di * gr - dr * gi
         ux.append(ere * _q(dr) - eim * _q(di) + den * _q(gr))
         uy.append(eim * _q(dr) + ere * _q(di) + den * _q(gi))
-        r.append(den * ((u - _q(ua)) / 2 - _q(Fraction(dr * dr + di * di + gr * gr + gi * gi, 2)))
-                 - ere * _q(mr) + eim * _q(mi))
+        r.append(
+            den * ((u - _q(ua)) / 2 - _q(Fraction(dr * dr + di * di + gr * gr + gi * gi, 2)))
+            - ere * _q(mr)
+            + eim * _q(mi)
+        )
     D = ux[0] * uy[1] - uy[0] * ux[1]
     Nx, Ny = r[0] * uy[1] - uy[0] * r[1], ux[0] * r[1] - r[0] * ux[1]
     R = Nx * Nx + Ny * Ny - D * D * _q(ua)
@@ -57,8 +61,14 @@ def reference_polynomial(base, platform, ua) -> object:
 
 
 def _ev(f, point) -> mpmath.mpf:
-    return sum(mpmath.mpf(int(c.p)) / int(c.q) * point[0] ** int(m[0]) * point[1] ** int(m[1]) * point[2] ** int(m[2])
-               for m, c in zip(f.monoms(), f.coeffs()))
+    return sum(
+        mpmath.mpf(int(c.p))
+        / int(c.q)
+        * point[0] ** int(m[0])
+        * point[1] ** int(m[1])
+        * point[2] ** int(m[2])
+        for m, c in zip(f.monoms(), f.coeffs())
+    )
 
 
 def _orientation_candidates(R) -> list[float]:
@@ -87,10 +97,14 @@ def six_mode_cusps():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("geometry, base, platform, sa, count", [
-    (SIX_MODE_GEOMETRY, SIX_BASE, SIX_PLATFORM, 15, 10),
-    (GENERAL_GEOMETRY, GENERAL_BASE, GENERAL_PLATFORM, 3, 4),
-], ids=["six-mode", "general"])
+@pytest.mark.parametrize(
+    "geometry, base, platform, sa, count",
+    [
+        (SIX_MODE_GEOMETRY, SIX_BASE, SIX_PLATFORM, 15, 10),
+        (GENERAL_GEOMETRY, GENERAL_BASE, GENERAL_PLATFORM, 3, 4),
+    ],
+    ids=["six-mode", "general"],
+)
 def test_cusps_match_the_independent_elimination(geometry, base, platform, sa, count):
     found = cusps(sa, geometry)
     assert len(found) == count
@@ -103,11 +117,26 @@ def test_cusps_match_the_independent_elimination(geometry, base, platform, sa, c
     for c in found:
         w0 = mpmath.tan(mpmath.radians(c.alpha) / 2)  # e = cis(alpha), w = tan(alpha/2)
         assert min(abs(float(w0) - w) for w in candidates) < 1e-9
-        w0 = mpmath.findroot(lambda w: _ev(derivs[2], (w, mpmath.mpf(c.ub.mid().str(60, radius=False)),
-                                                       mpmath.mpf(c.uc.mid().str(60, radius=False)))), w0)
-        point = (w0, mpmath.mpf(c.ub.mid().str(60, radius=False)), mpmath.mpf(c.uc.mid().str(60, radius=False)))
+        w0 = mpmath.findroot(
+            lambda w: _ev(
+                derivs[2],
+                (
+                    w,
+                    mpmath.mpf(c.ub.mid().str(60, radius=False)),
+                    mpmath.mpf(c.uc.mid().str(60, radius=False)),
+                ),
+            ),
+            w0,
+        )
+        point = (
+            w0,
+            mpmath.mpf(c.ub.mid().str(60, radius=False)),
+            mpmath.mpf(c.uc.mid().str(60, radius=False)),
+        )
         values = [abs(_ev(f, point)) for f in derivs]
-        assert values[0] < 1e-25 * values[3] and values[1] < 1e-12 * values[3]  # a triple root, not more
+        assert (
+            values[0] < 1e-25 * values[3] and values[1] < 1e-12 * values[3]
+        )  # a triple root, not more
         assert c.multiplicity == 3 and c.sb > 0 and c.sc > 0
 
 
@@ -125,8 +154,12 @@ def test_counts_inside_the_cusp_wedge_differ_by_two(six_mode_cusps):
                 continue
             lo, hi = near
             gap = Fraction(hi - lo).limit_denominator(10**9)
-            inside = exact_count([15, sb, Fraction((lo + hi) / 2).limit_denominator(10**9)], SIX_MODE_GEOMETRY)
-            outside = exact_count([15, sb, Fraction(lo).limit_denominator(10**9) - gap], SIX_MODE_GEOMETRY)
+            inside = exact_count(
+                [15, sb, Fraction((lo + hi) / 2).limit_denominator(10**9)], SIX_MODE_GEOMETRY
+            )
+            outside = exact_count(
+                [15, sb, Fraction(lo).limit_denominator(10**9) - gap], SIX_MODE_GEOMETRY
+            )
             assert abs(inside - outside) == 2, (c, sb, near, inside, outside)
             checked += 1
     assert checked >= 2

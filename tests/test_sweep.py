@@ -1,4 +1,5 @@
 """Dask design sweeps (rpr3.numeric.sweep) equal the serial computation."""
+
 import csv
 import io
 
@@ -25,7 +26,12 @@ def test_the_centre_design_is_the_six_mode_design():
     res = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, workers=0, **KW)
     row = next(r for r in res.rows if r["c_re"] == "13" and r["c_im"] == "16")
     import numpy as np
+
     B, C = np.meshgrid(np.linspace(12.0, 20.0, 12), np.linspace(12.0, 20.0, 12))
-    counts = count_batch(np.column_stack([np.full(B.size, 15.0), B.ravel(), C.ravel()]), SIX_MODE_GEOMETRY)
-    assert row["six_share"] == round(float(np.mean(counts == 6)), 12) and row["max_modes"] == int(counts.max())
+    counts = count_batch(
+        np.column_stack([np.full(B.size, 15.0), B.ravel(), C.ravel()]), SIX_MODE_GEOMETRY
+    )
+    assert row["six_share"] == round(float(np.mean(counts == 6)), 12) and row["max_modes"] == int(
+        counts.max()
+    )
     assert len(design_grid((0, 1), (0, 1), 4)) == 16

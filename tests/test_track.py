@@ -1,4 +1,5 @@
 """Postures carried around a loop of legs (rpr3.exact.track) and the cusps/track command lines."""
+
 import json
 import subprocess
 import sys
@@ -34,12 +35,25 @@ def test_a_loop_away_from_the_curve_changes_nothing():
 
 
 def _rpr3(*args):
-    return subprocess.run([sys.executable, "-m", "rpr3", *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "rpr3", *args], capture_output=True, text=True, timeout=120
+    )
 
 
 def test_track_and_cusps_json_contracts():
-    out = _rpr3("track", "--sa", "3", "--center", "7.0752", "8.0376", "--radius", "0.2", "--geometry", "general",
-                "--json")
+    out = _rpr3(
+        "track",
+        "--sa",
+        "3",
+        "--center",
+        "7.0752",
+        "8.0376",
+        "--radius",
+        "0.2",
+        "--geometry",
+        "general",
+        "--json",
+    )
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert data["mode_changed"] is True and data["samples"] == 48 and len(data["alphas"]) == 48

@@ -32,16 +32,27 @@ three -- and a Krawczyk test on ``(P, P', P'')`` in ``(x, u_b, u_c)`` must
 prove a zero in a box whose ``(u_b, u_c)`` part lies inside the candidate box
 (so it is ``(u_b*, u_c*)``).  A box whose charts are all dropped holds no cusp.
 Anything else is retried with narrower candidate boxes and more precision, and
-if still undecided raises :class:`rpr3.errors.CertificationError`.
+if still undecided raises ``CertificationError``.
 
-The candidates come from the discriminant, so this proves the set of cusps
-at which the triple root is a regular solution of the system (the Krawczyk
-test needs an invertible Jacobian); at such a cusp the discriminant is locally
-reduced, ``4 p**3 + 27 q**2``.
+**Degenerate triple roots.**  Where the quadratic part of ``P(x_0; u)`` in
+the legs degenerates (``D(x_0) = 4 q_20 q_02 - q_11**2 = 0``) the conic can be
+a double line and the Krawczyk Jacobian is singular; those triple roots are
+found and proven exactly by a Groebner basis over Q (``_degenerate``), and
+a cluster that Krawczyk cannot prove is accepted only when such a root lies in
+it with its legs inside the candidate box.  The six-mode design has four of
+them at ``s_a = 15``.
+
+**Completeness.**  ``F`` keeps the odd-multiplicity factors of the formal
+discriminant (``res_x(P, P') / lc``, so roots at ``x = oo`` are covered); at a
+triple root that is a regular solution of the system the discriminant is
+locally the reduced cusp ``4 p**3 + 27 q**2``, so it lies on such a factor and
+is a candidate.  Every candidate is then decided, so the list is complete
+for regular cusps and for the degenerate ones above; any other degenerate
+candidate raises instead of being guessed.
 """
+
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -53,7 +64,7 @@ from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError
-from .discriminant import cayley_form, positive_real_roots, refine_root
+from .discriminant import cayley_form, circle_alpha, excludes_zero, positive_real_roots, refine_root
 
 __all__ = ["Cusp", "cusps", "cusp_polynomial"]
 
@@ -61,7 +72,9 @@ __all__ = ["Cusp", "cusps", "cusp_polynomial"]
 XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
 _SEAM = fmpq(13, 10)
 _BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
-_DEGENERATE_PREC = 2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
+_DEGENERATE_PREC = (
+    2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
+)
 
 
 @dataclass(frozen=True)
@@ -93,7 +106,12 @@ class Cusp:
 
     def to_dict(self) -> dict[str, float | int]:
         """``{"sb", "sc", "alpha", "multiplicity"}`` (the JSON of ``python -m rpr3 cusps``)."""
-        return {"sb": self.sb, "sc": self.sc, "alpha": self.alpha, "multiplicity": self.multiplicity}
+        return {
+            "sb": self.sb,
+            "sc": self.sc,
+            "alpha": self.alpha,
+            "multiplicity": self.multiplicity,
+        }
 
 
 def cusp_polynomial(sa: object, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
@@ -153,16 +171,14 @@ def _mpf(q: fmpq) -> mpmath.mpf:
     return mpmath.mpf(int(q.p)) / int(q.q)
 
 
-def _nonzero(x: arb) -> bool:
-    return bool(x > 0 or x < 0)
-
-
 def _ball(lo: fmpq, hi: fmpq) -> arb:
     return arb(lo).union(arb(hi))
 
 
 @lru_cache(maxsize=32)
-def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
+def _candidates(
+    sa: fmpq, geometry: Geometry
+) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
     """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
     P, _ = _cusp_polynomial(sa, geometry)
     P1 = P.derivative("x")
@@ -188,7 +204,7 @@ def _clusters(polys: list[arb_poly], lo: fmpq, hi: fmpq, width: fmpq) -> list[tu
     while stack:
         a, b = stack.pop()
         x = _ball(a, b)
-        if any(_nonzero(p(x)) for p in polys):
+        if any(excludes_zero(p(x)) for p in polys):
             continue
         if b - a <= width:
             left.append((a, b))
@@ -215,8 +231,16 @@ def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -
     J = arb_mat([[_eval(d, tuple(box), arb) for d in row] for row in jac])
     Y = mpmath.inverse(mpmath.matrix([[_eval(d, tuple(x0), _mpf) for d in row] for row in jac]))
     Ya = arb_mat([[arb(mpmath.nstr(Y[i, j], 40)).mid() for j in range(k)] for i in range(k)])
-    K = arb_mat([[m] for m in mid]) - Ya * fm + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * J) * arb_mat([[b - m] for b, m in zip(box, mid)])
-    inside = all(bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper()) for i in range(k))
+    K = (
+        arb_mat([[m] for m in mid])
+        - Ya * fm
+        + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * J)
+        * arb_mat([[b - m] for b, m in zip(box, mid)])
+    )
+    inside = all(
+        bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper())
+        for i in range(k)
+    )
     return box if inside else None
 
 
@@ -236,11 +260,18 @@ def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> l
 
 def _coefficient(g: fmpq_mpoly, k: int) -> fmpq_mpoly:
     """The coefficient of ``x**k`` in ``g``, a polynomial in ``(u_b, u_c)``."""
-    return XCTX.from_dict({(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k} or {(0, 0, 0): 0})
+    return XCTX.from_dict(
+        {(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k}
+        or {(0, 0, 0): 0}
+    )
 
 
-def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool,
-            degenerate: tuple[tuple[tuple[arb, arb, arb], ...], ...]) -> list[tuple[arb, int, arb, arb]] | None:
+def _decide(
+    P: fmpq_mpoly,
+    box: tuple[fmpq, fmpq, fmpq, fmpq],
+    even: bool,
+    degenerate: tuple[tuple[tuple[arb, arb, arb], ...], ...],
+) -> list[tuple[arb, int, arb, arb]] | None:
     """The triple roots ``(x or sigma ball, chart, u_b ball, u_c ball)`` at the box's root pair; None if undecided."""
     blo, bhi, clo, chi = box
     B, C = _ball(blo, bhi), _ball(clo, chi)
@@ -250,21 +281,36 @@ def _decide(P: fmpq_mpoly, box: tuple[fmpq, fmpq, fmpq, fmpq], even: bool,
         system = [Q]
         for _ in range(3):
             system.append(system[-1].derivative("x"))
-        balls = [arb_poly([_eval(_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
-                 for g in system]
+        balls = [
+            arb_poly(
+                [
+                    _eval(_coefficient(g, k), (arb(0), B, C), arb)
+                    for k in range(max(g.degrees()[0], 0) + 1)
+                ]
+            )
+            for g in system
+        ]
         bound = _SEAM if chart == 0 else 1 / _SEAM
         lo = fmpq(0) if even else -bound
         for a, b in _clusters(balls[:3], lo, bound, fmpq(1, 2**40)):
-            if not _nonzero(balls[3](_ball(a, b))):
+            if not excludes_zero(balls[3](_ball(a, b))):
                 return None  # the third derivative may vanish: uniqueness and multiplicity unproven
             try:
-                x = _newton(system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)])
+                x = _newton(
+                    system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)]
+                )
             except ZeroDivisionError:
                 return None
             kbox = _krawczyk(system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16])
-            inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
-            if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
-                kbox = next((d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None)
+            inside = lambda k: bool(
+                k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper()
+            )  # noqa: E731
+            if kbox is None or not inside(
+                kbox
+            ):  # singular Jacobian: try the exactly decided degenerate roots
+                kbox = next(
+                    (d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None
+                )
             if kbox is None or not inside(kbox):
                 return None
             xb = kbox[0]
@@ -287,22 +333,21 @@ def _circle_points(xb: arb, chart: int, even: bool) -> list[acb]:
     return [acb(1, -r) / acb(1, r) for r in taus]
 
 
-def _alpha(t: acb) -> float:
-    """``alpha = -arg(t)`` in degrees, in ``(-180, 180]``."""
-    angle = -math.degrees(float(t.arg().mid()))
-    return 180.0 if angle <= -180.0 else angle
-
-
 @lru_cache(maxsize=32)
 def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
     P, even = _cusp_polynomial(sa, geometry)
-    if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
+    if (
+        P.degrees()[0] < 3
+    ):  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
         return ()
     polys, hb, hc = _candidates(sa, geometry)
     F, r2, r3 = polys
     sqb, sqc = hb / hb.gcd(hb.derivative()), hc / hc.gcd(hc.derivative())
-    pending = [(blo, bhi, clo, chi) for blo, bhi in positive_real_roots(hb, bits=_BITS[0])
-               for clo, chi in positive_real_roots(hc, bits=_BITS[0])]
+    pending = [
+        (blo, bhi, clo, chi)
+        for blo, bhi in positive_real_roots(hb, bits=_BITS[0])
+        for clo, chi in positive_real_roots(hc, bits=_BITS[0])
+    ]
     out: list[Cusp] = []
     old = ctx.prec, mpmath.mp.dps
     try:
@@ -312,26 +357,46 @@ def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
             undecided = []
             for blo, bhi, clo, chi in pending:
                 eps = fmpq(1, 2**bits)
-                (blo, bhi), (clo, chi) = refine_root(sqb, blo, bhi, eps), refine_root(sqc, clo, chi, eps)
+                (blo, bhi), (clo, chi) = (
+                    refine_root(sqb, blo, bhi, eps),
+                    refine_root(sqc, clo, chi, eps),
+                )
                 point = (arb(0), _ball(blo, bhi), _ball(clo, chi))
-                if any(_nonzero(_eval(f, point, arb)) for f in (F, r2, r3)):
+                if any(excludes_zero(_eval(f, point, arb)) for f in (F, r2, r3)):
                     continue  # not a common zero of the candidate curves
-                roots = _decide(P, (blo, bhi, clo, chi), even, (_degenerate(sa, geometry, 0), _degenerate(sa, geometry, 1)))
+                roots = _decide(
+                    P,
+                    (blo, bhi, clo, chi),
+                    even,
+                    (_degenerate(sa, geometry, 0), _degenerate(sa, geometry, 1)),
+                )
                 if roots is None:
                     undecided.append((blo, bhi, clo, chi))
                     continue
                 for xb, chart, ub, uc in roots:
                     for t in _circle_points(xb, chart, even):
-                        out.append(Cusp(float(sa), float(ub.sqrt().mid()), float(uc.sqrt().mid()), _alpha(t), 3,
-                                        t, ub, uc))
+                        out.append(
+                            Cusp(
+                                float(sa),
+                                float(ub.sqrt().mid()),
+                                float(uc.sqrt().mid()),
+                                circle_alpha(t),
+                                3,
+                                t,
+                                ub,
+                                uc,
+                            )
+                        )
             pending = undecided
             if not pending:
                 break
     finally:
         ctx.prec, mpmath.mp.dps = old
     if pending:
-        raise CertificationError(f"{len(pending)} candidate cusp box(es) neither excluded nor proven near (s_b, s_c) = "
-                                 f"{[(round(float(b) ** 0.5, 6), round(float(c) ** 0.5, 6)) for b, _, c, _ in pending]}")
+        raise CertificationError(
+            f"{len(pending)} candidate cusp box(es) neither excluded nor proven near (s_b, s_c) = "
+            f"{[(round(float(b) ** 0.5, 6), round(float(c) ** 0.5, 6)) for b, _, c, _ in pending]}"
+        )
     return tuple(sorted(out, key=lambda c: (c.sb, c.sc, c.alpha)))
 
 
@@ -340,7 +405,7 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
 
     Raises
     ------
-    rpr3.errors.CertificationError
+    CertificationError
         When a candidate is neither excluded nor proven at the finest precision.
 
     Examples
@@ -352,18 +417,31 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
     return list(_cusps(fraction_to_fmpq(positive_rational(sa)), geometry))
 
 
-
 def _quadratic_form_degeneracy(Q: fmpq_mpoly) -> fmpq_poly:
     """``D(x) = 4 q_20 q_02 - q_11**2``: where the quadratic part of ``Q`` in ``(u_b, u_c)`` is degenerate."""
     q = {(int(m[1]), int(m[2])): None for m in Q.monoms()}
-    coeff = {k: _univariate(XCTX.from_dict({m: c for m, c in zip(Q.monoms(), Q.coeffs()) if (m[1], m[2]) == k}) if k in q
-                            else XCTX.constant(0), 0) for k in ((2, 0), (1, 1), (0, 2))}
+    coeff = {
+        k: _univariate(
+            XCTX.from_dict({m: c for m, c in zip(Q.monoms(), Q.coeffs()) if (m[1], m[2]) == k})
+            if k in q
+            else XCTX.constant(0),
+            0,
+        )
+        for k in ((2, 0), (1, 1), (0, 2))
+    }
     return 4 * coeff[(2, 0)] * coeff[(0, 2)] - coeff[(1, 1)] ** 2
 
 
 def _sympy(f: fmpq_mpoly, gens: tuple) -> sympy.Expr:
-    return sympy.Add(*[sympy.Rational(int(c.p), int(c.q)) * gens[0] ** int(m[0]) * gens[1] ** int(m[1]) * gens[2] ** int(m[2])
-                       for m, c in zip(f.monoms(), f.coeffs())])
+    return sympy.Add(
+        *[
+            sympy.Rational(int(c.p), int(c.q))
+            * gens[0] ** int(m[0])
+            * gens[1] ** int(m[1])
+            * gens[2] ** int(m[2])
+            for m, c in zip(f.monoms(), f.coeffs())
+        ]
+    )
 
 
 def _ball_poly(expr: sympy.Poly, values: dict) -> arb:
@@ -399,7 +477,9 @@ def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, ar
         ctx.prec = old
 
 
-def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
+def _degenerate_at_prec(
+    sa: fmpq, geometry: Geometry, chart: int
+) -> tuple[tuple[arb, arb, arb], ...]:
     P, _ = _cusp_polynomial(sa, geometry)
     Q = P if chart == 0 else _reverse(P, P.degrees()[0])
     x, ub, uc = sympy.symbols("x ub uc")
@@ -410,30 +490,50 @@ def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple
     for m, _ in _quadratic_form_degeneracy(Q).factor()[1]:
         if m.degree() < 1:
             continue
-        reals = [_ball(lo, hi) for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)]
+        reals = [
+            _ball(lo, hi)
+            for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)
+        ]
         if not reals:
             continue
-        G = sympy.groebner([_sympy(XCTX.from_dict({(k, 0, 0): c for k, c in enumerate(m.coeffs())}), (x, ub, uc))]
-                           + [_sympy(f, (x, ub, uc)) for f in system[:3]], ub, uc, x, order="lex")
+        G = sympy.groebner(
+            [_sympy(XCTX.from_dict({(k, 0, 0): c for k, c in enumerate(m.coeffs())}), (x, ub, uc))]
+            + [_sympy(f, (x, ub, uc)) for f in system[:3]],
+            ub,
+            uc,
+            x,
+            order="lex",
+        )
         polys = [sympy.Poly(g, ub, uc, x) for g in G.exprs]
         if polys == [sympy.Poly(1, ub, uc, x)]:
             continue
         lin = [p for p in polys if p.degree(ub) == 1]
         mid = [p for p in polys if p.degree(ub) == 0 and p.degree(uc) > 0]
-        if len(polys) != 3 or len(lin) != 1 or len(mid) != 1 or mid[0].degree(uc) > 2 or lin[0].degree(uc) > 1:
+        if (
+            len(polys) != 3
+            or len(lin) != 1
+            or len(mid) != 1
+            or mid[0].degree(uc) > 2
+            or lin[0].degree(uc) > 1
+        ):
             raise CertificationError("a degenerate triple-root system of unexpected shape")
         g1, g2 = lin[0], mid[0]
         for x0 in reals:
-            coeffs = [_ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0}) for k in range(g2.degree(uc) + 1)]
+            coeffs = [
+                _ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0})
+                for k in range(g2.degree(uc) + 1)
+            ]
             for u in _real_quadratic_roots(coeffs):
                 vals = {x: x0, uc: u, ub: arb(0)}
                 lead = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 1), ub, uc, x), vals)
                 rest = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 0), ub, uc, x), vals)
-                if not _nonzero(lead):
-                    raise CertificationError("a degenerate triple root whose leg u_b is not determined")
+                if not excludes_zero(lead):
+                    raise CertificationError(
+                        "a degenerate triple root whose leg u_b is not determined"
+                    )
                 b = -rest / lead
                 third = _eval(system[3], (x0, b, u), arb)
-                if not _nonzero(third):
+                if not excludes_zero(third):
                     raise CertificationError("a degenerate root of multiplicity above three")
                 out.append((x0, b, u))
     return tuple(out)
@@ -442,12 +542,12 @@ def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple
 def _real_quadratic_roots(coeffs: list[arb]) -> list[arb]:
     """Real roots of ``c0 + c1 u (+ c2 u**2)`` with ball coefficients; raises when a sign is undecided."""
     if len(coeffs) == 2:
-        if not _nonzero(coeffs[1]):
+        if not excludes_zero(coeffs[1]):
             raise CertificationError("a degenerate triple root with an undetermined leg")
         return [-coeffs[0] / coeffs[1]]
     c0, c1, c2 = coeffs
     disc = c1 * c1 - 4 * c0 * c2
-    if not _nonzero(c2) or not _nonzero(disc):
+    if not excludes_zero(c2) or not excludes_zero(disc):
         raise CertificationError("a degenerate triple root with an undecided discriminant")
     if disc < 0:
         return []

@@ -36,11 +36,12 @@ for drawing.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Iterable
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
+from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
@@ -48,7 +49,8 @@ from ..core.numbers import positive_rational
 from .sextic import _geometry_parts, _parts
 
 __all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
-           "positive_real_roots", "refine_root"]
+           "positive_real_roots", "refine_root",
+           "excludes_zero", "circle_alpha"]
 
 #: ``(tau, u_a, u_b, u_c)``; ``(u_a, u_b, u_c)``; ``(u_b, u_c)`` and ``(tau, u_b, u_c)``.
 CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
@@ -155,6 +157,29 @@ def singular_polynomial(geometry: Geometry) -> fmpq_mpoly:
     return _primitive(out)
 
 
+def excludes_zero(x: arb) -> bool:
+    """True when the ball ``x`` is proven nonzero (every point of it).
+
+    Examples
+    --------
+    >>> excludes_zero(arb(1, 0.5)), excludes_zero(arb(0, 1e-30))
+    (True, False)
+    """
+    return bool(x > 0 or x < 0)
+
+
+def circle_alpha(t: acb) -> float:
+    """The orientation ``alpha = -arg(t)`` of a root ball ``t = cisbar(alpha)``, in degrees in ``(-180, 180]``.
+
+    Examples
+    --------
+    >>> circle_alpha(acb(0, -1))
+    90.0
+    """
+    angle = -math.degrees(float(t.arg().mid()))
+    return 180.0 if angle <= -180.0 else angle
+
+
 def _exact(x: object) -> fmpq:
     """An exact arb (a ball endpoint) as a rational."""
     man, exp = x.mid().man_exp()  # type: ignore[attr-defined]
@@ -224,7 +249,7 @@ class SingularCurve:
     ----------
     sa : flint.fmpq
     polynomial : flint.fmpq_mpoly
-        ``Delta(s_a**2, u_b, u_c)`` in :data:`PLANE_CTX`.
+        ``Delta(s_a**2, u_b, u_c)`` in ``PLANE_CTX``.
     """
 
     sa: fmpq

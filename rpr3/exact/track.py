@@ -9,7 +9,7 @@ the Cayley form ``R(tau; u)`` of :func:`rpr3.exact.discriminant.cayley_form`
 ``|tau| > 3``).
 
 **At the samples** every real root is isolated exactly (rational intervals,
-signs of exact rational polynomials, :func:`positive_real_roots`).
+signs of exact rational polynomials, :func:`rpr3.exact.discriminant.positive_real_roots`).
 
 **Along a segment** (legs linear in ``lambda in [0, 1]``) each root is carried
 by steps ``Lambda = [lambda_0, lambda_1]``: an interval ``J`` is accepted when,
@@ -27,6 +27,7 @@ sample's root balls, which are disjoint: that is the matching.
 The permutation of the tracked roots after one turn is the assembly-mode
 change; it is not the identity when the loop goes around a cusp.
 """
+
 from __future__ import annotations
 
 import math
@@ -39,7 +40,14 @@ from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..core.numbers import positive_rational
 from ..errors import InputError
-from .discriminant import CTX, cayley_form, positive_real_roots, refine_root
+from .discriminant import (
+    CTX,
+    cayley_form,
+    circle_alpha,
+    excludes_zero,
+    positive_real_roots,
+    refine_root,
+)
 
 __all__ = ["Track", "track_loop"]
 
@@ -82,12 +90,15 @@ class Track:
 
     def to_dict(self) -> dict[str, object]:
         """The JSON of ``python -m rpr3 track`` (see :mod:`rpr3.cli_singular`)."""
-        return {"sa": self.sa, "samples": len(self.legs),
-                "legs": [[float(b), float(c)] for b, c in self.legs],
-                "alphas": self.alphas,
-                "paths": self.paths,
-                "permutation": {str(k): v for k, v in sorted(self.permutation.items())},
-                "mode_changed": self.mode_changed}
+        return {
+            "sa": self.sa,
+            "samples": len(self.legs),
+            "legs": [[float(b), float(c)] for b, c in self.legs],
+            "alphas": self.alphas,
+            "paths": self.paths,
+            "permutation": {str(k): v for k, v in sorted(self.permutation.items())},
+            "mode_changed": self.mode_changed,
+        }
 
 
 def _coefficients(R: fmpq_mpoly, chart: int) -> list[fmpq_mpoly]:
@@ -115,20 +126,27 @@ def _at(coeffs: list[fmpq_mpoly], u: tuple) -> list:
     return vals
 
 
-def _nonzero(x: arb) -> bool:
-    return bool(x > 0 or x < 0)
-
-
-def _isolate(coeffs: tuple[list[fmpq_mpoly], list[fmpq_mpoly]], u: tuple[fmpq, fmpq, fmpq]) -> list[tuple[int, fmpq, fmpq]]:
+def _isolate(
+    coeffs: tuple[list[fmpq_mpoly], list[fmpq_mpoly]], u: tuple[fmpq, fmpq, fmpq]
+) -> list[tuple[int, fmpq, fmpq]]:
     """Every real root at rational legs, once: ``(chart, lo, hi)``; chart 0 owns ``|tau| <= 3``."""
     out = []
     for chart in (0, 1):
         poly = fmpq_poly(_at(coeffs[chart], u))
         for lo, hi in positive_real_roots(poly, bits=60, positive=False):
             sqf = poly / poly.gcd(poly.derivative())
-            while lo < _SWITCH < hi or lo < -_SWITCH < hi or lo < 1 / _SWITCH < hi or lo < -1 / _SWITCH < hi:
+            while (
+                lo < _SWITCH < hi
+                or lo < -_SWITCH < hi
+                or lo < 1 / _SWITCH < hi
+                or lo < -1 / _SWITCH < hi
+            ):
                 lo, hi = refine_root(sqf, lo, hi, (hi - lo) / 2)
-            inner = max(abs(lo), abs(hi)) <= _SWITCH if chart == 0 else max(abs(lo), abs(hi)) < 1 / _SWITCH
+            inner = (
+                max(abs(lo), abs(hi)) <= _SWITCH
+                if chart == 0
+                else max(abs(lo), abs(hi)) < 1 / _SWITCH
+            )
             if inner:
                 out.append((chart, lo, hi))
     return out
@@ -140,12 +158,9 @@ def _circle(chart: int, lo: fmpq, hi: fmpq) -> acb:
     return acb(x, -1) / acb(x, 1) if chart == 0 else acb(1, -x) / acb(1, x)
 
 
-def _alpha(t: acb) -> float:
-    angle = -math.degrees(float(t.arg().mid()))
-    return 180.0 if angle <= -180.0 else angle
-
-
-def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -> tuple[int, fmpq, fmpq] | None:
+def _carry(
+    coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple
+) -> tuple[int, fmpq, fmpq] | None:
     """Carry one root from ``lambda = 0`` to ``1`` (module docstring), or None when a step fails.
 
     ``slopes[chart][k]`` are the partial derivatives of coefficient ``k`` in
@@ -161,18 +176,28 @@ def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: 
         u = tuple((arb(a) + L * e) ** 2 for a, e in zip(legs0, d))
         poly = arb_poly(_at(coeffs[chart], u))  # R over the step: for the sign of R'
         mid = (lam + nxt) / 2
-        centre = arb_poly(_at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d))))
-        rate = arb_poly([sum((2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0))
-                         for row in slopes[chart]])  # dR/dlambda over the step, coefficient-wise
+        centre = arb_poly(
+            _at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d)))
+        )
+        rate = arb_poly(
+            [
+                sum(
+                    (2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0)
+                )
+                for row in slopes[chart]
+            ]
+        )  # dR/dlambda over the step, coefficient-wise
         half = arb(0, float((nxt - lam) / 2) * (1 + 2**-40))
         value = lambda x: centre(x) + half * rate(x)  # noqa: E731  # mean-value form: R(x; Lambda)
         exact = fmpq_poly(_at(coeffs[chart], tuple((a + nxt * e) ** 2 for a, e in zip(legs0, d))))
         guess = _predict(exact, lo, hi)
         ok = False
-        for widen in (1, 4, 16, 64) if guess is not None else ():  # ball overestimation needs a wider J
+        for widen in (
+            (1, 4, 16, 64) if guess is not None else ()
+        ):  # ball overestimation needs a wider J
             mid, half = (guess[0] + guess[1]) / 2, (guess[1] - guess[0]) * widen / 2
             a, b = mid - half, mid + half
-            if not _nonzero(poly.derivative()(arb(a).union(arb(b)))):
+            if not excludes_zero(poly.derivative()(arb(a).union(arb(b)))):
                 break
             ends = value(arb(a)), value(arb(b))
             if (ends[0] > 0 and ends[1] < 0) or (ends[0] < 0 and ends[1] > 0):
@@ -212,8 +237,9 @@ def _predict(exact: fmpq_poly, lo: fmpq, hi: fmpq) -> tuple[fmpq, fmpq] | None:
     return (a, b) if a < b else None
 
 
-def track_loop(sa: object, center: tuple[object, object], radius: object, geometry: Geometry,
-               samples: int = 48) -> Track:
+def track_loop(
+    sa: object, center: tuple[object, object], radius: object, geometry: Geometry, samples: int = 48
+) -> Track:
     """Carry every real posture around the loop of legs of the module docstring.
 
     Examples
@@ -250,9 +276,13 @@ def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Trac
     legs = [(a, fraction_to_fmpq(sb), fraction_to_fmpq(sc)) for sb, sc in pts]
     roots = [_isolate(coeffs, tuple(v * v for v in L)) for L in legs]
     start = max(range(samples), key=lambda k: (len(roots[k]), -k))
-    legs, pts, roots = legs[start:] + legs[:start], pts[start:] + pts[:start], roots[start:] + roots[:start]
+    legs, pts, roots = (
+        legs[start:] + legs[:start],
+        pts[start:] + pts[:start],
+        roots[start:] + roots[:start],
+    )
     balls = [[_circle(*x) for x in rs] for rs in roots]
-    order = [sorted(range(len(bs)), key=lambda i: _alpha(bs[i])) for bs in balls]
+    order = [sorted(range(len(bs)), key=lambda i: circle_alpha(bs[i])) for bs in balls]
     rank = [{i: j for j, i in enumerate(o)} for o in order]
     paths: list[list[int] | None] = []
     for i0 in range(len(roots[0])):
@@ -270,5 +300,5 @@ def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Trac
             state = roots[nxt][hits[0]]
             path.append(rank[nxt][hits[0]])
         paths.append(path if state is not None else None)
-    alphas = [[_alpha(bs[i]) for i in o] for bs, o in zip(balls, order)]
+    alphas = [[circle_alpha(bs[i]) for i in o] for bs, o in zip(balls, order)]
     return Track(float(a), pts, alphas, paths)

@@ -19,6 +19,7 @@ compare with).  Tasks are submitted with ``retries`` so a crashed worker's
 design is recomputed elsewhere.  A tqdm progress bar goes to standard error,
 only when it is a terminal unless ``progress`` says otherwise.
 """
+
 from __future__ import annotations
 
 import csv
@@ -46,7 +47,7 @@ class SweepResult:
     k: int
 
     def to_csv(self) -> str:
-        """The table as CSV text (header :data:`FIELDS`)."""
+        """The table as CSV text (header ``FIELDS``)."""
         out = io.StringIO()
         writer = csv.DictWriter(out, fieldnames=FIELDS, lineterminator="\n")
         writer.writeheader()
@@ -62,7 +63,9 @@ class SweepResult:
         return out
 
 
-def design_grid(re_range: tuple[object, object], im_range: tuple[object, object], k: int) -> list[tuple[int, int, Fraction, Fraction]]:
+def design_grid(
+    re_range: tuple[object, object], im_range: tuple[object, object], k: int
+) -> list[tuple[int, int, Fraction, Fraction]]:
     """``(i, j, re, im)`` of the ``k x k`` rational grid over the rectangle, corners included.
 
     Examples
@@ -73,13 +76,22 @@ def design_grid(re_range: tuple[object, object], im_range: tuple[object, object]
     if k < 2:
         raise ValueError("k must be at least 2")
     lo_r, hi_r, lo_i, hi_i = (Fraction(str(v)) for v in (*re_range, *im_range))
-    return [(i, j, lo_r + (hi_r - lo_r) * i / (k - 1), lo_i + (hi_i - lo_i) * j / (k - 1))
-            for j in range(k) for i in range(k)]
+    return [
+        (i, j, lo_r + (hi_r - lo_r) * i / (k - 1), lo_i + (hi_i - lo_i) * j / (k - 1))
+        for j in range(k)
+        for i in range(k)
+    ]
 
 
-def design_feature(base: Geometry, point: tuple[int, int, Fraction, Fraction], sa: float,
-                   sb_range: tuple[float, float], sc_range: tuple[float, float], n: int,
-                   with_cusps: bool = False) -> dict[str, object]:
+def design_feature(
+    base: Geometry,
+    point: tuple[int, int, Fraction, Fraction],
+    sa: float,
+    sb_range: tuple[float, float],
+    sc_range: tuple[float, float],
+    n: int,
+    with_cusps: bool = False,
+) -> dict[str, object]:
     """The row of one design: ``base`` with its platform joint ``c`` moved to ``point``.
 
     Examples
@@ -90,15 +102,28 @@ def design_feature(base: Geometry, point: tuple[int, int, Fraction, Fraction], s
     (True, True)
     """
     i, j, re, im = point
-    geometry = Geometry(A=base.A, B=base.B, C=base.C, a=base.a, b=base.b, c=f"{re}{'+' if im >= 0 else '-'}{abs(im)}*I")
+    geometry = Geometry(
+        A=base.A,
+        B=base.B,
+        C=base.C,
+        a=base.a,
+        b=base.b,
+        c=f"{re}{'+' if im >= 0 else '-'}{abs(im)}*I",
+    )
     sb = np.linspace(*sb_range, n)
     sc = np.linspace(*sc_range, n)
     B, C = np.meshgrid(sb, sc)
     legs = np.column_stack([np.full(B.size, float(sa)), B.ravel(), C.ravel()])
     counts = count_batch(legs, geometry, workers=1)
-    row: dict[str, object] = {"i": i, "j": j, "c_re": str(re), "c_im": str(im),
-                              "six_share": round(float(np.mean(counts == 6)), 12),
-                              "max_modes": int(counts.max()), "cusps": ""}
+    row: dict[str, object] = {
+        "i": i,
+        "j": j,
+        "c_re": str(re),
+        "c_im": str(im),
+        "six_share": round(float(np.mean(counts == 6)), 12),
+        "max_modes": int(counts.max()),
+        "cusps": "",
+    }
     if with_cusps:
         from ..errors import CertificationError
         from ..exact.cusps import cusps
@@ -110,10 +135,22 @@ def design_feature(base: Geometry, point: tuple[int, int, Fraction, Fraction], s
     return row
 
 
-def run_sweep(base: Geometry, re_range: tuple[object, object], im_range: tuple[object, object], k: int, *,
-              sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int,
-              with_cusps: bool = False, workers: int = 2, scheduler: str | None = None,
-              progress: bool | None = None, retries: int = 2) -> SweepResult:
+def run_sweep(
+    base: Geometry,
+    re_range: tuple[object, object],
+    im_range: tuple[object, object],
+    k: int,
+    *,
+    sa: float,
+    sb_range: tuple[float, float],
+    sc_range: tuple[float, float],
+    n: int,
+    with_cusps: bool = False,
+    workers: int = 2,
+    scheduler: str | None = None,
+    progress: bool | None = None,
+    retries: int = 2,
+) -> SweepResult:
     """Compute :func:`design_feature` over the ``k x k`` family, on Dask (see the module docstring).
 
     Examples
@@ -143,18 +180,36 @@ def run_sweep(base: Geometry, re_range: tuple[object, object], im_range: tuple[o
     return SweepResult(sorted(rows, key=lambda r: (r["j"], r["i"])), k)
 
 
-def _on_dask(base: Geometry, points: Sequence[tuple], args: tuple, workers: int, scheduler: str | None,
-             retries: int, bar: object) -> list[dict[str, object]]:
+def _on_dask(
+    base: Geometry,
+    points: Sequence[tuple],
+    args: tuple,
+    workers: int,
+    scheduler: str | None,
+    retries: int,
+    bar: object,
+) -> list[dict[str, object]]:
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
     if scheduler is None:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=40)
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=40,
+        )
     try:
         with Client(cluster if cluster is not None else scheduler) as client:
-            futures = client.map(design_feature, [base] * len(points), points, *[[a] * len(points) for a in args],
-                                 retries=retries, pure=True)
+            futures = client.map(
+                design_feature,
+                [base] * len(points),
+                points,
+                *[[a] * len(points) for a in args],
+                retries=retries,
+                pure=True,
+            )
             rows = []
             for future in as_completed(futures):
                 rows.append(future.result())

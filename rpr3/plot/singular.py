@@ -1,12 +1,13 @@
 """Figures of the singular curve, its cusps and a loop of legs around one.
 
-:func:`singular_map` draws the assembly-mode map of :mod:`rpr3.plot.maps`
+:func:`singular_map` draws the assembly-mode map of ``rpr3.plot.maps``
 with the singular curve of :mod:`rpr3.exact.discriminant` on top (the colour
 boundaries must lie on it), the cusps of :mod:`rpr3.exact.cusps` and,
 optionally, a loop of :mod:`rpr3.exact.track`.  :func:`loop_roots_figure`
 draws the orientations of the real postures along the loop, the carried ones
-joined.  Save them with :func:`rpr3.plot.style.save_svg`.
+joined.  Save them with ``rpr3.plot.style.save_svg``.
 """
+
 from __future__ import annotations
 
 import math
@@ -24,8 +25,16 @@ from .maps import assembly_mode_map
 __all__ = ["singular_map", "loop_roots_figure"]
 
 
-def singular_map(geometry: Geometry, sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int,
-                 found: Sequence[Cusp] = (), loop: Track | None = None, curve_samples: int = 400) -> Figure:
+def singular_map(
+    geometry: Geometry,
+    sa: float,
+    sb_range: tuple[float, float],
+    sc_range: tuple[float, float],
+    n: int,
+    found: Sequence[Cusp] = (),
+    loop: Track | None = None,
+    curve_samples: int = 400,
+) -> Figure:
     """The mode map with the singular curve (black dots), the cusps (red stars) and a loop (white line).
 
     Examples
@@ -41,11 +50,27 @@ def singular_map(geometry: Geometry, sa: float, sb_range: tuple[float, float], s
     lo, hi = sb_range
     xs = [f"{lo + (hi - lo) * (k + 0.5) / curve_samples:.6f}" for k in range(curve_samples)]
     pts = [(b, c) for b, c in curve.samples(xs) if sc_range[0] <= c <= sc_range[1]]
-    ax.plot([p[0] for p in pts], [p[1] for p in pts], linestyle="none", marker=".", markersize=1.2, color="black",
-            label="singular curve")
+    ax.plot(
+        [p[0] for p in pts],
+        [p[1] for p in pts],
+        linestyle="none",
+        marker=".",
+        markersize=1.2,
+        color="black",
+        label="singular curve",
+    )
     if found:
-        ax.plot([c.sb for c in found], [c.sc for c in found], linestyle="none", marker="*", markersize=9,
-                color="red", markeredgecolor="white", markeredgewidth=0.5, label="cusps")
+        ax.plot(
+            [c.sb for c in found],
+            [c.sc for c in found],
+            linestyle="none",
+            marker="*",
+            markersize=9,
+            color="red",
+            markeredgecolor="white",
+            markeredgewidth=0.5,
+            label="cusps",
+        )
     if loop is not None:
         b = [float(p[0]) for p in loop.legs] + [float(loop.legs[0][0])]
         c = [float(p[1]) for p in loop.legs] + [float(loop.legs[0][1])]
@@ -73,7 +98,9 @@ def loop_roots_figure(loop: Track) -> Figure:
     left, right = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     n = len(loop.legs)
     for k, alphas in enumerate(loop.alphas):
-        left.plot([k] * len(alphas), alphas, linestyle="none", marker=".", color="0.6", markersize=3)
+        left.plot(
+            [k] * len(alphas), alphas, linestyle="none", marker=".", color="0.6", markersize=3
+        )
     for path in loop.paths:
         if path is None:
             continue
@@ -86,12 +113,20 @@ def loop_roots_figure(loop: Track) -> Figure:
     right.plot(np.cos(theta), np.sin(theta), color="0.7", linewidth=0.8)
     colours = [(k / max(n - 1, 1), 0.2, 1 - k / max(n - 1, 1)) for k in range(n)]
     for k, alphas in enumerate(loop.alphas):
-        right.plot([math.cos(-math.radians(a)) for a in alphas], [math.sin(-math.radians(a)) for a in alphas],
-                   linestyle="none", marker="o", markersize=2.5, color=colours[k])
+        right.plot(
+            [math.cos(-math.radians(a)) for a in alphas],
+            [math.sin(-math.radians(a)) for a in alphas],
+            linestyle="none",
+            marker="o",
+            markersize=2.5,
+            color=colours[k],
+        )
     right.set_aspect("equal")
     right.set_xlim(-1.15, 1.15)
     right.set_ylim(-1.15, 1.15)
-    right.set_title(r"roots $t = \overline{\mathrm{cis}}\,\alpha$ (blue: start, red: end)", fontsize=8)
+    right.set_title(
+        r"roots $t = \overline{\mathrm{cis}}\,\alpha$ (blue: start, red: end)", fontsize=8
+    )
     right.set_xticks([])
     right.set_yticks([])
     fig.tight_layout()

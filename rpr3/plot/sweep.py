@@ -1,4 +1,5 @@
 """The design-plane figure of a sweep (:mod:`rpr3.numeric.sweep`)."""
+
 from __future__ import annotations
 
 from matplotlib.figure import Figure
@@ -8,8 +9,10 @@ from ..numeric.sweep import SweepResult
 __all__ = ["sweep_figure"]
 
 
-def sweep_figure(result: SweepResult, field: str = "six_share", *, label: str | None = None) -> Figure:
-    """``field`` over the plane of the platform joint ``c`` (save with :func:`rpr3.plot.style.save_svg`).
+def sweep_figure(
+    result: SweepResult, field: str = "six_share", *, label: str | None = None
+) -> Figure:
+    """``field`` over the plane of the platform joint ``c`` (save with ``rpr3.plot.style.save_svg``).
 
     Examples
     --------
@@ -28,8 +31,14 @@ def sweep_figure(result: SweepResult, field: str = "six_share", *, label: str | 
     dy = (max(im) - min(im)) / (2 * (result.k - 1))
     fig = Figure(figsize=(4.8, 3.8))
     ax = fig.add_subplot(1, 1, 1)
-    image = ax.imshow(values, origin="lower", aspect="auto", cmap="viridis", interpolation="nearest",
-                      extent=(min(re) - dx, max(re) + dx, min(im) - dy, max(im) + dy))
+    image = ax.imshow(
+        values,
+        origin="lower",
+        aspect="auto",
+        cmap="viridis",
+        interpolation="nearest",
+        extent=(min(re) - dx, max(re) + dx, min(im) - dy, max(im) + dy),
+    )
     fig.colorbar(image, ax=ax, label=label or field.replace("_", " "))
     ax.set_xlabel(r"$\mathrm{Re}\, c$")
     ax.set_ylabel(r"$\mathrm{Im}\, c$")
