@@ -405,7 +405,7 @@ def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
 
     Raises
     ------
-    CertificationError
+    rpr3.errors.CertificationError
         When a candidate is neither excluded nor proven at the finest precision.
 
     Examples
