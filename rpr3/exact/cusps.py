@@ -403,10 +403,8 @@ def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
 def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
     """Every cusp at fixed ``s_a`` with ``s_b, s_c > 0``, proven; raises if a candidate stays undecided.
 
-    Raises
-    ------
-    rpr3.errors.CertificationError
-        When a candidate is neither excluded nor proven at the finest precision.
+    A ``CertificationError`` (from ``rpr3.errors``) is raised when a candidate
+    is neither excluded nor proven at the finest precision.
 
     Examples
     --------
