@@ -1,40 +1,197 @@
-"""``python -m rpr3 cusps``: the cusps of the singular curve at a fixed first leg.
+"""``python -m rpr3 cusps``, ``track`` and ``sweep`` (issue 8): cusps, loops of legs, design sweeps.
 
-:func:`register` adds the subcommand to the main parser; heavy imports happen
-inside the handler.  ``track`` and ``sweep`` are not implemented yet.
+:func:`register` adds the subcommand to the main parser of :mod:`rpr3.cli`
+and :data:`COMMANDS` maps its name to the handler; heavy imports happen inside
+the handler.  The JSON printed with ``--json`` is a contract::
+
+    {"sa": float, "count": n,
+     "cusps": [{"sb": float, "sc": float, "alpha": float (degrees), "multiplicity": 3}, ...]}
+
+sorted by ``(sb, sc, alpha)``.  Exit 0 when every candidate was decided
+(the list is then proven complete, see :mod:`rpr3.exact.cusps`), 1 when a
+candidate stayed undecided (a ``CertificationError``), 2 for invalid input.
+
+``track --sa S_A --center SB SC --radius R [--samples N] --json`` prints::
+
+    {"sa": float, "samples": N, "legs": [[sb, sc], ...],
+     "alphas": [[alpha, ...] per sample, ascending, degrees],
+     "paths": [[index at sample 0, 1, ..., N] or null per posture of sample 0],
+     "permutation": {"start index": index after one turn}, "mode_changed": bool}
+
+(see :mod:`rpr3.exact.track`; sample 0 is the sample with the most real
+postures, and sample ``N`` is sample 0 again).  Exit 0 for an answer.
+
+``sweep --re LO HI --im LO HI --k K --sa S_A --sb-range LO HI --sc-range LO HI
+--n N --csv OUT [--svg OUT] [--workers W | --scheduler ADDRESS] [--cusps]``
+writes the CSV table of :func:`rpr3.numeric.sweep.run_sweep` (columns
+``i,j,c_re,c_im,six_share,max_modes,cusps``) and optionally the design-plane
+figure; a progress bar on standard error when it is a terminal.
 """
+
 from __future__ import annotations
 
 import argparse
 import json
+from typing import Callable
 
-__all__ = ["register"]
+__all__ = ["register", "COMMANDS"]
 
 
-def _cusps(args: argparse.Namespace) -> int:
-    """Print the proven cusps; exit 0 when every candidate was decided, 3 otherwise."""
-    from .core.geometry import PAPER_GEOMETRY, load_geometry
-    from .exact.cusps import cusp_search
+def _cusps(args: argparse.Namespace) -> None:
+    """Print the proven cusps (raises ``CertificationError`` when one candidate stays undecided)."""
+    from .cli import _geometry
+    from .core.numbers import positive_rational
+    from .exact.cusps import cusps
 
-    geometry = load_geometry(args.geometry) if args.geometry else PAPER_GEOMETRY
-    found, undecided = cusp_search(args.sa, geometry)
-    out = {"sa": float(found[0].sa) if found else args.sa, "count": len(found),
-           "cusps": [c.to_dict() for c in found],
-           "undecided": [{"sb": b, "sc": c} for b, c in undecided]}
+    sa = positive_rational(args.sa)
+    found = cusps(sa, _geometry(args.geometry))
     if args.json:
-        print(json.dumps(out, indent=2))
-    else:
-        for c in found:
-            print(f"s_b = {c.sb:.9g}, s_c = {c.sc:.9g}, alpha = {c.alpha:.6f} deg (triple root)")
-        if undecided:
-            print(f"{len(undecided)} candidate(s) undecided")
-    return 0 if not undecided else 3
+        print(
+            json.dumps(
+                {"sa": float(sa), "count": len(found), "cusps": [c.to_dict() for c in found]},
+                indent=2,
+            )
+        )
+        return
+    print(f"{len(found)} cusp(s) at s_a = {args.sa} (proven, every candidate decided)")
+    for c in found:
+        print(f"s_b = {c.sb:.9f}, s_c = {c.sc:.9f}, alpha = {c.alpha:.6f} deg (triple root)")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add the ``cusps`` subcommand (``set_defaults(handler=...)``)."""
-    p = subparsers.add_parser("cusps", help="cusps of the singular curve at a fixed s_a (exact, proven)")
-    p.add_argument("--sa", required=True, help="the first leg, a positive rational")
-    p.add_argument("--geometry", help="geometry JSON file (default: the paper's)")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    p.set_defaults(handler=_cusps)
+    """Add the ``cusps``, ``track`` and ``sweep`` subcommands."""
+    register_cusps(subparsers)
+    register_track(subparsers)
+    register_sweep(subparsers)
+
+
+def register_cusps(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``cusps`` subcommand."""
+    text = "the cusps (triple real roots of the eliminant) at a fixed s_a, every candidate decided"
+    p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument(
+        "--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational"
+    )
+    p.add_argument(
+        "--geometry",
+        metavar="G",
+        help="a geometry JSON file, - for standard input, or a name (default: paper)",
+    )
+    p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
+def _track(args: argparse.Namespace) -> None:
+    """Print the postures carried around the loop."""
+    from .cli import _geometry
+    from .errors import InputError
+    from .exact.track import track_loop
+
+    try:
+        samples = int(args.samples)
+    except ValueError:
+        raise InputError(f"--samples must be an integer, got {args.samples!r}") from None
+    loop = track_loop(
+        args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples
+    )
+    if args.json:
+        print(json.dumps(loop.to_dict(), indent=2))
+        return
+    print(f"{len(loop.legs)} samples; real postures at the start: {len(loop.alphas[0])}")
+    for start, end in sorted(loop.permutation.items()):
+        print(
+            f"posture {start} (alpha = {loop.alphas[0][start]:.4f} deg) returns as posture {end} "
+            f"(alpha = {loop.alphas[0][end]:.4f} deg)"
+        )
+    print("assembly mode changed" if loop.mode_changed else "no assembly-mode change")
+
+
+def register_track(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``track`` subcommand."""
+    text = "real postures carried, with proof, around a circle of legs (s_b, s_c) at a fixed s_a"
+    p = subparsers.add_parser("track", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
+    p.add_argument(
+        "--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop"
+    )
+    p.add_argument(
+        "--radius", required=True, metavar="R", help="radius of the loop, a positive rational"
+    )
+    p.add_argument("--samples", default="48", metavar="N", help="samples on the loop (default 48)")
+    p.add_argument(
+        "--geometry",
+        metavar="G",
+        help="a geometry JSON file, - for standard input, or a name (default: paper)",
+    )
+    p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
+def _sweep(args: argparse.Namespace) -> None:
+    """Run the sweep and write its table (and figure)."""
+    import pathlib
+
+    from .cli import _geometry
+    from .errors import InputError
+    from .numeric.sweep import run_sweep
+
+    try:
+        k, n, workers = int(args.k), int(args.n), int(args.workers)
+        ranges = [tuple(float(v) for v in r) for r in (args.sb_range, args.sc_range)]
+        float(args.sa)
+    except ValueError as err:
+        raise InputError(f"sweep: {err}") from None
+    if k < 2 or n < 2 or workers < 0:
+        raise InputError("sweep: --k and --n must be at least 2, --workers at least 0")
+    result = run_sweep(
+        _geometry(args.geometry),
+        tuple(args.re),
+        tuple(args.im),
+        k,
+        sa=float(args.sa),
+        sb_range=ranges[0],
+        sc_range=ranges[1],
+        n=n,
+        with_cusps=args.cusps,
+        workers=workers,
+        scheduler=args.scheduler,
+    )
+    pathlib.Path(args.csv).write_text(result.to_csv())
+    if args.svg:
+        from .plot.style import save_svg
+        from .plot.sweep import sweep_figure
+
+        save_svg(sweep_figure(result), args.svg)
+    print(f"wrote {args.csv}: {len(result.rows)} designs")
+
+
+def register_sweep(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``sweep`` subcommand."""
+    text = "a family of designs (platform joint c over a rectangle), one exact feature per design, on Dask"
+    p = subparsers.add_parser("sweep", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--geometry", metavar="G", help="the base design (default: paper)")
+    p.add_argument("--re", nargs=2, required=True, metavar=("LO", "HI"), help="range of Re c")
+    p.add_argument("--im", nargs=2, required=True, metavar=("LO", "HI"), help="range of Im c")
+    p.add_argument("--k", required=True, metavar="K", help="designs per axis")
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed first leg")
+    p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"))
+    p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"))
+    p.add_argument("--n", required=True, metavar="N", help="legs per axis of each design's grid")
+    p.add_argument(
+        "--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2"
+    )
+    p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler to use instead")
+    p.add_argument(
+        "--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)"
+    )
+    p.add_argument("--csv", required=True, metavar="OUT", help="the CSV table")
+    p.add_argument("--svg", metavar="OUT", help="the design-plane figure")
+
+
+#: Subcommand name -> handler, merged into ``rpr3.cli._COMMANDS``.
+COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
+    "cusps": _cusps,
+    "track": _track,
+    "sweep": _sweep,
+}

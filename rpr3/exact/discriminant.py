@@ -36,11 +36,12 @@ for drawing.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Iterable
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
+from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
@@ -48,7 +49,8 @@ from ..core.numbers import positive_rational
 from .sextic import _geometry_parts, _parts
 
 __all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
-           "positive_real_roots"]
+           "positive_real_roots", "refine_root",
+           "excludes_zero", "circle_alpha"]
 
 #: Polynomials in ``(tau, u_a, u_b, u_c)``.
 CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
@@ -157,14 +159,63 @@ def singular_polynomial(geometry: Geometry) -> fmpq_mpoly:
     return _primitive(out)
 
 
+def excludes_zero(x: arb) -> bool:
+    """True when the ball ``x`` is proven nonzero (every point of it).
+
+    Examples
+    --------
+    >>> excludes_zero(arb(1, 0.5)), excludes_zero(arb(0, 1e-30))
+    (True, False)
+    """
+    return bool(x > 0 or x < 0)
+
+
+def circle_alpha(t: acb) -> float:
+    """The orientation ``alpha = -arg(t)`` of a root ball ``t = cisbar(alpha)``, in degrees in ``(-180, 180]``.
+
+    Examples
+    --------
+    >>> circle_alpha(acb(0, -1))
+    90.0
+    """
+    angle = -math.degrees(float(t.arg().mid()))
+    return 180.0 if angle <= -180.0 else angle
+
+
 def _exact(x: object) -> fmpq:
     """An exact arb (a ball endpoint) as a rational."""
     man, exp = x.mid().man_exp()  # type: ignore[attr-defined]
     return fmpq(man) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(man, fmpz(2) ** int(-exp))
 
 
-def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmpq]]:
-    """Isolating intervals ``(lo, hi)`` of the positive real roots, of width below ``2**-bits``.
+def refine_root(sqf: fmpq_poly, lo: fmpq, hi: fmpq, eps: fmpq) -> tuple[fmpq, fmpq]:
+    """Bisect ``[lo, hi]`` (a sign change of the square-free ``sqf``, one root) below width ``eps``.
+
+    The interval never shrinks to a point: a rational root met at a midpoint
+    is kept strictly inside, so the result is always an open isolating interval.
+
+    Examples
+    --------
+    >>> lo, hi = refine_root(fmpq_poly([-1, 2]), fmpq(0), fmpq(1), fmpq(1, 100))
+    >>> lo < fmpq(1, 2) < hi, hi - lo < fmpq(1, 100)
+    (True, True)
+    """
+    slo = sqf(lo) > 0
+    while hi - lo >= eps:
+        mid = (lo + hi) / 2
+        sm = sqf(mid)
+        if sm == 0:  # a simple root exactly at mid: keep it strictly inside
+            lo, hi = (lo + mid) / 2, (mid + hi) / 2
+            slo = sqf(lo) > 0
+        elif (sm > 0) == slo:
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
+def positive_real_roots(poly: fmpq_poly, bits: int = 60, positive: bool = True) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals ``(lo, hi)`` of the positive (or, ``positive=False``, all) real roots, of width below ``2**-bits``.
 
     ``fmpz_poly.complex_roots`` (arb) isolates the roots of the square-free
     part, real ones with an exactly zero imaginary part; each is then
@@ -183,23 +234,12 @@ def positive_real_roots(poly: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmp
     out = []
     eps = fmpq(1, fmpz(2) ** bits)
     for r, _ in num.complex_roots():
-        if r.imag != 0 or not r.real > 0:
+        if r.imag != 0 or (positive and not r.real > 0):
             continue
         lo, hi = _exact(r.real.lower()), _exact(r.real.upper())
-        slo = sqf(lo)
-        if slo == 0 or sqf(hi) == 0 or (slo > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
+        if sqf(lo) == 0 or sqf(hi) == 0 or (sqf(lo) > 0) == (sqf(hi) > 0):  # enclosure too coarse: never guess
             raise ArithmeticError("root enclosure without a sign change")
-        while hi - lo > eps:
-            mid = (lo + hi) / 2
-            sm = sqf(mid)
-            if sm == 0:
-                lo = hi = mid
-                break
-            if (sm > 0) == (slo > 0):
-                lo = mid
-            else:
-                hi = mid
-        out.append((lo, hi))
+        out.append(refine_root(sqf, lo, hi, eps))
     return sorted(out)
 
 
