@@ -1,4 +1,5 @@
 """``python -m rpr3``: see :mod:`rpr3.cli`."""
+
 import sys
 
 from .cli import main

@@ -16,17 +16,20 @@ Examples
 rpr3 ...
 0
 """
+
 from __future__ import annotations
 
 import argparse
 import json
 import os
 import sys
+from collections.abc import Callable, Sequence
 from fractions import Fraction
-from typing import Any, Callable, Sequence
+from typing import Any
 
 from ._version import __version__
-from .cli_singular import COMMANDS as SINGULAR_COMMANDS, register as register_singular
+from .cli_singular import COMMANDS as SINGULAR_COMMANDS
+from .cli_singular import register as register_singular
 from .core.designs import DESIGNS, geometry_named
 from .core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry, parse_legs
 from .core.numbers import positive_rational
@@ -41,8 +44,10 @@ DECIMALS = 4
 FIGURE_FORMATS = ("svg", "png", "pdf")
 _MAX_MESSAGE = 300
 _GEOMETRY_NAMES = (*GEOMETRIES, *DESIGNS)
-_GEOMETRY_HELP = (f"a JSON file {{\"base\": {{\"A\",\"B\",\"C\"}}, \"platform\": {{\"a\",\"b\",\"c\"}}}}, "
-                  f"- to read it from standard input, or a name: {', '.join(_GEOMETRY_NAMES)} (default: paper)")
+_GEOMETRY_HELP = (
+    f'a JSON file {{"base": {{"A","B","C"}}, "platform": {{"a","b","c"}}}}, '
+    f"- to read it from standard input, or a name: {', '.join(_GEOMETRY_NAMES)} (default: paper)"
+)
 
 
 class _UsageError(InputError):
@@ -76,22 +81,29 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     >>> build_parser("rpr3").format_usage()
     'usage: rpr3 [-h] [--version] {solve,basis,count,map} ...\\n'
     """
-    parser = _Parser(prog=prog or _prog(sys.argv[0]),
-                     description="Exact forward kinematics of planar 3-RPR parallel manipulators over "
-                                 "the Gaussian rationals Q(i).",
-                     epilog="Run a command with --help for its options.  Exit status: 0 for an answer "
-                            "(also 'no real posture'), 2 for invalid input, 1 for a failed numeric step "
-                            "or unwritable output.")
+    parser = _Parser(
+        prog=prog or _prog(sys.argv[0]),
+        description="Exact forward kinematics of planar 3-RPR parallel manipulators over the Gaussian rationals Q(i).",
+        epilog="Run a command with --help for its options.  Exit status: 0 for an answer "
+        "(also 'no real posture'), 2 for invalid input, 1 for a failed numeric step "
+        "or unwritable output.",
+    )
     parser.add_argument("--version", action="version", version=f"rpr3 {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{solve,basis,count,map}",
-                                parser_class=_Parser)
-    for name, text in (("solve", "the real postures: leg angles and platform orientation in degrees, platform joints"),
-                       ("basis", "the reduced lex Groebner basis of the position equations f1..f8 over Q(i)"),
-                       ("count", "the exact number of real postures (no floating point)")):
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{solve,basis,count,map}", parser_class=_Parser)
+    for name, text in (
+        ("solve", "the real postures: leg angles and platform orientation in degrees, platform joints"),
+        ("basis", "the reduced lex Groebner basis of the position equations f1..f8 over Q(i)"),
+        ("count", "the exact number of real postures (no floating point)"),
+    ):
         p = sub.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".")
         p.set_defaults(subparser=p)
-        p.add_argument("--legs", nargs=3, required=True, metavar=("S_A", "S_B", "S_C"),
-                       help="leg lengths, positive rationals such as 2 7/2 2.5 (ASCII digits)")
+        p.add_argument(
+            "--legs",
+            nargs=3,
+            required=True,
+            metavar=("S_A", "S_B", "S_C"),
+            help="leg lengths, positive rationals such as 2 7/2 2.5 (ASCII digits)",
+        )
         p.add_argument("--geometry", metavar="G", help=_GEOMETRY_HELP)
         p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     text = "the number of real postures over a grid of (s_b, s_c), drawn as an SVG, PNG or PDF figure"
@@ -102,9 +114,15 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_b")
     p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"), help="first and last s_c")
     p.add_argument("--n", required=True, metavar="N", help="samples per axis, an integer from 2 up")
-    p.add_argument("--out", "--svg", dest="out", required=True, metavar="OUT",
-                   help="the figure file, its format from the extension (.svg, .png, .pdf), "
-                        "or - for SVG on standard output; its folder must exist")
+    p.add_argument(
+        "--out",
+        "--svg",
+        dest="out",
+        required=True,
+        metavar="OUT",
+        help="the figure file, its format from the extension (.svg, .png, .pdf), "
+        "or - for SVG on standard output; its folder must exist",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON summary instead of a line")
     register_singular(sub)
     return parser
@@ -113,7 +131,7 @@ def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
 def _clean(message: str) -> str:
     """``message`` with control characters escaped and its length bounded."""
     text = "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in message)
-    return text if len(text) <= _MAX_MESSAGE else text[:_MAX_MESSAGE - 3] + "..."
+    return text if len(text) <= _MAX_MESSAGE else text[: _MAX_MESSAGE - 3] + "..."
 
 
 def _emit(text: str) -> None:
@@ -184,11 +202,23 @@ def _basis(args: argparse.Namespace) -> None:
 
     legs, geometry = parse_legs(args.legs), _geometry(args.geometry)
     basis = reduced_basis(position_ideal(legs, geometry))
-    status = ("inconsistent" if list(basis.exprs) == [1] else
-              "finite" if basis.is_zero_dimensional else "positive-dimensional")
+    status = (
+        "inconsistent"
+        if list(basis.exprs) == [1]
+        else "finite"
+        if basis.is_zero_dimensional
+        else "positive-dimensional"
+    )
     if args.json:
-        _emit_json("basis", {**_inputs(legs, geometry), "status": status, "variables": list(VARIABLE_NAMES),
-                             "basis": [str(g) for g in basis.exprs]})
+        _emit_json(
+            "basis",
+            {
+                **_inputs(legs, geometry),
+                "status": status,
+                "variables": list(VARIABLE_NAMES),
+                "basis": [str(g) for g in basis.exprs],
+            },
+        )
         return
     _emit(f"reduced lex basis over Q(i), {' > '.join(VARIABLE_NAMES)} ({status})")
     for k, g in enumerate(basis.exprs, 1):
@@ -274,17 +304,33 @@ def _map(args: argparse.Namespace) -> None:
     histogram = np.bincount(counts[counts >= 0].ravel(), minlength=7)
     samples = {str(k): int(v) for k, v in enumerate(histogram)}
     if args.json:
-        _emit_json("map", {"geometry": geometry.to_dict(), "sa": str(sa_exact),
-                           "sb_range": [str(x) for x in sb_exact], "sc_range": [str(x) for x in sc_exact],
-                           "n": n, "out": args.out, "format": fmt, "counts": samples,
-                           "resolved": modes.resolved, "continuum": int(modes.continuum.sum())})
+        _emit_json(
+            "map",
+            {
+                "geometry": geometry.to_dict(),
+                "sa": str(sa_exact),
+                "sb_range": [str(x) for x in sb_exact],
+                "sc_range": [str(x) for x in sc_exact],
+                "n": n,
+                "out": args.out,
+                "format": fmt,
+                "counts": samples,
+                "resolved": modes.resolved,
+                "continuum": int(modes.continuum.sum()),
+            },
+        )
         return
     shares = ", ".join(f"{k}: {v}" for k, v in samples.items() if v)
     _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}")
 
 
 _COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
-    "solve": _solve, "basis": _basis, "count": _count, "map": _map, **SINGULAR_COMMANDS}
+    "solve": _solve,
+    "basis": _basis,
+    "count": _count,
+    "map": _map,
+    **SINGULAR_COMMANDS,
+}
 
 
 def _fail(message: str, usage: str | None, code: int) -> int:

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Callable
+from collections.abc import Callable
 
 __all__ = ["register", "COMMANDS"]
 
@@ -70,9 +70,7 @@ def register_cusps(subparsers: argparse._SubParsersAction) -> None:
     text = "the cusps (triple real roots of the eliminant) at a fixed s_a, every candidate decided"
     p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
-    p.add_argument(
-        "--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational"
-    )
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational")
     p.add_argument(
         "--geometry",
         metavar="G",
@@ -91,9 +89,7 @@ def _track(args: argparse.Namespace) -> None:
         samples = int(args.samples)
     except ValueError:
         raise InputError(f"--samples must be an integer, got {args.samples!r}") from None
-    loop = track_loop(
-        args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples
-    )
+    loop = track_loop(args.sa, tuple(args.center), args.radius, _geometry(args.geometry), samples=samples)
     if args.json:
         print(json.dumps(loop.to_dict(), indent=2))
         return
@@ -112,12 +108,8 @@ def register_track(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("track", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
-    p.add_argument(
-        "--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop"
-    )
-    p.add_argument(
-        "--radius", required=True, metavar="R", help="radius of the loop, a positive rational"
-    )
+    p.add_argument("--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop")
+    p.add_argument("--radius", required=True, metavar="R", help="radius of the loop, a positive rational")
     p.add_argument("--samples", default="48", metavar="N", help="samples on the loop (default 48)")
     p.add_argument(
         "--geometry",
@@ -178,13 +170,9 @@ def register_sweep(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--sb-range", nargs=2, required=True, metavar=("LO", "HI"))
     p.add_argument("--sc-range", nargs=2, required=True, metavar=("LO", "HI"))
     p.add_argument("--n", required=True, metavar="N", help="legs per axis of each design's grid")
-    p.add_argument(
-        "--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2"
-    )
+    p.add_argument("--workers", default="2", metavar="W", help="local worker processes (0: serial); default 2")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler to use instead")
-    p.add_argument(
-        "--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)"
-    )
+    p.add_argument("--cusps", action="store_true", help="also count cusps at s_a (slow: ~10 s a design)")
     p.add_argument("--csv", required=True, metavar="OUT", help="the CSV table")
     p.add_argument("--svg", metavar="OUT", help="the design-plane figure")
 

@@ -28,14 +28,20 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-__all__ = ["BOOK_TOOLS", "build_facts", "direct_dependencies", "git_commit", "installed_version",
-           "readable_signature", "setup"]
+__all__ = [
+    "BOOK_TOOLS",
+    "build_facts",
+    "direct_dependencies",
+    "git_commit",
+    "installed_version",
+    "readable_signature",
+    "setup",
+]
 
 #: The distribution that installs the package ``rpr3``.
 DISTRIBUTION = "rpr3-gauss"
 #: The tools that build the book (not dependencies of the package).
-BOOK_TOOLS = ("jupyter-book", "myst-nb", "Sphinx", "sphinx-book-theme", "sphinx-proof",
-              "sphinx-mathjax-offline")
+BOOK_TOOLS = ("jupyter-book", "myst-nb", "Sphinx", "sphinx-book-theme", "sphinx-proof", "sphinx-mathjax-offline")
 
 
 def installed_version(name: str) -> str:
@@ -77,9 +83,12 @@ def git_commit(directory: str | os.PathLike[str]) -> str:
     >>> isinstance(git_commit("."), str)
     True
     """
+
     def git(*args: str) -> str:
-        return subprocess.run(["git", "-C", str(directory), *args], capture_output=True,
-                              text=True, check=True, timeout=30).stdout.strip()
+        return subprocess.run(
+            ["git", "-C", str(directory), *args], capture_output=True, text=True, check=True, timeout=30
+        ).stdout.strip()
+
     try:
         commit = git("rev-parse", "HEAD")
         dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
@@ -126,8 +135,9 @@ def readable_signature(obj: Any, signature: str) -> str:
     return _TILDE.sub("", signature)
 
 
-def _signature(app: Any, what: str, name: str, obj: Any, options: Any, signature: str | None,
-               return_annotation: str | None) -> tuple[str | None, str | None]:
+def _signature(
+    app: Any, what: str, name: str, obj: Any, options: Any, signature: str | None, return_annotation: str | None
+) -> tuple[str | None, str | None]:
     if signature:
         signature = readable_signature(obj, signature)
     if return_annotation:
@@ -151,8 +161,7 @@ def setup(app: Any) -> dict[str, Any]:
         def run(self) -> list[Any]:
             lines = _table(("", "this build"), build_facts(self.env.srcdir))
             lines += _table(("dependency of rpr3", "version"), direct_dependencies())
-            lines += _table(("book tool", "version"),
-                            [(name, installed_version(name)) for name in BOOK_TOOLS])
+            lines += _table(("book tool", "version"), [(name, installed_version(name)) for name in BOOK_TOOLS])
             return self._parse(lines)
 
         def _parse(self, lines: list[str]) -> list[Any]:

@@ -34,8 +34,7 @@ __all__ = ["EXPLORER_DESIGNS", "explorer_data", "explorer_script", "write_explor
 #: The designs the explorer offers; each has a label, a geometry, starting legs and a slider range.
 EXPLORER_DESIGNS: dict[str, tuple[str, Geometry, tuple[float, float, float], tuple[float, float]]] = {
     "paper": ("the paper's (similar right triangles)", PAPER_GEOMETRY, (2.0, 3.5, 2.5), (0.5, 12.0)),
-    "six-mode": ("six assembly modes", SIX_MODE_GEOMETRY,
-                 tuple(float(s) for s in SIX_MODE_LEGS), (2.0, 32.0)),  # type: ignore[dict-item]
+    "six-mode": ("six assembly modes", SIX_MODE_GEOMETRY, tuple(float(s) for s in SIX_MODE_LEGS), (2.0, 32.0)),  # type: ignore[dict-item]
 }
 
 
@@ -65,8 +64,7 @@ def explorer_data() -> dict[str, Any]:
 def explorer_script() -> str:
     """The data file's text: byte-stable (keys sorted, floats as ``repr``)."""
     body = json.dumps(explorer_data(), sort_keys=True, separators=(",", ":"))
-    return ("// Written by rpr3.display.explorer.write_explorer_script; do not edit.\n"
-            f"window.RPR3_DESIGNS = {body};\n")
+    return f"// Written by rpr3.display.explorer.write_explorer_script; do not edit.\nwindow.RPR3_DESIGNS = {body};\n"
 
 
 def write_explorer_script(path: str | Path) -> Path:

@@ -21,6 +21,7 @@ Examples
 >>> format_complex(0.94446895 - 0.32860068j), format_degrees(-63.1651269251)
 ('0.944-0.329i', '-63.17')
 """
+
 from __future__ import annotations
 
 import re
@@ -192,14 +193,16 @@ def latex_terms(poly: sympy.Expr | sympy.Poly) -> list[str]:
     Examples
     --------
     >>> from rpr3.core.ideal import VARIABLES
-    >>> latex_terms(VARIABLES[0] + (1 - sympy.I / 2) * VARIABLES[-1] - 3)
-    ['{\\operatorname{cis}_{a}}', '+\\left(1 - \\frac{\\mathrm{i}}{2}\\right) {\\overline{\\operatorname{cis}}_{\\alpha}}', '-3']
+    >>> terms = latex_terms(VARIABLES[0] + (1 - sympy.I / 2) * VARIABLES[-1] - 3)
+    >>> terms[0], terms[2]
+    ('{\\operatorname{cis}_{a}}', '-3')
+    >>> terms[1]
+    '+\\left(1 - \\frac{\\mathrm{i}}{2}\\right) {\\overline{\\operatorname{cis}}_{\\alpha}}'
     """
     out = []
     for monom, coeff in as_poly(poly).terms():
         mono = " ".join(
-            VARIABLE_LATEX[name] + (f"^{{{e}}}" if e > 1 else "")
-            for name, e in zip(VARIABLE_NAMES, monom) if e
+            VARIABLE_LATEX[name] + (f"^{{{e}}}" if e > 1 else "") for name, e in zip(VARIABLE_NAMES, monom) if e
         )
         c = sympy.sympify(coeff)
         if not mono:
@@ -296,16 +299,25 @@ def latex_aligned(lhs: str, poly: sympy.Expr | sympy.Poly, max_width: int = 40) 
 # --- tables and plain text ---------------------------------------------------------
 
 _MARKUP = [
-    (re.compile(r"\bcisbar_(alpha|a|b|c)(?:\^(\d))?"),
-     lambda m: r"\overline{\operatorname{cis}}_" + ("\\alpha" if m.group(1) == "alpha" else m.group(1))
-     + (f"^{m.group(2)}" if m.group(2) else "")),
-    (re.compile(r"\bcis_(alpha|a|b|c)\b"),
-     lambda m: r"\operatorname{cis}_" + ("\\alpha" if m.group(1) == "alpha" else m.group(1))),
+    (
+        re.compile(r"\bcisbar_(alpha|a|b|c)(?:\^(\d))?"),
+        lambda m: (
+            r"\overline{\operatorname{cis}}_"
+            + ("\\alpha" if m.group(1) == "alpha" else m.group(1))
+            + (f"^{m.group(2)}" if m.group(2) else "")
+        ),
+    ),
+    (
+        re.compile(r"\bcis_(alpha|a|b|c)\b"),
+        lambda m: r"\operatorname{cis}_" + ("\\alpha" if m.group(1) == "alpha" else m.group(1)),
+    ),
     (re.compile(r"\btheta_([abc])\b"), lambda m: rf"\theta_{m.group(1)}"),
     (re.compile(r"\balpha\b"), lambda m: r"\alpha"),
     (re.compile(r"\bV\(I(?:_(\d))?\)"), lambda m: r"\mathbf{V}(I" + (f"_{m.group(1)}" if m.group(1) else "") + ")"),
-    (re.compile(r"<([gh]\d(?:, [gh]\d)*)>"),
-     lambda m: r"\langle " + re.sub(r"([gh])(\d)", r"\1_\2", m.group(1)) + r"\rangle"),
+    (
+        re.compile(r"<([gh]\d(?:, [gh]\d)*)>"),
+        lambda m: r"\langle " + re.sub(r"([gh])(\d)", r"\1_\2", m.group(1)) + r"\rangle",
+    ),
     (re.compile(r"\b([IG])_(\d)\b"), lambda m: f"{m.group(1)}_{m.group(2)}"),
     (re.compile(r"\b([gh])(\d)\b"), lambda m: f"{m.group(1)}_{m.group(2)}"),
     (re.compile(r"\b([Os])_([abc])\b"), lambda m: f"{m.group(1)}_{m.group(2)}"),
@@ -320,7 +332,9 @@ def _escape_markdown(text: str) -> str:
 
 
 def myst_markup(text: Any) -> str:
-    r"""Plain text (``cisbar_alpha``, ``V(I_7)``, ``g1``, as :mod:`rpr3.paper.errata` writes it) as MyST with inline math.
+    r"""Plain text as MyST with inline math.
+
+    The text is written like :mod:`rpr3.paper.errata` writes it (``cisbar_alpha``, ``V(I_7)``, ``g1``).
 
     The names of the paper become ``$...$`` math; every other Markdown
     special character is escaped, so the result is safe in a table cell.
@@ -347,8 +361,7 @@ def myst_markup(text: Any) -> str:
     return "".join(out)
 
 
-def markdown_table(header: Sequence[Any], rows: Iterable[Sequence[Any]],
-                   cell: Callable[[Any], str] = str) -> str:
+def markdown_table(header: Sequence[Any], rows: Iterable[Sequence[Any]], cell: Callable[[Any], str] = str) -> str:
     r"""A Markdown (MyST) table; the header and every cell are converted by ``cell``.
 
     Parameters

@@ -72,9 +72,7 @@ __all__ = ["Cusp", "cusps", "cusp_polynomial"]
 XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
 _SEAM = fmpq(13, 10)
 _BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
-_DEGENERATE_PREC = (
-    2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
-)
+_DEGENERATE_PREC = 2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
 
 
 @dataclass(frozen=True)
@@ -176,9 +174,7 @@ def _ball(lo: fmpq, hi: fmpq) -> arb:
 
 
 @lru_cache(maxsize=32)
-def _candidates(
-    sa: fmpq, geometry: Geometry
-) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
+def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
     """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
     P, _ = _cusp_polynomial(sa, geometry)
     P1 = P.derivative("x")
@@ -237,10 +233,7 @@ def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -
         + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * J)
         * arb_mat([[b - m] for b, m in zip(box, mid)])
     )
-    inside = all(
-        bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper())
-        for i in range(k)
-    )
+    inside = all(bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper()) for i in range(k))
     return box if inside else None
 
 
@@ -261,8 +254,7 @@ def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> l
 def _coefficient(g: fmpq_mpoly, k: int) -> fmpq_mpoly:
     """The coefficient of ``x**k`` in ``g``, a polynomial in ``(u_b, u_c)``."""
     return XCTX.from_dict(
-        {(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k}
-        or {(0, 0, 0): 0}
+        {(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k} or {(0, 0, 0): 0}
     )
 
 
@@ -282,12 +274,7 @@ def _decide(
         for _ in range(3):
             system.append(system[-1].derivative("x"))
         balls = [
-            arb_poly(
-                [
-                    _eval(_coefficient(g, k), (arb(0), B, C), arb)
-                    for k in range(max(g.degrees()[0], 0) + 1)
-                ]
-            )
+            arb_poly([_eval(_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
             for g in system
         ]
         bound = _SEAM if chart == 0 else 1 / _SEAM
@@ -296,21 +283,13 @@ def _decide(
             if not excludes_zero(balls[3](_ball(a, b))):
                 return None  # the third derivative may vanish: uniqueness and multiplicity unproven
             try:
-                x = _newton(
-                    system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)]
-                )
+                x = _newton(system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)])
             except ZeroDivisionError:
                 return None
             kbox = _krawczyk(system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16])
-            inside = lambda k: bool(
-                k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper()
-            )  # noqa: E731
-            if kbox is None or not inside(
-                kbox
-            ):  # singular Jacobian: try the exactly decided degenerate roots
-                kbox = next(
-                    (d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None
-                )
+            inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
+            if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
+                kbox = next((d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None)
             if kbox is None or not inside(kbox):
                 return None
             xb = kbox[0]
@@ -336,9 +315,7 @@ def _circle_points(xb: arb, chart: int, even: bool) -> list[acb]:
 @lru_cache(maxsize=32)
 def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
     P, even = _cusp_polynomial(sa, geometry)
-    if (
-        P.degrees()[0] < 3
-    ):  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
+    if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
         return ()
     polys, hb, hc = _candidates(sa, geometry)
     F, r2, r3 = polys
@@ -433,10 +410,7 @@ def _quadratic_form_degeneracy(Q: fmpq_mpoly) -> fmpq_poly:
 def _sympy(f: fmpq_mpoly, gens: tuple) -> sympy.Expr:
     return sympy.Add(
         *[
-            sympy.Rational(int(c.p), int(c.q))
-            * gens[0] ** int(m[0])
-            * gens[1] ** int(m[1])
-            * gens[2] ** int(m[2])
+            sympy.Rational(int(c.p), int(c.q)) * gens[0] ** int(m[0]) * gens[1] ** int(m[1]) * gens[2] ** int(m[2])
             for m, c in zip(f.monoms(), f.coeffs())
         ]
     )
@@ -475,9 +449,7 @@ def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, ar
         ctx.prec = old
 
 
-def _degenerate_at_prec(
-    sa: fmpq, geometry: Geometry, chart: int
-) -> tuple[tuple[arb, arb, arb], ...]:
+def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
     P, _ = _cusp_polynomial(sa, geometry)
     Q = P if chart == 0 else _reverse(P, P.degrees()[0])
     x, ub, uc = sympy.symbols("x ub uc")
@@ -488,10 +460,7 @@ def _degenerate_at_prec(
     for m, _ in _quadratic_form_degeneracy(Q).factor()[1]:
         if m.degree() < 1:
             continue
-        reals = [
-            _ball(lo, hi)
-            for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)
-        ]
+        reals = [_ball(lo, hi) for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)]
         if not reals:
             continue
         G = sympy.groebner(
@@ -507,28 +476,19 @@ def _degenerate_at_prec(
             continue
         lin = [p for p in polys if p.degree(ub) == 1]
         mid = [p for p in polys if p.degree(ub) == 0 and p.degree(uc) > 0]
-        if (
-            len(polys) != 3
-            or len(lin) != 1
-            or len(mid) != 1
-            or mid[0].degree(uc) > 2
-            or lin[0].degree(uc) > 1
-        ):
+        if len(polys) != 3 or len(lin) != 1 or len(mid) != 1 or mid[0].degree(uc) > 2 or lin[0].degree(uc) > 1:
             raise CertificationError("a degenerate triple-root system of unexpected shape")
         g1, g2 = lin[0], mid[0]
         for x0 in reals:
             coeffs = [
-                _ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0})
-                for k in range(g2.degree(uc) + 1)
+                _ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0}) for k in range(g2.degree(uc) + 1)
             ]
             for u in _real_quadratic_roots(coeffs):
                 vals = {x: x0, uc: u, ub: arb(0)}
                 lead = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 1), ub, uc, x), vals)
                 rest = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 0), ub, uc, x), vals)
                 if not excludes_zero(lead):
-                    raise CertificationError(
-                        "a degenerate triple root whose leg u_b is not determined"
-                    )
+                    raise CertificationError("a degenerate triple root whose leg u_b is not determined")
                 b = -rest / lead
                 third = _eval(system[3], (x0, b, u), arb)
                 if not excludes_zero(third):

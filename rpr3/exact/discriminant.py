@@ -34,12 +34,13 @@ The result is :func:`singular_polynomial`; :func:`singular_curve` fixes
 ``s_a`` and gives the plane curve in ``(u_b, u_c)`` with certified samples
 for drawing.
 """
+
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Iterable
 
 from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
 
@@ -48,9 +49,19 @@ from ..core.geometry import Geometry
 from ..core.numbers import positive_rational
 from .sextic import _geometry_parts, _parts
 
-__all__ = ["CTX", "LEG_CTX", "PLANE_CTX", "cayley_form", "singular_polynomial", "SingularCurve", "singular_curve",
-           "positive_real_roots", "refine_root",
-           "excludes_zero", "circle_alpha"]
+__all__ = [
+    "CTX",
+    "LEG_CTX",
+    "PLANE_CTX",
+    "cayley_form",
+    "singular_polynomial",
+    "SingularCurve",
+    "singular_curve",
+    "positive_real_roots",
+    "refine_root",
+    "excludes_zero",
+    "circle_alpha",
+]
 
 #: Polynomials in ``(tau, u_a, u_b, u_c)``.
 CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
@@ -63,30 +74,30 @@ PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
 class _Z:
     """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.exact.sextic._parts`."""
 
-    __slots__ = ("re", "im")
+    __slots__ = ("im", "re")
 
     def __init__(self, re: object, im: object = 0) -> None:
         self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
         self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
 
     @staticmethod
-    def _of(o: object) -> "_Z":
+    def _of(o: object) -> _Z:
         return o if isinstance(o, _Z) else _Z(o)
 
-    def __add__(self, o: object) -> "_Z":
+    def __add__(self, o: object) -> _Z:
         o = _Z._of(o)
         return _Z(self.re + o.re, self.im + o.im)
 
     __radd__ = __add__
 
-    def __sub__(self, o: object) -> "_Z":
+    def __sub__(self, o: object) -> _Z:
         o = _Z._of(o)
         return _Z(self.re - o.re, self.im - o.im)
 
-    def __rsub__(self, o: object) -> "_Z":
+    def __rsub__(self, o: object) -> _Z:
         return _Z._of(o) - self
 
-    def __mul__(self, o: object) -> "_Z":
+    def __mul__(self, o: object) -> _Z:
         o = _Z._of(o)
         return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
 
@@ -112,8 +123,16 @@ def cayley_form(geometry: Geometry) -> fmpq_mpoly:
     """
     p, d = _geometry_parts(geometry)
     tau, ua, ub, uc = CTX.gens()
-    S = _parts(_Z(tau), tuple(_Z(*z) for z in p), tuple(_Z(*z) for z in d),
-               tuple(_Z(a, -b) for a, b in p), tuple(_Z(a, -b) for a, b in d), _Z(ua), _Z(ub), _Z(uc))[0]
+    S = _parts(
+        _Z(tau),
+        tuple(_Z(*z) for z in p),
+        tuple(_Z(*z) for z in d),
+        tuple(_Z(a, -b) for a, b in p),
+        tuple(_Z(a, -b) for a, b in d),
+        _Z(ua),
+        _Z(ub),
+        _Z(uc),
+    )[0]
     coeffs = [_Z(0) for _ in range(7)]  # S = sum_k coeffs[k] t**k, coeffs[k] free of tau
     for part, poly in (("re", S.re), ("im", S.im)):
         for mono, c in zip(poly.monoms(), poly.coeffs()):
@@ -215,7 +234,9 @@ def refine_root(sqf: fmpq_poly, lo: fmpq, hi: fmpq, eps: fmpq) -> tuple[fmpq, fm
 
 
 def positive_real_roots(poly: fmpq_poly, bits: int = 60, positive: bool = True) -> list[tuple[fmpq, fmpq]]:
-    """Isolating intervals ``(lo, hi)`` of the positive (or, ``positive=False``, all) real roots, of width below ``2**-bits``.
+    """Isolating intervals ``(lo, hi)`` of the positive (or all) real roots, of width below ``2**-bits``.
+
+    ``positive=False`` asks for all real roots.
 
     ``fmpz_poly.complex_roots`` (arb) isolates the roots of the square-free
     part, real ones with an exactly zero imaginary part; each is then
@@ -224,13 +245,14 @@ def positive_real_roots(poly: fmpq_poly, bits: int = 60, positive: bool = True) 
 
     Examples
     --------
-    >>> [(float(lo), hi - lo <= fmpq(1, 2**60)) for lo, hi in positive_real_roots(fmpq_poly([-2, 0, 1]) * fmpq_poly([1, 1]))]
+    >>> roots = positive_real_roots(fmpq_poly([-2, 0, 1]) * fmpq_poly([1, 1]))
+    >>> [(float(lo), hi - lo <= fmpq(1, 2**60)) for lo, hi in roots]
     [(1.4142135623730951, True)]
     """
     if poly.degree() <= 0:
         return []
     sqf = poly / poly.gcd(poly.derivative())
-    num = fmpz_poly([c for c in sqf.numer()])
+    num = fmpz_poly(list(sqf.numer()))
     out = []
     eps = fmpq(1, fmpz(2) ** bits)
     for r, _ in num.complex_roots():
@@ -297,4 +319,3 @@ def singular_curve(sa: object, geometry: Geometry) -> SingularCurve:
     f = singular_polynomial(geometry).subs({"ua": a * a})
     poly = PLANE_CTX.from_dict({m[1:]: c for m, c in zip(f.monoms(), f.coeffs())})
     return SingularCurve(a, poly)
-

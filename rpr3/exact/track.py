@@ -135,18 +135,9 @@ def _isolate(
         poly = fmpq_poly(_at(coeffs[chart], u))
         for lo, hi in positive_real_roots(poly, bits=60, positive=False):
             sqf = poly / poly.gcd(poly.derivative())
-            while (
-                lo < _SWITCH < hi
-                or lo < -_SWITCH < hi
-                or lo < 1 / _SWITCH < hi
-                or lo < -1 / _SWITCH < hi
-            ):
+            while lo < _SWITCH < hi or lo < -_SWITCH < hi or lo < 1 / _SWITCH < hi or lo < -1 / _SWITCH < hi:
                 lo, hi = refine_root(sqf, lo, hi, (hi - lo) / 2)
-            inner = (
-                max(abs(lo), abs(hi)) <= _SWITCH
-                if chart == 0
-                else max(abs(lo), abs(hi)) < 1 / _SWITCH
-            )
+            inner = max(abs(lo), abs(hi)) <= _SWITCH if chart == 0 else max(abs(lo), abs(hi)) < 1 / _SWITCH
             if inner:
                 out.append((chart, lo, hi))
     return out
@@ -158,9 +149,7 @@ def _circle(chart: int, lo: fmpq, hi: fmpq) -> acb:
     return acb(x, -1) / acb(x, 1) if chart == 0 else acb(1, -x) / acb(1, x)
 
 
-def _carry(
-    coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple
-) -> tuple[int, fmpq, fmpq] | None:
+def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -> tuple[int, fmpq, fmpq] | None:
     """Carry one root from ``lambda = 0`` to ``1`` (module docstring), or None when a step fails.
 
     ``slopes[chart][k]`` are the partial derivatives of coefficient ``k`` in
@@ -176,25 +165,20 @@ def _carry(
         u = tuple((arb(a) + L * e) ** 2 for a, e in zip(legs0, d))
         poly = arb_poly(_at(coeffs[chart], u))  # R over the step: for the sign of R'
         mid = (lam + nxt) / 2
-        centre = arb_poly(
-            _at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d)))
-        )
+        centre = arb_poly(_at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d))))
         rate = arb_poly(
             [
-                sum(
-                    (2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0)
-                )
+                sum((2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0))
                 for row in slopes[chart]
             ]
         )  # dR/dlambda over the step, coefficient-wise
         half = arb(0, float((nxt - lam) / 2) * (1 + 2**-40))
-        value = lambda x: centre(x) + half * rate(x)  # noqa: E731  # mean-value form: R(x; Lambda)
+        # the mean-value form R(x; Lambda) of this step (loop values bound as defaults)
+        value = lambda x, c=centre, h=half, r=rate: c(x) + h * r(x)  # noqa: E731
         exact = fmpq_poly(_at(coeffs[chart], tuple((a + nxt * e) ** 2 for a, e in zip(legs0, d))))
         guess = _predict(exact, lo, hi)
         ok = False
-        for widen in (
-            (1, 4, 16, 64) if guess is not None else ()
-        ):  # ball overestimation needs a wider J
+        for widen in (1, 4, 16, 64) if guess is not None else ():  # ball overestimation needs a wider J
             mid, half = (guess[0] + guess[1]) / 2, (guess[1] - guess[0]) * widen / 2
             a, b = mid - half, mid + half
             if not excludes_zero(poly.derivative()(arb(a).union(arb(b)))):

@@ -1,11 +1,13 @@
 """The paper's qualitative claims about its examples, checked on the recomputation."""
+
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import sympy
-from sympy import Poly, QQ_I
+from sympy import QQ_I, Poly
 
 from ..core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS
 from ..core.ideal import VARIABLES, leading_variable
@@ -13,12 +15,13 @@ from ..display.formatting import format_complex
 from ..exact.groebner import elimination_basis
 from ..exact.inversion import are_harmonic_conjugates, invert_unit
 from ..exact.postures import is_real_point, solve
-from ..exact.sextic import unimodular_factor
 from ..exact.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
+from ..exact.sextic import unimodular_factor
 from .examples import APPENDIX, EXAMPLES, S_EQ, SECTION, recompute
 from .transcription import parse_printed_polynomial
 
 __all__ = ["Conclusion", "check_conclusions", "check_general_claims"]
+
 
 @dataclass(frozen=True)
 class Conclusion:
@@ -59,55 +62,102 @@ def check_conclusions(values: Mapping[str, Any], solutions: Mapping[str, Any] | 
         sol = sols[ex]
         letter = "g" if ex == "example1" else "h"
         want = counts[ex] if counts else None
-        out.append(Conclusion(f"Example {n} has {want} real postures", "Sec. 1; " + S_EQ[ex],
-                              len(sol.postures) == want,
-                              f"rpr3.solve: {sol.describe()}"))
+        out.append(
+            Conclusion(
+                f"Example {n} has {want} real postures",
+                "Sec. 1; " + S_EQ[ex],
+                len(sol.postures) == want,
+                f"rpr3.solve: {sol.describe()}",
+            )
+        )
         e = sol.eliminant
         printed = Poly(parse_printed_polynomial(values[ex]["basis"][f"{letter}8"]).as_expr(), x, domain=QQ_I)
-        out.append(Conclusion(f"{letter}8 is the eliminant, I_7 = <{letter}8>", f"{SECTION[ex]}; {APPENDIX[ex]}",
-                              e == printed and len(elimination_basis(sol.elimination.basis, 7)) == 1,
-                              f"the recomputed generator of I_7 has the printed coefficients "
-                              f"{', '.join(str(c) for c in printed.all_coeffs())}"))
-        out.append(Conclusion(f"{letter}8 is self reciprocal (and self inversive)", SECTION[ex],
-                              bool(is_self_reciprocal(e) and is_self_inversive(e)),
-                              f"its coefficients {', '.join(str(c) for c in e.all_coeffs())} read the same "
-                              f"both ways and are real"))
+        out.append(
+            Conclusion(
+                f"{letter}8 is the eliminant, I_7 = <{letter}8>",
+                f"{SECTION[ex]}; {APPENDIX[ex]}",
+                e == printed and len(elimination_basis(sol.elimination.basis, 7)) == 1,
+                f"the recomputed generator of I_7 has the printed coefficients "
+                f"{', '.join(str(c) for c in printed.all_coeffs())}",
+            )
+        )
+        out.append(
+            Conclusion(
+                f"{letter}8 is self reciprocal (and self inversive)",
+                SECTION[ex],
+                bool(is_self_reciprocal(e) and is_self_inversive(e)),
+                f"its coefficients {', '.join(str(c) for c in e.all_coeffs())} read the same both ways and are real",
+            )
+        )
         classes = classify_roots(sol.roots)
         if ex == "example1":
             g6 = elimination_basis(sol.elimination.basis, 6)
             leads = sorted(leading_variable(p) for p in g6)
-            out.append(Conclusion("I_6 = <g7, g8>", SECTION[ex], leads == ["cisbar_alpha", "cisbar_c"],
-                                  f"G_6 has {len(g6)} elements, with leading variables {' and '.join(leads)}"))
+            out.append(
+                Conclusion(
+                    "I_6 = <g7, g8>",
+                    SECTION[ex],
+                    leads == ["cisbar_alpha", "cisbar_c"],
+                    f"G_6 has {len(g6)} elements, with leading variables {' and '.join(leads)}",
+                )
+            )
             pairs = classes.inversive_pairs
             harmonic = all(are_harmonic_conjugates(complex(a).real, complex(b).real) for a, b in pairs)
             real = all(abs(complex(z).imag) < 1e-12 for pr in pairs for z in pr)
-            out.append(Conclusion("the two real roots of g8 are an inversive pair, harmonic conjugates "
-                                  "with respect to -1 and 1", SECTION[ex],
-                                  len(pairs) == 1 and real and harmonic,
-                                  "pair " + ", ".join(f"({complex(a).real:.3f}, {complex(b).real:.3f}), product "
-                                                      f"{complex(a).real * complex(b).real:.6f}" for a, b in pairs)))
-            out.append(Conclusion("the other two roots of g8 are complex conjugates on the unit circle", SECTION[ex],
-                                  len(classes.on_circle) == 2 and abs(complex(classes.on_circle[0])
-                                                                      - complex(classes.on_circle[1]).conjugate()) < 1e-12,
-                                  ", ".join(f"|{format_complex(z)}| = {abs(complex(z)):.6f}" for z in classes.on_circle)))
+            out.append(
+                Conclusion(
+                    "the two real roots of g8 are an inversive pair, harmonic conjugates with respect to -1 and 1",
+                    SECTION[ex],
+                    len(pairs) == 1 and real and harmonic,
+                    "pair "
+                    + ", ".join(
+                        f"({complex(a).real:.3f}, {complex(b).real:.3f}), product "
+                        f"{complex(a).real * complex(b).real:.6f}"
+                        for a, b in pairs
+                    ),
+                )
+            )
+            out.append(
+                Conclusion(
+                    "the other two roots of g8 are complex conjugates on the unit circle",
+                    SECTION[ex],
+                    len(classes.on_circle) == 2
+                    and abs(complex(classes.on_circle[0]) - complex(classes.on_circle[1]).conjugate()) < 1e-12,
+                    ", ".join(f"|{format_complex(z)}| = {abs(complex(z)):.6f}" for z in classes.on_circle),
+                )
+            )
             from_real = [p for p in sol.elimination.variety if abs(complex(p[-1]).imag) < 1e-12]
             worst = min(max(abs(abs(complex(z)) - 1) for z in p[:4]) for p in from_real)
-            out.append(Conclusion("the real roots of g8 give no real posture (they are discarded)", SECTION[ex],
-                                  len(from_real) == 2 and not any(is_real_point(p) for p in from_real),
-                                  f"{len(from_real)} complex solutions over the real roots; in each some |cis| "
-                                  f"differs from 1 by {worst:.3f} or more"))
+            out.append(
+                Conclusion(
+                    "the real roots of g8 give no real posture (they are discarded)",
+                    SECTION[ex],
+                    len(from_real) == 2 and not any(is_real_point(p) for p in from_real),
+                    f"{len(from_real)} complex solutions over the real roots; in each some |cis| "
+                    f"differs from 1 by {worst:.3f} or more",
+                )
+            )
         else:
-            out.append(Conclusion("all four roots of h8 lie on the unit circle, in two conjugate pairs", SECTION[ex],
-                                  len(classes.on_circle) == 4 and not classes.inversive_pairs,
-                                  ", ".join(f"|{format_complex(z)}| = {abs(complex(z)):.6f}" for z in classes.on_circle)))
+            out.append(
+                Conclusion(
+                    "all four roots of h8 lie on the unit circle, in two conjugate pairs",
+                    SECTION[ex],
+                    len(classes.on_circle) == 4 and not classes.inversive_pairs,
+                    ", ".join(f"|{format_complex(z)}| = {abs(complex(z)):.6f}" for z in classes.on_circle),
+                )
+            )
     fig = values["figure1"]["points"]
     z, zp = (sympy.Rational(fig[k][0]) for k in ("Z", "Z'"))
-    out.append(Conclusion("in Fig. 1, Z' is the inverse of Z and the two are harmonic conjugates with respect to "
-                          "X and Y (Proposition 1)", "Sec. 2, Fig. 1",
-                          invert_unit(z) == zp and bool(are_harmonic_conjugates(z, zp)),
-                          f"1/conj({z}) = {invert_unit(z)}"))
+    out.append(
+        Conclusion(
+            "in Fig. 1, Z' is the inverse of Z and the two are harmonic conjugates with respect to "
+            "X and Y (Proposition 1)",
+            "Sec. 2, Fig. 1",
+            invert_unit(z) == zp and bool(are_harmonic_conjugates(z, zp)),
+            f"1/conj({z}) = {invert_unit(z)}",
+        )
+    )
     return out
-
 
 
 def check_general_claims() -> list[Conclusion]:
@@ -141,19 +191,28 @@ def check_general_claims() -> list[Conclusion]:
     off_axis = [(a, b) for a, b in classes.inversive_pairs if abs(complex(a).imag) > 1e-9]
     holds = bool(is_self_reciprocal(e)) and not off_axis
     pairs = "; ".join(f"{format_complex(a)} and {format_complex(b)}" for a, b in off_axis)
-    out = [Conclusion(
-        "the single-variable polynomials are self reciprocal, with roots on the unit circle or on "
-        "the real axis", "Sec. 4 (Conclusion)", holds,
-        f"base {', '.join(str(k) for k in GENERAL_GEOMETRY.base)}, platform "
-        f"{', '.join(str(k) for k in GENERAL_GEOMETRY.platform)}, legs "
-        f"{', '.join(str(s) for s in GENERAL_LEGS)}: the eliminant of degree {e.degree()} has "
-        f"non-real coefficients and satisfies E* = u E with u = {u} (self-inversive, not self "
-        f"reciprocal); {len(classes.on_circle)} roots on the circle, and the inverse pairs {pairs} "
-        f"off the real axis")]
+    out = [
+        Conclusion(
+            "the single-variable polynomials are self reciprocal, with roots on the unit circle or on the real axis",
+            "Sec. 4 (Conclusion)",
+            holds,
+            f"base {', '.join(str(k) for k in GENERAL_GEOMETRY.base)}, platform "
+            f"{', '.join(str(k) for k in GENERAL_GEOMETRY.platform)}, legs "
+            f"{', '.join(str(s) for s in GENERAL_LEGS)}: the eliminant of degree {e.degree()} has "
+            f"non-real coefficients and satisfies E* = u E with u = {u} (self-inversive, not self "
+            f"reciprocal); {len(classes.on_circle)} roots on the circle, and the inverse pairs {pairs} "
+            f"off the real axis",
+        )
+    ]
     six = solve(SIX_MODE_LEGS, SIX_MODE_GEOMETRY)
-    out.append(Conclusion(
-        "a 3-RPR may have up to six solutions", "Sec. 1", len(six.postures) == 6,
-        f"base {', '.join(str(k) for k in SIX_MODE_GEOMETRY.base)}, platform "
-        f"{', '.join(str(k) for k in SIX_MODE_GEOMETRY.platform)}, legs "
-        f"{', '.join(str(s) for s in SIX_MODE_LEGS)}: {six.describe()}"))
+    out.append(
+        Conclusion(
+            "a 3-RPR may have up to six solutions",
+            "Sec. 1",
+            len(six.postures) == 6,
+            f"base {', '.join(str(k) for k in SIX_MODE_GEOMETRY.base)}, platform "
+            f"{', '.join(str(k) for k in SIX_MODE_GEOMETRY.platform)}, legs "
+            f"{', '.join(str(s) for s in SIX_MODE_LEGS)}: {six.describe()}",
+        )
+    )
     return out

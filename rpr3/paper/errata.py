@@ -39,11 +39,13 @@ Examples
 >>> load_errata(write_errata([e], path)) == [e]
 True
 """
+
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from .conclusions import check_conclusions
 from .errata_angles import check_captions, check_S
@@ -165,8 +167,7 @@ ERRATA = "errata.json"
 #: The order of the book's errata table; slips that change a value's digits or
 #: structure first (a typo, a sign, a swapped pair, a lost symbol), then the
 #: noise: rounding in the last digit, then strokes of a drawing.
-RANKED_KINDS = ("unexplained", "typo", "sign slip", "swapped pair", "missing symbol",
-                "rounding slip", "drawing slip")
+RANKED_KINDS = ("unexplained", "typo", "sign slip", "swapped pair", "missing symbol", "rounding slip", "drawing slip")
 
 
 def ranked(errata: Sequence[Erratum]) -> list[Erratum]:
@@ -204,4 +205,3 @@ def load_errata(path: str | Path | None = None) -> list[Erratum]:
     source = packaged_data(ERRATA) if path is None else Path(path)
     with source.open(encoding="utf-8") as fh:
         return [Erratum(**item) for item in json.load(fh)]
-

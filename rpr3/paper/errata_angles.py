@@ -3,11 +3,13 @@
 A caption entry that lost its ``=`` (``alpha-107.36``) is a ``"missing
 symbol"`` when it agrees once the ``=`` is put back.
 """
+
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from decimal import Decimal
-from typing import Any, Mapping
+from typing import Any
 
 from ..core.angles import degrees_of
 from ..display.formatting import DEGREE_DIGITS, format_degrees
@@ -20,14 +22,16 @@ from .tikz import direction_of, subfigure_posture
 
 __all__ = ["check_S", "check_captions"]
 
+
 def _printed_V_I_for(values: Mapping[str, Any], ex: str, posture_index: int, sols: Mapping[str, Any]) -> list[str]:
     points = real_points(sols[ex])
     assign = match_printed(values[ex]["V_I"], points)
     return values[ex]["V_I"][assign.index(posture_index)] if posture_index in assign else []
 
 
-def _angle_evidence(values: Mapping[str, Any], ex: str, j: int, a: int, text: str, true: float,
-                    sols: Mapping[str, Any]) -> str:
+def _angle_evidence(
+    values: Mapping[str, Any], ex: str, j: int, a: int, text: str, true: float, sols: Mapping[str, Any]
+) -> str:
     notes = [part_note(f"recomputed {ANGLE_NAMES[a]}", text, true, DEGREE_DIGITS)]
     row = _printed_V_I_for(values, ex, j, sols)
     if row:
@@ -62,8 +66,16 @@ def check_S(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]
             for a, (text, true) in enumerate(zip(row, postures[j].angles)):
                 kind = classify_decimal(text, true, DEGREE_DIGITS)
                 evidence = "" if kind is None else _angle_evidence(values, ex, j, a, text, true, sols)
-                out.append(Check(cat, f"{SECTION[ex]}, {S_EQ[ex]}, S, posture {k + 1}, {ANGLE_NAMES[a]}",
-                                 text, format_degrees(true), kind, evidence))
+                out.append(
+                    Check(
+                        cat,
+                        f"{SECTION[ex]}, {S_EQ[ex]}, S, posture {k + 1}, {ANGLE_NAMES[a]}",
+                        text,
+                        format_degrees(true),
+                        kind,
+                        evidence,
+                    )
+                )
 
 
 _CAPTION_ENTRY = re.compile(r"\$\\(theta_[abc]|alpha)\s*(=?)\s*([+-]?\d+(?:\.\d+)?)\$")
@@ -98,8 +110,9 @@ def check_captions(values: Mapping[str, Any], sols: Mapping[str, Any], out: list
             j = subfigure_posture(fig, postures)
             entries = _caption_entries(text) if text else [(n, True, c) for n, c in zip(ANGLE_NAMES, caption)]
             sub = f"Fig. {FIGURE[ex]}({fig['subfigure']}) caption"
-            for a, (number, true, (name, has_eq, printed_number)) in enumerate(zip(caption, postures[j].angles,
-                                                                                  entries)):
+            for a, (number, true, (name, has_eq, printed_number)) in enumerate(
+                zip(caption, postures[j].angles, entries)
+            ):
                 shown = number
                 kind = classify_decimal(number, true, DEGREE_DIGITS)
                 evidence = ""
@@ -110,9 +123,11 @@ def check_captions(values: Mapping[str, Any], sols: Mapping[str, Any], out: list
                         kind, evidence = "missing symbol", f"the '=' after {name} is missing; the value is right"
                     elif classify_decimal(as_equal, true, DEGREE_DIGITS) is None:
                         kind = "missing symbol"
-                        evidence = (f"no '=' after {name}: read with '=' for '-', {name} = {as_equal} is the "
-                                    f"recomputed value, as in {S_EQ[ex]} and the drawn edge at "
-                                    f"{fig['platform_edges'][0][0]}")
+                        evidence = (
+                            f"no '=' after {name}: read with '=' for '-', {name} = {as_equal} is the "
+                            f"recomputed value, as in {S_EQ[ex]} and the drawn edge at "
+                            f"{fig['platform_edges'][0][0]}"
+                        )
                 elif kind is not None:
                     evidence = _angle_evidence(values, ex, j, a, number, true, sols)
                     drawn = direction_of(fig["leg_angles"][LEGS[a]]) if a < 3 else fig["platform_edges"][0][0]
@@ -120,7 +135,13 @@ def check_captions(values: Mapping[str, Any], sols: Mapping[str, Any], out: list
                         evidence += f"; the TikZ of this subfigure draws {name} at {drawn}, the recomputed value"
                     elif Decimal(drawn) == Decimal(number):
                         evidence += f"; the TikZ of this subfigure draws the same {drawn}"
-                out.append(Check(cat, f"{sub}, {name}", shown,
-                                 f"{name}={format_degrees(true)}" if not has_eq else format_degrees(true),
-                                 kind, evidence))
-
+                out.append(
+                    Check(
+                        cat,
+                        f"{sub}, {name}",
+                        shown,
+                        f"{name}={format_degrees(true)}" if not has_eq else format_degrees(true),
+                        kind,
+                        evidence,
+                    )
+                )

@@ -3,9 +3,11 @@
 Each ``check_*`` appends one :class:`~rpr3.paper.errata_records.Check` per
 printed value to ``out``, in the order of the paper.
 """
+
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import sympy
 from sympy import I
@@ -44,7 +46,10 @@ def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
     g = PAPER_GEOMETRY
     p_ab, p_ac = g.p_ab, g.p_ac
     recomputed = {
-        "l_ab": sympy.Abs(p_ab), "l_ac": sympy.Abs(p_ac), "d_ab": g.d_ab, "d_ac": g.d_ac,
+        "l_ab": sympy.Abs(p_ab),
+        "l_ac": sympy.Abs(p_ac),
+        "d_ab": g.d_ab,
+        "d_ac": g.d_ac,
         "cis_beta": sympy.simplify((p_ac / sympy.Abs(p_ac)) / (p_ab / sympy.Abs(p_ab))),
         "beta": sympy.arg(sympy.simplify(p_ac / p_ab)),
     }
@@ -52,13 +57,24 @@ def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
         printed = sympy.sympify(text, locals={"I": I, "pi": sympy.pi})
         true = sympy.simplify(recomputed[key])
         ok = sympy.simplify(printed - true) == 0
-        out.append(Check(cat, f"Sec. 3, data of the examples, {key}", text, str(true),
-                         None if ok else "typo", "" if ok else f"rpr3.PAPER_GEOMETRY gives {true}"))
+        out.append(
+            Check(
+                cat,
+                f"Sec. 3, data of the examples, {key}",
+                text,
+                str(true),
+                None if ok else "typo",
+                "" if ok else f"rpr3.PAPER_GEOMETRY gives {true}",
+            )
+        )
     for ex in EXAMPLES:
         for name, text, true in zip(("s_a", "s_b", "s_c"), values[ex]["legs"], PAPER_EXAMPLES[ex]):
             ok = gaussian(text) == true
-            out.append(Check(cat, f"Sec. 3, {ex.replace('example', 'example ')}, {name}", text, str(true),
-                             None if ok else "typo"))
+            out.append(
+                Check(
+                    cat, f"Sec. 3, {ex.replace('example', 'example ')}, {name}", text, str(true), None if ok else "typo"
+                )
+            )
 
 
 def check_counts(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
@@ -83,31 +99,62 @@ def check_counts(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[C
         if cid == "solution_counts":
             for ex in EXAMPLES:
                 n = len(sols[ex].postures)
-                out.append(Check(cat, f"{where}, real postures of {ex.replace('example', 'example ')}",
-                                 str(claim[ex]), str(n), None if n == claim[ex] else "unexplained",
-                                 "" if n == claim[ex] else f"rpr3.solve finds {n} real postures"))
+                out.append(
+                    Check(
+                        cat,
+                        f"{where}, real postures of {ex.replace('example', 'example ')}",
+                        str(claim[ex]),
+                        str(n),
+                        None if n == claim[ex] else "unexplained",
+                        "" if n == claim[ex] else f"rpr3.solve finds {n} real postures",
+                    )
+                )
         elif cid == "max_solutions":
             worst = max(len(sols[ex].variety) for ex in EXAMPLES)
             ok = worst <= claim["value"]
-            out.append(Check(cat, f"{where}, most complex solutions", str(claim["value"]),
-                             f"at most {worst} in the examples", None if ok else "unexplained"))
+            out.append(
+                Check(
+                    cat,
+                    f"{where}, most complex solutions",
+                    str(claim["value"]),
+                    f"at most {worst} in the examples",
+                    None if ok else "unexplained",
+                )
+            )
         elif cid in ("example1_V_I7", "example2_V_I7"):
             ex = cid.split("_")[0]
             roots = sols[ex].roots
             classes = classify_roots(roots)
             real = sum(abs(complex(z).imag) < 1e-12 for z in roots)
-            computed = {"real": real, "on_unit_circle": len(classes.on_circle),
-                        "conjugate_pairs": sum(abs(complex(z).imag) > 1e-12 for z in roots) // 2}
+            computed = {
+                "real": real,
+                "on_unit_circle": len(classes.on_circle),
+                "conjugate_pairs": sum(abs(complex(z).imag) > 1e-12 for z in roots) // 2,
+            }
             for key in ("real", "on_unit_circle", "conjugate_pairs"):
                 if key in claim:
                     ok = computed[key] == claim[key]
-                    out.append(Check(cat, f"{where}, roots of the eliminant: {key.replace('_', ' ')}",
-                                     str(claim[key]), str(computed[key]), None if ok else "unexplained"))
+                    out.append(
+                        Check(
+                            cat,
+                            f"{where}, roots of the eliminant: {key.replace('_', ' ')}",
+                            str(claim[key]),
+                            str(computed[key]),
+                            None if ok else "unexplained",
+                        )
+                    )
         elif cid == "basis_size":
             for ex in EXAMPLES:
                 n = len(sols[ex].elimination.basis.exprs)
-                out.append(Check(cat, f"{where}, elements of the basis of {ex.replace('example', 'example ')}",
-                                 str(claim[ex]), str(n), None if n == claim[ex] else "unexplained"))
+                out.append(
+                    Check(
+                        cat,
+                        f"{where}, elements of the basis of {ex.replace('example', 'example ')}",
+                        str(claim[ex]),
+                        str(n),
+                        None if n == claim[ex] else "unexplained",
+                    )
+                )
 
 
 def _monomial_name(monom: Sequence[int]) -> str:
@@ -118,8 +165,9 @@ def _monomial_name(monom: Sequence[int]) -> str:
 def check_basis(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
     """Check every coefficient of the printed Groebner bases (Appendices A, B and in-text copies).
 
-    Append one :class:`~rpr3.paper.errata_records.Check` per coefficient to ``out``.  A wrong coefficient's evidence is the residual the
-    printed polynomial leaves on the recomputed ``V(I)``.
+    Append one :class:`~rpr3.paper.errata_records.Check` per coefficient to ``out``.
+    A wrong coefficient's evidence is the residual the printed polynomial leaves
+    on the recomputed ``V(I)``.
 
     Examples
     --------
@@ -136,8 +184,7 @@ def check_basis(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Ch
     for ex in EXAMPLES:
         elim = sols[ex].elimination
         computed = {leading_variable(p): p for p in elim.basis.polys}
-        copies = [(f"{APPENDIX[ex]}", values[ex]["basis"]),
-                  (f"{SECTION[ex]}", values[ex].get("basis_in_text") or {})]
+        copies = [(f"{APPENDIX[ex]}", values[ex]["basis"]), (f"{SECTION[ex]}", values[ex].get("basis_in_text") or {})]
         for place, basis in copies:
             for key, text in basis.items():
                 where = f"{place}, {key}" + (" (in-text copy)" if place.startswith("Sec.") else "")
@@ -164,10 +211,14 @@ def check_basis(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Ch
                     digits = ""
                     if kind == "typo":
                         p, q = rational_to_fraction(shown[0]), rational_to_fraction(shown[1])
-                        which = ("numerator", abs(p.numerator), abs(q.numerator)) if p.denominator == q.denominator \
+                        which = (
+                            ("numerator", abs(p.numerator), abs(q.numerator))
+                            if p.denominator == q.denominator
                             else ("denominator", p.denominator, q.denominator)
+                        )
                         digits = f"{which[0]} {which[1]} vs {which[2]}: one digit differs; "
-                    evidence = (f"{digits}the printed {key} leaves max |{key}| = {residual:.1e} on the recomputed "
-                                f"V(I), the recomputed one less than {_EXACT_RESIDUAL:.0e}")
+                    evidence = (
+                        f"{digits}the printed {key} leaves max |{key}| = {residual:.1e} on the recomputed "
+                        f"V(I), the recomputed one less than {_EXACT_RESIDUAL:.0e}"
+                    )
                     out.append(Check(cat, f"{name} ({part})", shown[0], shown[1], kind, evidence))
-

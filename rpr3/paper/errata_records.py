@@ -1,4 +1,5 @@
 """The records of the errata check: one :class:`Check` per printed value, its :class:`Erratum`."""
+
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
@@ -118,4 +119,3 @@ class PaperCheck:
     def kinds(self) -> dict[str, int]:
         """Number of errata of each kind, every kind of :data:`.ERRATUM_KINDS` listed."""
         return {k: sum(e.kind == k for e in self.errata) for k in ERRATUM_KINDS}
-

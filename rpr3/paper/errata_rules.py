@@ -37,6 +37,7 @@ Drawn angles (:func:`classify_drawn_angle`) agree within what rounding
 explains and are otherwise a ``"drawing slip"``.  Anything else is
 ``"unexplained"``.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
@@ -44,7 +45,6 @@ from decimal import ROUND_DOWN, Decimal
 from typing import Any
 
 import mpmath
-import sympy
 
 from ..core.angles import angle_gap
 from ..core.convert import rational_to_fraction
@@ -68,13 +68,16 @@ __all__ = [
 #: The kinds of erratum, in the order the book tabulates them.  ``"missing
 #: symbol"`` is a number whose text lost a symbol (an ``i``, an ``=``);
 #: ``"unexplained"`` is a disagreement that fits no rule (none is expected).
-ERRATUM_KINDS = ("typo", "sign slip", "swapped pair", "rounding slip", "drawing slip",
-                 "missing symbol", "unexplained")
+ERRATUM_KINDS = ("typo", "sign slip", "swapped pair", "rounding slip", "drawing slip", "missing symbol", "unexplained")
 
 
 #: Severity used when the parts of one value disagree in different ways.
-_SEVERITY = {k: n for n, k in enumerate(("rounding slip", "missing symbol", "sign slip", "swapped pair",
-                                         "typo", "drawing slip", "unexplained"))}
+_SEVERITY = {
+    k: n
+    for n, k in enumerate(
+        ("rounding slip", "missing symbol", "sign slip", "swapped pair", "typo", "drawing slip", "unexplained")
+    )
+}
 
 
 def _one_digit_apart(a: str, b: str) -> bool:
@@ -264,8 +267,11 @@ def part_note(label: str, printed: str, true: Any, digits: int) -> str:
     r = format_fixed(true, digits)
     kind = classify_decimal(printed, true, digits)
     if kind == "rounding slip":
-        how = "its truncation" if to_decimal(printed) == round_decimal(true, digits, ROUND_DOWN) \
+        how = (
+            "its truncation"
+            if to_decimal(printed) == round_decimal(true, digits, ROUND_DOWN)
             else "one unit off in the last digit"
+        )
         return f"{label} {format_fixed(true, digits + 3)} rounds to {r}; {printed.lstrip('+')} is {how}"
     if kind == "typo":
         return f"{label} {printed.lstrip('+')} differs from {r} in one digit"
@@ -287,7 +293,8 @@ def complex_notes(printed: str, true: Any) -> list[str]:
         real, imag = split_printed_complex(printed)
     except ValueError:
         return []
-    notes = [part_note("real part", real, z.real, COMPLEX_DIGITS),
-             part_note("imaginary part", imag, z.imag, COMPLEX_DIGITS)]
+    notes = [
+        part_note("real part", real, z.real, COMPLEX_DIGITS),
+        part_note("imaginary part", imag, z.imag, COMPLEX_DIGITS),
+    ]
     return [n for n in notes if n]
-

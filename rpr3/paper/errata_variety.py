@@ -4,9 +4,11 @@ Each ``check_*`` appends one :class:`~rpr3.paper.errata_records.Check` per
 printed coordinate to ``out``; printed points are paired with the recomputed
 ones by :func:`rpr3.paper.matching.match_printed`.
 """
+
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from ..core.angles import degrees_of
 from ..core.ideal import VARIABLE_NAMES
@@ -17,6 +19,7 @@ from .examples import EXAMPLES, SECTION, V_I7_EQ, V_I_EQ
 from .matching import lenient_complex, match_printed, point_score
 
 __all__ = ["unit_evidence", "real_points", "check_V_I7", "check_V_I6", "check_V_I"]
+
 
 def unit_evidence(printed: str, true: Any) -> str:
     """Modulus and argument of a printed coordinate against the recomputed one (both cis values).
@@ -60,8 +63,9 @@ def check_V_I7(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Che
             z = roots[j]
             kind = classify_complex(text, z)
             evidence = "" if kind is None else "; ".join(complex_notes(text, z) + [unit_evidence(text, z)])
-            out.append(Check(cat, f"{SECTION[ex]}, {V_I7_EQ[ex]}V(I_7), root {k + 1}", text,
-                             format_complex(z), kind, evidence))
+            out.append(
+                Check(cat, f"{SECTION[ex]}, {V_I7_EQ[ex]}V(I_7), root {k + 1}", text, format_complex(z), kind, evidence)
+            )
 
 
 def check_V_I6(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Check]) -> None:
@@ -96,15 +100,30 @@ def check_V_I6(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Che
             kind = classify_pair(pair, truth)
             evidence = ""
             if kind == "swapped pair":
-                evidence = (f"the recomputed V(I_6) holds ({format_complex(truth[0])}, {format_complex(truth[1])}) "
-                            f"as (cisbar_c, cisbar_alpha): the printed entries are in reverse order")
-                own = [row for row in values[ex]["V_I"]
-                       if classify_complex(row[6], truth[0]) is None and classify_complex(row[7], truth[1]) is None]
+                evidence = (
+                    f"the recomputed V(I_6) holds ({format_complex(truth[0])}, {format_complex(truth[1])}) "
+                    f"as (cisbar_c, cisbar_alpha): the printed entries are in reverse order"
+                )
+                own = [
+                    row
+                    for row in values[ex]["V_I"]
+                    if classify_complex(row[6], truth[0]) is None and classify_complex(row[7], truth[1]) is None
+                ]
                 if own:
-                    evidence += (f"; the paper's own V(I), {V_I_EQ[ex]}, has cisbar_c = {own[0][6]} and "
-                                 f"cisbar_alpha = {own[0][7]}")
-            out.append(Check(cat, f"{SECTION[ex]}, V(I_6), pair {k + 1}", f"({pair[0]}, {pair[1]})",
-                             f"({format_complex(truth[0])}, {format_complex(truth[1])})", kind, evidence))
+                    evidence += (
+                        f"; the paper's own V(I), {V_I_EQ[ex]}, has cisbar_c = {own[0][6]} and "
+                        f"cisbar_alpha = {own[0][7]}"
+                    )
+            out.append(
+                Check(
+                    cat,
+                    f"{SECTION[ex]}, V(I_6), pair {k + 1}",
+                    f"({pair[0]}, {pair[1]})",
+                    f"({format_complex(truth[0])}, {format_complex(truth[1])})",
+                    kind,
+                    evidence,
+                )
+            )
 
 
 def real_points(sol: Any) -> list[tuple[Any, ...]]:
@@ -121,8 +140,12 @@ def real_points(sol: Any) -> list[tuple[Any, ...]]:
     """
     out = []
     for p in sol.postures:
-        out.append(min(sol.elimination.variety_mp, key=lambda q: abs(complex(q[0]) - p.point[0])
-                       + abs(complex(q[3]) - p.point[3])))
+        out.append(
+            min(
+                sol.elimination.variety_mp,
+                key=lambda q: abs(complex(q[0]) - p.point[0]) + abs(complex(q[3]) - p.point[3]),
+            )
+        )
     return out
 
 
@@ -157,16 +180,26 @@ def check_V_I(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Chec
                     partner = row[(v + 4) % 8]
                     pw = lenient_complex(partner)
                     if kind == "missing symbol":
-                        notes.append(f"read as {text}i it is the recomputed value, the conjugate of "
-                                     f"{partner_var} = {partner}")
+                        notes.append(
+                            f"read as {text}i it is the recomputed value, the conjugate of {partner_var} = {partner}"
+                        )
                     else:
                         notes += complex_notes(text, z)
                         if pw is not None and classify_complex(format_complex(pw.conjugate()), z) is None:
-                            notes.append(f"its partner {partner_var} is printed {partner}, whose conjugate is the "
-                                         f"recomputed value")
+                            notes.append(
+                                f"its partner {partner_var} is printed {partner}, whose conjugate is the "
+                                f"recomputed value"
+                            )
                         elif pw is not None:
                             notes.append(f"its partner {partner_var} is printed {partner}")
                         notes.append(unit_evidence(text, z))
-                out.append(Check(cat, f"{SECTION[ex]}, {V_I_EQ[ex]}, V(I), solution {k + 1}, {VARIABLE_NAMES[v]}",
-                                 text, format_complex(z), kind, "; ".join(n for n in notes if n)))
-
+                out.append(
+                    Check(
+                        cat,
+                        f"{SECTION[ex]}, {V_I_EQ[ex]}, V(I), solution {k + 1}, {VARIABLE_NAMES[v]}",
+                        text,
+                        format_complex(z),
+                        kind,
+                        "; ".join(n for n in notes if n),
+                    )
+                )

@@ -5,15 +5,16 @@ Examples
 >>> [SECTION[ex] for ex in EXAMPLES]
 ['Sec. 3.1.1', 'Sec. 3.1.2']
 """
+
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from ..core.geometry import PAPER_GEOMETRY
 from ..exact.postures import solve
 
-__all__ = ["EXAMPLES", "SECTION", "APPENDIX", "V_I_EQ", "S_EQ", "V_I7_EQ", "FIGURE", "ANGLE_NAMES", "LEGS",
-           "recompute"]
+__all__ = ["EXAMPLES", "SECTION", "APPENDIX", "V_I_EQ", "S_EQ", "V_I7_EQ", "FIGURE", "ANGLE_NAMES", "LEGS", "recompute"]
 
 EXAMPLES = ("example1", "example2")
 
@@ -52,4 +53,3 @@ def recompute(values: Mapping[str, Any]) -> dict[str, Any]:
     [2, 4]
     """
     return {ex: solve(values[ex]["legs"], PAPER_GEOMETRY) for ex in EXAMPLES}
-

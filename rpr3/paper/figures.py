@@ -23,6 +23,7 @@ Examples
 >>> [format_degrees(a) for a in postures_in_paper_order("example1")[1].angles]
 ['95.33', '163.30', '-63.17', '-19.18']
 """
+
 from __future__ import annotations
 
 import functools
@@ -31,13 +32,13 @@ from collections.abc import Callable, Sequence
 
 from matplotlib.figure import Figure
 
+from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from ..core.numbers import gaussian_to_complex
+from ..display.formatting import format_degrees
+from ..exact.postures import Posture, Solution, solve
 from ..plot.circle import power_of_a_point_figure, unit_circle_roots_figure
 from ..plot.postures import postures_figure
 from ..plot.style import save_svg
-from ..display.formatting import format_degrees
-from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from ..core.numbers import gaussian_to_complex
-from ..exact.postures import Posture, Solution, solve
 from .matching import match_printed, posture_distance
 from .transcription import load_paper_values, printed_solution_sets
 
@@ -67,7 +68,7 @@ EXAMPLE_NAMES: dict[str, str] = {"example1": "Example 1", "example2": "Example 2
 # --- the examples ------------------------------------------------------------------
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def example_solution(example: str) -> Solution:
     """:func:`rpr3.exact.postures.solve` for one of the paper's examples, computed once per process.
 
@@ -105,7 +106,7 @@ def postures_in_paper_order(example: str) -> list[Posture]:
     ['107.36', '-107.36', '17.55', '-17.55']
     """
     postures = list(example_solution(example).postures)
-    printed = PAPER_S[example][:len(postures)]
+    printed = PAPER_S[example][: len(postures)]
     order = match_printed(printed, postures, posture_distance)
     return [postures[j] for j in order] + [p for j, p in enumerate(postures) if j not in order]
 

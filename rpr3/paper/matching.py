@@ -5,6 +5,7 @@ coordinates are wrong; :func:`match_printed` pairs them with the recomputed
 ones whatever order either lists them in.  Used by the errata check and by
 the paper's figures (to draw the postures in the order of the paper's ``S``).
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
@@ -15,6 +16,7 @@ from .errata_rules import classify_complex
 from .transcription import parse_printed_complex
 
 __all__ = ["lenient_complex", "point_score", "posture_distance", "match_printed"]
+
 
 def lenient_complex(text: str) -> complex | None:
     """A printed complex number, read with its ``i`` put back if it lost it; None if unreadable.
@@ -67,8 +69,9 @@ def posture_distance(printed: Sequence[Any], posture: Any) -> float:
     return sum(abs(angle_gap(p, a)) for p, a in zip(printed, posture.angles))
 
 
-def match_printed(printed: Sequence[Any], candidates: Sequence[Any],
-                  score: Callable[[Any, Any], Any] | None = None) -> list[int]:
+def match_printed(
+    printed: Sequence[Any], candidates: Sequence[Any], score: Callable[[Any, Any], Any] | None = None
+) -> list[int]:
     """For each printed point, the index of the recomputed one it stands for.
 
     Every (printed, candidate) pair is scored, and pairs are taken best score
@@ -109,8 +112,10 @@ def match_printed(printed: Sequence[Any], candidates: Sequence[Any],
     if len(printed) > len(candidates):
         raise ValueError(f"{len(printed)} printed points but only {len(candidates)} recomputed ones")
     score = point_score if score is None else score
-    pairs = sorted(((score(p, c), i, j) for i, p in enumerate(printed) for j, c in enumerate(candidates)),
-                   key=lambda t: (t[0], t[1], t[2]))
+    pairs = sorted(
+        ((score(p, c), i, j) for i, p in enumerate(printed) for j, c in enumerate(candidates)),
+        key=lambda t: (t[0], t[1], t[2]),
+    )
     chosen: dict[int, int] = {}
     used: set[int] = set()
     for _, i, j in pairs:
@@ -118,4 +123,3 @@ def match_printed(printed: Sequence[Any], candidates: Sequence[Any],
             chosen[i] = j
             used.add(j)
     return [chosen[i] for i in range(len(printed))]
-

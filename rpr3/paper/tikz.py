@@ -5,13 +5,15 @@ value most of its strokes along the leg use (:func:`direction_of`); the
 platform is placed from two rounded angles (:func:`drawn_platform`), so its
 joints may be off by what rounding explains (:func:`vertex_tolerance`).
 """
+
 from __future__ import annotations
 
 import cmath
 import math
 import re
+from collections.abc import Mapping, Sequence
 from decimal import Decimal
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from ..core.convert import rational_to_fraction
 from ..core.geometry import PAPER_GEOMETRY, Geometry
@@ -20,24 +22,40 @@ from ..display.formatting import DEGREE_DIGITS
 from .examples import LEGS
 from .matching import posture_distance
 
-__all__ = ["LEG_STROKES", "vertex_tolerance", "drawn_platform", "polar", "mod360_degrees", "same_angle",
-           "direction_of", "subfigure_posture"]
+__all__ = [
+    "LEG_STROKES",
+    "vertex_tolerance",
+    "drawn_platform",
+    "polar",
+    "mod360_degrees",
+    "same_angle",
+    "direction_of",
+    "subfigure_posture",
+]
 
 #: The 13 angles of a leg drawing, in the transcription's order, with their
 #: offset from the leg direction: cylinder line, two cylinder sides (start,
 #: perpendicular step, side), piston rod (start, end), two piston-head ticks.
 LEG_STROKES = (
     ("cylinder line", 0),
-    ("cylinder side +90, start", 0), ("cylinder side +90, step", 90), ("cylinder side +90, side", 0),
-    ("cylinder side -90, start", 0), ("cylinder side -90, step", -90), ("cylinder side -90, side", 0),
-    ("piston rod, start", 0), ("piston rod, direction", 0),
-    ("piston head +90, start", 0), ("piston head +90, tick", 90),
-    ("piston head -90, start", 0), ("piston head -90, tick", -90),
+    ("cylinder side +90, start", 0),
+    ("cylinder side +90, step", 90),
+    ("cylinder side +90, side", 0),
+    ("cylinder side -90, start", 0),
+    ("cylinder side -90, step", -90),
+    ("cylinder side -90, side", 0),
+    ("piston rod, start", 0),
+    ("piston rod, direction", 0),
+    ("piston head +90, start", 0),
+    ("piston head +90, tick", 90),
+    ("piston head -90, start", 0),
+    ("piston head -90, tick", -90),
 )
 
 
-def vertex_tolerance(legs: Sequence[Any], geometry: Geometry = PAPER_GEOMETRY,
-                     digits: int = DEGREE_DIGITS) -> tuple[float, float, float]:
+def vertex_tolerance(
+    legs: Sequence[Any], geometry: Geometry = PAPER_GEOMETRY, digits: int = DEGREE_DIGITS
+) -> tuple[float, float, float]:
     """How far a drawn platform joint may be from the recomputed one.
 
     The paper draws ``O_a = s_a cis(theta_a)``, ``O_k = O_a + (k - a)
@@ -58,8 +76,9 @@ def vertex_tolerance(legs: Sequence[Any], geometry: Geometry = PAPER_GEOMETRY,
     return tuple((s_a + d) * e + 1e-6 for d in offsets)  # type: ignore[return-value]
 
 
-def drawn_platform(theta_a: Any, alpha: Any, legs: Sequence[Any],
-                   geometry: Geometry = PAPER_GEOMETRY) -> tuple[complex, complex, complex]:
+def drawn_platform(
+    theta_a: Any, alpha: Any, legs: Sequence[Any], geometry: Geometry = PAPER_GEOMETRY
+) -> tuple[complex, complex, complex]:
     """The platform joints as the paper's TikZ places them, from two angles in degrees.
 
     ``O_a = A + s_a cis(theta_a)`` and ``O_k = O_a + (k - a) cis(alpha)``:
@@ -144,4 +163,3 @@ def subfigure_posture(fig: Mapping[str, Any], postures: Sequence[Any]) -> int:
     """
     drawn = [fig["leg_angles"][k][0] for k in LEGS] + [fig["platform_edges"][0][0]]
     return min(range(len(postures)), key=lambda j: posture_distance(drawn, postures[j]))
-

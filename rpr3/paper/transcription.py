@@ -12,22 +12,24 @@ by its values on the recomputed variety (:func:`max_residual`).
 Every other printed number, and the classification of each disagreement, is
 the business of :mod:`rpr3.paper.errata`.
 """
+
 from __future__ import annotations
 
 import json
 import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib.resources import files
 from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import mpmath
 import sympy
 from sympy import I, Poly
 
-from ..core.ideal import VARIABLES, VARIABLE_NAMES, as_poly, leading_variable
 from ..core.convert import qi_from_sympy, qi_to_mpc
+from ..core.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable
 from ..errors import InputError
 
 if TYPE_CHECKING:
@@ -49,7 +51,7 @@ __all__ = [
     "compare_basis",
 ]
 
-_LOCALS = {name: sym for name, sym in zip(VARIABLE_NAMES, VARIABLES)} | {"I": I}
+_LOCALS = dict(zip(VARIABLE_NAMES, VARIABLES)) | {"I": I}
 
 
 #: The file name of the transcription in the package's data folder ``rpr3/data``.
@@ -100,8 +102,7 @@ def printed_solution_sets(values: Mapping[str, Any]) -> dict[str, tuple[tuple[fl
     >>> printed_solution_sets(load_paper_values())["example1"]
     ((60.75, 128.72, -97.75, 19.18), (95.32, 163.3, -63.16, -19.18))
     """
-    return {ex: tuple(tuple(float(a) for a in row) for row in values[ex]["S"])
-            for ex in ("example1", "example2")}
+    return {ex: tuple(tuple(float(a) for a in row) for row in values[ex]["S"]) for ex in ("example1", "example2")}
 
 
 #: A printed polynomial: digits, the variable names, ``I``, ``+ - * / ( ) .`` and blanks.
@@ -136,8 +137,12 @@ def parse_printed_polynomial(text: str) -> Poly:
     rpr3.errors.InputError: not a printed polynomial: "__import__('os')"
     """
     names = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text, re.ASCII))
-    if (len(text) > MAX_POLYNOMIAL_CHARS or not _POLY_CHARS.fullmatch(text) or not names <= set(_LOCALS)
-            or _BAD_POWER.search(text)):
+    if (
+        len(text) > MAX_POLYNOMIAL_CHARS
+        or not _POLY_CHARS.fullmatch(text)
+        or not names <= set(_LOCALS)
+        or _BAD_POWER.search(text)
+    ):
         raise InputError(f"not a printed polynomial: {text[:60]!r}")
     return as_poly(sympy.sympify(text, locals=_LOCALS, rational=True))
 
@@ -265,7 +270,7 @@ class BasisComparison:
     recomputed_residual: float
 
 
-def compare_basis(printed: Mapping[str, str], elimination: "Elimination") -> list[BasisComparison]:
+def compare_basis(printed: Mapping[str, str], elimination: Elimination) -> list[BasisComparison]:
     """Compare a printed basis with the recomputed one, element by element, in lex order.
 
     Elements are paired by their leading variable, so the paper's numbering
@@ -297,6 +302,9 @@ def compare_basis(printed: Mapping[str, str], elimination: "Elimination") -> lis
     for var in (v for v in VARIABLE_NAMES if v in computed):
         name, p = parsed[var]
         g = computed[var]
-        out.append(BasisComparison(name, var, p, g, compare_polynomials(p, g),
-                                   max_residual(p, points), max_residual(g, points)))
+        out.append(
+            BasisComparison(
+                name, var, p, g, compare_polynomials(p, g), max_residual(p, points), max_residual(g, points)
+            )
+        )
     return out

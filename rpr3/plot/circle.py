@@ -8,6 +8,7 @@ Artists that tests or callers may want to find carry labels starting with
 ``'_'`` (hidden from legends), e.g. ``"_point:Z'"``; each builder's docstring
 lists them.
 """
+
 from __future__ import annotations
 
 import math
@@ -32,8 +33,14 @@ __all__ = ["ROOT_STYLES", "CIRCLE_SCALE_IN", "power_of_a_point_figure", "unit_ci
 #: 0.953 +- 0.302i) both stay visible.
 ROOT_STYLES: tuple[dict[str, Any], ...] = (
     {"marker": "o", "color": "black", "markeredgecolor": "black"},
-    {"marker": "s", "color": "gray", "markerfacecolor": "none", "markeredgecolor": "gray",
-     "markersize": 7.0, "markeredgewidth": 1.2},
+    {
+        "marker": "s",
+        "color": "gray",
+        "markerfacecolor": "none",
+        "markeredgecolor": "gray",
+        "markersize": 7.0,
+        "markeredgewidth": 1.2,
+    },
     {"marker": "^", "color": "white", "markeredgecolor": "black"},
     {"marker": "D", "color": "#666666", "markeredgecolor": "#666666"},
     {"marker": "v", "color": "white", "markeredgecolor": "gray"},
@@ -105,8 +112,16 @@ def power_of_a_point_figure(z: float = 0.5) -> Figure:
     ax.add_patch(Circle((0, 0), 1.0, fill=False, edgecolor=INK, label="_omega"))
     below_left = complex(-1, -1) / abs(complex(-1, -1))
     for name, p in points.items():
-        ax.plot([p.real], [p.imag], linestyle="none", marker="o", markersize=3.0,
-                color=INK, label=f"_point:{name}", zorder=3)
+        ax.plot(
+            [p.real],
+            [p.imag],
+            linestyle="none",
+            marker="o",
+            markersize=3.0,
+            color=INK,
+            label=f"_point:{name}",
+            zorder=3,
+        )
         point_label(ax, f"${name}$", p, below_left)
     # omega sits just outside the circle at its upper left, as "above left=40pt".
     upper_left = complex(-1, 1) / abs(complex(-1, 1))
@@ -179,24 +194,43 @@ def unit_circle_roots_figure(root_sets: Mapping[str, Sequence[complex]]) -> Figu
     ax.plot([-1, 1], [0, 0], linestyle="none", marker="|", markersize=4, color=INK, label="_ticks:Re")
     ax.plot([0, 0], [-1, 1], linestyle="none", marker="_", markersize=4, color=INK, label="_ticks:Im")
     for x, text in ((-1, "\u22121"), (1, "1")):
-        ax.annotate(text, xy=(x, 0), xytext=(1, -2), textcoords="offset points",
-                    ha="left", va="top", fontsize=LABEL_FONTSIZE)
+        ax.annotate(
+            text, xy=(x, 0), xytext=(1, -2), textcoords="offset points", ha="left", va="top", fontsize=LABEL_FONTSIZE
+        )
     for y, text in ((-1, r"$-\mathrm{i}$"), (1, r"$\mathrm{i}$")):
-        ax.annotate(text, xy=(0, y), xytext=(-2, -1), textcoords="offset points",
-                    ha="right", va="top", fontsize=LABEL_FONTSIZE)
+        ax.annotate(
+            text, xy=(0, y), xytext=(-2, -1), textcoords="offset points", ha="right", va="top", fontsize=LABEL_FONTSIZE
+        )
 
     handles = []
     for k, (style, (name, roots)) in enumerate(zip(ROOT_STYLES, sets.items())):
-        (line,) = ax.plot(roots.real, roots.imag, linestyle="none", label=name,
-                          zorder=4 + len(sets) - k, **{"markersize": ROOT_MARKERSIZE, **style})
+        (line,) = ax.plot(
+            roots.real,
+            roots.imag,
+            linestyle="none",
+            label=name,
+            zorder=4 + len(sets) - k,
+            **{"markersize": ROOT_MARKERSIZE, **style},
+        )
         handles.append(line)
 
     x_hi, y_hi = re1 + 0.4, im1 + 0.25  # room for the Re and Im labels
     if handles:
         legend = ax.legend(
-            handles=handles, loc="lower left", bbox_transform=ax.transData, bbox_to_anchor=(0, 0),
-            frameon=True, fancybox=False, framealpha=1.0, edgecolor=INK, borderaxespad=0.0,
-            handletextpad=0.4, borderpad=0.6, handlelength=1.0, numpoints=1, fontsize=LABEL_FONTSIZE,
+            handles=handles,
+            loc="lower left",
+            bbox_transform=ax.transData,
+            bbox_to_anchor=(0, 0),
+            frameon=True,
+            fancybox=False,
+            framealpha=1.0,
+            edgecolor=INK,
+            borderaxespad=0.0,
+            handletextpad=0.4,
+            borderpad=0.6,
+            handlelength=1.0,
+            numpoints=1,
+            fontsize=LABEL_FONTSIZE,
         )
         legend.get_frame().set_linewidth(1.2)  # TikZ "thick"
         fig.draw_without_rendering()

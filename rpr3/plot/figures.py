@@ -17,6 +17,7 @@ Examples
 >>> power_of_a_point_figure is circle.power_of_a_point_figure
 True
 """
+
 from __future__ import annotations
 
 from .circle import power_of_a_point_figure, unit_circle_roots_figure

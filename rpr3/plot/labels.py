@@ -9,6 +9,7 @@ Examples
 >>> boxes_overlap((0, 0, 1, 1), (0.5, 0.5, 2, 2)), segment_hits_box(0j, 2 + 2j, (3, 3, 4, 4))
 (True, False)
 """
+
 from __future__ import annotations
 
 import math
@@ -20,8 +21,20 @@ from matplotlib.axes import Axes
 
 from .style import LABEL_FONTSIZE
 
-__all__ = ["LABEL_CLASH", "LABEL_GAP", "Box", "anchor", "point_label", "widest_gap_direction", "text_size", "text_box",
-           "boxes_overlap", "segment_hits_box", "inside_triangle", "LabelPlacer"]
+__all__ = [
+    "LABEL_CLASH",
+    "LABEL_GAP",
+    "Box",
+    "anchor",
+    "point_label",
+    "widest_gap_direction",
+    "text_size",
+    "text_box",
+    "boxes_overlap",
+    "segment_hits_box",
+    "inside_triangle",
+    "LabelPlacer",
+]
 
 Box = tuple[float, float, float, float]  # x0, y0, x1, y1
 
@@ -48,8 +61,7 @@ def widest_gap_direction(center: complex, others: Sequence[complex]) -> complex:
     (-0.707107, -0.707107)
     """
     angles = sorted(
-        math.atan2((p - center).imag, (p - center).real) % (2 * math.pi)
-        for p in others if abs(p - center) > 1e-12
+        math.atan2((p - center).imag, (p - center).real) % (2 * math.pi) for p in others if abs(p - center) > 1e-12
     )
     if not angles:
         return complex(math.cos(math.pi / 4), math.sin(math.pi / 4))
@@ -71,8 +83,16 @@ def text_size(text: str, fontsize: float, scale_in: float) -> tuple[float, float
     return 0.6 * fontsize * len(visible) / pt_per_unit, 1.1 * fontsize / pt_per_unit
 
 
-def point_label(ax: Axes, text: str, at: complex, direction: complex, *, offset_pt: float = 3.5,
-                fontsize: float = LABEL_FONTSIZE, **kwargs: Any) -> None:
+def point_label(
+    ax: Axes,
+    text: str,
+    at: complex,
+    direction: complex,
+    *,
+    offset_pt: float = 3.5,
+    fontsize: float = LABEL_FONTSIZE,
+    **kwargs: Any,
+) -> None:
     """Write ``text`` next to the point ``at``, on the side ``direction`` points to.
 
     The gap is ``offset_pt`` points, like TikZ's inner sep, so it does not scale with the data.
@@ -86,8 +106,14 @@ def point_label(ax: Axes, text: str, at: complex, direction: complex, *, offset_
     ('$Z$', 'top')
     """
     ax.annotate(
-        text, xy=(at.real, at.imag), xytext=(offset_pt * direction.real, offset_pt * direction.imag),
-        textcoords="offset points", fontsize=fontsize, zorder=5, **anchor(direction), **kwargs,
+        text,
+        xy=(at.real, at.imag),
+        xytext=(offset_pt * direction.real, offset_pt * direction.imag),
+        textcoords="offset points",
+        fontsize=fontsize,
+        zorder=5,
+        **anchor(direction),
+        **kwargs,
     )
 
 
@@ -189,8 +215,9 @@ class LabelPlacer:
         centre = complex((box[0] + box[2]) / 2, (box[1] + box[3]) / 2)
         return n + inside_triangle(centre, self.platform)
 
-    def place(self, candidates: Sequence[tuple[complex, str, str, float]],
-              size: tuple[float, float]) -> tuple[complex, str, str, Box]:
+    def place(
+        self, candidates: Sequence[tuple[complex, str, str, float]], size: tuple[float, float]
+    ) -> tuple[complex, str, str, Box]:
         """Best of ``(position, ha, va, preference)``: fewest hits, then lowest
         preference, then first listed."""
         scored = []

@@ -1,18 +1,26 @@
 """The assembly-mode map as a figure: :mod:`rpr3.numeric.modemap`'s exact counts, drawn."""
+
 from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from .modemap_figure import assembly_mode_map_figure
-from ..core.geometry import Geometry, PAPER_GEOMETRY
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..numeric.modemap import assembly_mode_counts
+from .modemap_figure import assembly_mode_map_figure
 
 __all__ = ["assembly_mode_map"]
 
 
-def assembly_mode_map(geometry: Geometry = PAPER_GEOMETRY, sa: float = 2.0, sb_range: tuple[float, float] = (1.0, 8.0),
-                      sc_range: tuple[float, float] = (1.0, 8.0), n: int = 400, *, title: str | None = None) -> Figure:
+def assembly_mode_map(
+    geometry: Geometry = PAPER_GEOMETRY,
+    sa: float = 2.0,
+    sb_range: tuple[float, float] = (1.0, 8.0),
+    sc_range: tuple[float, float] = (1.0, 8.0),
+    n: int = 400,
+    *,
+    title: str | None = None,
+) -> Figure:
     """The assembly-mode map as a figure (save it with :func:`rpr3.plot.figures.save_svg`).
 
     Raises

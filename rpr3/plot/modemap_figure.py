@@ -3,6 +3,7 @@
 :func:`assembly_mode_map_figure` draws counts computed elsewhere (e.g. by
 :mod:`rpr3.numeric.modemap`) in the fixed colours :data:`.COUNT_COLORS`.
 """
+
 from __future__ import annotations
 
 import math
@@ -23,7 +24,13 @@ MAX_REAL_POSTURES = 6
 #: for the odd counts 1, 3, 5, which only occur where two postures merge (a
 #: singularity).  Fixed, so maps for different ``s_a`` compare directly.
 COUNT_COLORS: tuple[str, ...] = (
-    "#dddddd", "#aec7e8", "#1f77b4", "#ffbb78", "#ff7f0e", "#98df8a", "#2ca02c",
+    "#dddddd",
+    "#aec7e8",
+    "#1f77b4",
+    "#ffbb78",
+    "#ff7f0e",
+    "#98df8a",
+    "#2ca02c",
 )
 
 
@@ -124,8 +131,15 @@ def assembly_mode_map_figure(
     cmap = ListedColormap(COUNT_COLORS, name="rpr3_counts")
     norm = BoundaryNorm(np.arange(n + 1) - 0.5, n)
     # 'none' keeps the pixels unresampled (crisp in SVG, exact in the file).
-    im = ax.imshow(data, origin="lower", extent=(b0 - hb, b1 + hb, c0 - hc, c1 + hc), cmap=cmap,
-                   norm=norm, interpolation="none", aspect="auto")
+    im = ax.imshow(
+        data,
+        origin="lower",
+        extent=(b0 - hb, b1 + hb, c0 - hc, c1 + hc),
+        cmap=cmap,
+        norm=norm,
+        interpolation="none",
+        aspect="auto",
+    )
     bar = fig.colorbar(im, ax=ax, ticks=range(n), drawedges=True)
     bar.set_label("number of real postures")
     bar.ax.tick_params(which="both", length=0)
@@ -138,8 +152,11 @@ def assembly_mode_map_figure(
     fig.draw_without_rendering()
     for axis in (ax.xaxis, ax.yaxis, bar.ax.yaxis):
         lo, hi = sorted(axis.get_view_interval())
-        ticks = [(t, lab.get_text()) for t, lab in zip(axis.get_majorticklocs(), axis.get_majorticklabels())
-                 if lo - 1e-9 <= t <= hi + 1e-9]
+        ticks = [
+            (t, lab.get_text())
+            for t, lab in zip(axis.get_majorticklocs(), axis.get_majorticklabels())
+            if lo - 1e-9 <= t <= hi + 1e-9
+        ]
         axis.set_ticks([t for t, _ in ticks], labels=[lab for _, lab in ticks])
     fig.draw_without_rendering()
     fig.set_layout_engine("none")

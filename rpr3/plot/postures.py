@@ -8,6 +8,7 @@ Artists that tests or callers may want to find carry labels starting with
 ``'_'``, e.g. ``'_platform'`` or ``'_leg:0:rod'``; each builder's docstring
 lists them.
 """
+
 from __future__ import annotations
 
 import math
@@ -103,8 +104,10 @@ def _ground_block(ax: Axes, at: complex, angle_deg: float, bounds: _Bounds) -> N
     ax.add_patch(PathPatch(outline, fill=False, edgecolor=INK, zorder=2, label="_block"))
     xs = np.arange(-r, r + 1e-9, HATCH_STEP)
     strokes = [place.transform([[x, -r], [x - HATCH_SLANT, -r - HATCH_SLANT]]) for x in xs]
-    ax.add_collection(LineCollection(strokes, colors=INK, linewidths=mpl.rcParams["lines.linewidth"],
-                                     zorder=2, label="_hatching"), autolim=False)
+    ax.add_collection(
+        LineCollection(strokes, colors=INK, linewidths=mpl.rcParams["lines.linewidth"], zorder=2, label="_hatching"),
+        autolim=False,
+    )
     bounds.add(*(complex(*p) for p in outline.vertices), *(complex(*s[1]) for s in strokes))
 
 
@@ -258,13 +261,22 @@ def posture_axes(
     xs = np.arange(gx0, gx1 + grid_step / 2, grid_step)
     ys = np.arange(gy0, gy1 + grid_step / 2, grid_step)
     grid = [[(x, gy0), (x, gy1)] for x in xs] + [[(gx0, y), (gx1, y)] for y in ys]
-    ax.add_collection(LineCollection(grid, colors=GRID_COLOR, linewidths=GRID_LINEWIDTH, zorder=0.5,
-                                     label="_grid"), autolim=False)
+    ax.add_collection(
+        LineCollection(grid, colors=GRID_COLOR, linewidths=GRID_LINEWIDTH, zorder=0.5, label="_grid"), autolim=False
+    )
     bounds.add(complex(gx0, gy0), complex(gx1, gy1), *everything)
 
     oa, ob, oc = joint_pts
-    ax.add_patch(Polygon(_np_xy(joint_pts), closed=True, facecolor=PLATFORM_COLOR,
-                         edgecolor=PLATFORM_COLOR, zorder=1, label="_platform"))
+    ax.add_patch(
+        Polygon(
+            _np_xy(joint_pts),
+            closed=True,
+            facecolor=PLATFORM_COLOR,
+            edgecolor=PLATFORM_COLOR,
+            zorder=1,
+            label="_platform",
+        )
+    )
     for k, other in ((1, ob), (2, oc)):
         ax.plot(*_xy([oa, other]), color=INK, zorder=2, label=f"_edge:{k}")
 
@@ -274,10 +286,14 @@ def posture_axes(
     angles = [_block_angle(b, centroid) for b in base_pts]
     for k, (b, j) in enumerate(zip(base_pts, joint_pts)):
         _leg(ax, k, b, j)
-        ax.add_patch(Circle((b.real, b.imag), JOINT_RADIUS, facecolor="white", edgecolor=INK, zorder=3,
-                            label=f"_joint:base:{k}"))
-        ax.add_patch(Circle((j.real, j.imag), JOINT_RADIUS, facecolor="white", edgecolor=INK, zorder=3,
-                            label=f"_joint:platform:{k}"))
+        ax.add_patch(
+            Circle((b.real, b.imag), JOINT_RADIUS, facecolor="white", edgecolor=INK, zorder=3, label=f"_joint:base:{k}")
+        )
+        ax.add_patch(
+            Circle(
+                (j.real, j.imag), JOINT_RADIUS, facecolor="white", edgecolor=INK, zorder=3, label=f"_joint:platform:{k}"
+            )
+        )
         _ground_block(ax, b, angles[k], bounds)
         r = BLOCK_HALF_WIDTH + 0.05
         placer.boxes.append((b.real - r, b.imag - r - 0.1, b.real + r, b.imag + r + 0.1))
@@ -290,12 +306,15 @@ def posture_axes(
 
     # Base labels first: they have the paper's fixed place to keep if free.
     texts = [(labels[k], _base_label_candidates(b, angles[k])) for k, b in enumerate(base_pts)]
-    texts += [(joint_labels[k], _joint_label_candidates(j, [base_pts[k]] + [p for p in joint_pts if p != j]))
-              for k, j in enumerate(joint_pts)]
+    texts += [
+        (joint_labels[k], _joint_label_candidates(j, [base_pts[k]] + [p for p in joint_pts if p != j]))
+        for k, j in enumerate(joint_pts)
+    ]
     for text, candidates in texts:
         at, ha, va, box = placer.place(candidates, size(text))
-        ax.annotate(text, xy=(at.real, at.imag), ha=ha, va=va, fontsize=LABEL_FONTSIZE, zorder=5,
-                    **_italic_unless_math(text))
+        ax.annotate(
+            text, xy=(at.real, at.imag), ha=ha, va=va, fontsize=LABEL_FONTSIZE, zorder=5, **_italic_unless_math(text)
+        )
         bounds.add(complex(box[0], box[1]), complex(box[2], box[3]))
 
     bounds.apply(ax, margin=0.1)
@@ -412,7 +431,7 @@ def postures_figure(
     widths = [float(np.ptp(ax.get_xlim())) for ax in axes]
     heights = [float(np.ptp(ax.get_ylim())) for ax in axes]
     col_w = [max(widths[i::ncols]) for i in range(ncols)]
-    row_h = [max(heights[r * ncols:(r + 1) * ncols]) for r in range(nrows)]
+    row_h = [max(heights[r * ncols : (r + 1) * ncols]) for r in range(nrows)]
     cap_h = CAPTION_HEIGHT_IN if captions is not None else 0.0
     gap, pad, s = PANEL_GAP_IN, 0.05, POSTURE_SCALE_IN
     fw = s * sum(col_w) + (ncols - 1) * gap + 2 * pad
@@ -433,7 +452,16 @@ def postures_figure(
             if not _CAPTION_LETTER.match(text):
                 text = f"({chr(ord('a') + i)}) {text}"
             chars = max(12, int(s * w * 72 / (0.5 * CAPTION_FONTSIZE)))
-            ax.annotate(_wrap(text, chars), xy=(0.5, 0.0), xycoords="axes fraction", xytext=(0, -6),
-                        textcoords="offset points", ha="center", va="top", fontsize=CAPTION_FONTSIZE,
-                        annotation_clip=False, label="_caption")
+            ax.annotate(
+                _wrap(text, chars),
+                xy=(0.5, 0.0),
+                xycoords="axes fraction",
+                xytext=(0, -6),
+                textcoords="offset points",
+                ha="center",
+                va="top",
+                fontsize=CAPTION_FONTSIZE,
+                annotation_clip=False,
+                label="_caption",
+            )
     return fig

@@ -11,7 +11,7 @@ joined.  Save them with ``rpr3.plot.style.save_svg``.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -98,9 +98,7 @@ def loop_roots_figure(loop: Track) -> Figure:
     left, right = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     n = len(loop.legs)
     for k, alphas in enumerate(loop.alphas):
-        left.plot(
-            [k] * len(alphas), alphas, linestyle="none", marker=".", color="0.6", markersize=3
-        )
+        left.plot([k] * len(alphas), alphas, linestyle="none", marker=".", color="0.6", markersize=3)
     for path in loop.paths:
         if path is None:
             continue
@@ -124,9 +122,7 @@ def loop_roots_figure(loop: Track) -> Figure:
     right.set_aspect("equal")
     right.set_xlim(-1.15, 1.15)
     right.set_ylim(-1.15, 1.15)
-    right.set_title(
-        r"roots $t = \overline{\mathrm{cis}}\,\alpha$ (blue: start, red: end)", fontsize=8
-    )
+    right.set_title(r"roots $t = \overline{\mathrm{cis}}\,\alpha$ (blue: start, red: end)", fontsize=8)
     right.set_xticks([])
     right.set_yticks([])
     fig.tight_layout()

@@ -11,6 +11,7 @@ Examples
 >>> as_points([1, 2j], "base")
 [(1+0j), 2j]
 """
+
 from __future__ import annotations
 
 import functools
@@ -20,7 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, BinaryIO, TypeVar
 
 import matplotlib as mpl
-import matplotlib.style  # noqa: F401  (binds mpl.style)
+import matplotlib.style
 from matplotlib.figure import Figure
 
 __all__ = ["PAPER_STYLE", "INK", "LABEL_FONTSIZE", "paper_styled", "save_svg", "as_points"]
@@ -119,8 +120,13 @@ def save_svg(fig: Figure, path: str | pathlib.Path | BinaryIO) -> pathlib.Path |
     with mpl.rc_context(_SVG_RC):
         # Explicit arguments, so that savefig.* settings cannot change the file.
         fig.savefig(
-            path, format="svg", metadata=_SVG_METADATA, dpi="figure",
-            facecolor="auto", edgecolor="auto", transparent=False,
+            path,
+            format="svg",
+            metadata=_SVG_METADATA,
+            dpi="figure",
+            facecolor="auto",
+            edgecolor="auto",
+            transparent=False,
         )
     return path
 

@@ -9,9 +9,7 @@ from ..numeric.sweep import SweepResult
 __all__ = ["sweep_figure"]
 
 
-def sweep_figure(
-    result: SweepResult, field: str = "six_share", *, label: str | None = None
-) -> Figure:
+def sweep_figure(result: SweepResult, field: str = "six_share", *, label: str | None = None) -> Figure:
     """``field`` over the plane of the platform joint ``c`` (save with ``rpr3.plot.style.save_svg``).
 
     Examples

@@ -14,6 +14,7 @@ True
 >>> sorted(COMMANDS)
 ['basis', 'count', 'map', 'solve']
 """
+
 from __future__ import annotations
 
 import json
