@@ -41,6 +41,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TypeAlias, cast
 
 from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_poly
 
@@ -71,33 +72,37 @@ LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
 PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
 
 
+#: What a :class:`_Z` part can be built from.
+_Scalar: TypeAlias = "fmpq_mpoly | int | fmpz | fmpq"
+
+
 class _Z:
     """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.exact.sextic._parts`."""
 
     __slots__ = ("im", "re")
 
-    def __init__(self, re: object, im: object = 0) -> None:
+    def __init__(self, re: _Scalar, im: _Scalar = 0) -> None:
         self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
         self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
 
     @staticmethod
-    def _of(o: object) -> _Z:
+    def _of(o: _Z | _Scalar) -> _Z:
         return o if isinstance(o, _Z) else _Z(o)
 
-    def __add__(self, o: object) -> _Z:
+    def __add__(self, o: _Z | _Scalar) -> _Z:
         o = _Z._of(o)
         return _Z(self.re + o.re, self.im + o.im)
 
     __radd__ = __add__
 
-    def __sub__(self, o: object) -> _Z:
+    def __sub__(self, o: _Z | _Scalar) -> _Z:
         o = _Z._of(o)
         return _Z(self.re - o.re, self.im - o.im)
 
-    def __rsub__(self, o: object) -> _Z:
+    def __rsub__(self, o: _Z | _Scalar) -> _Z:
         return _Z._of(o) - self
 
-    def __mul__(self, o: object) -> _Z:
+    def __mul__(self, o: _Z | _Scalar) -> _Z:
         o = _Z._of(o)
         return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
 
@@ -108,6 +113,14 @@ def _primitive(f: fmpq_mpoly) -> fmpq_mpoly:
     """``f`` divided by its leading coefficient's sign and its rational content."""
     content = f.factor()[0]
     return f / content
+
+
+def _z_pair(pairs: tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]], conjugate: bool = False) -> tuple[_Z, _Z]:
+    """The two Gaussian rationals ``(re, im)`` of ``pairs`` as :class:`_Z`, conjugated if asked."""
+    (a, b), (c, e) = pairs
+    if conjugate:
+        return _Z(a, -b), _Z(c, -e)
+    return _Z(a, b), _Z(c, e)
 
 
 @lru_cache(maxsize=16)
@@ -125,10 +138,10 @@ def cayley_form(geometry: Geometry) -> fmpq_mpoly:
     tau, ua, ub, uc = CTX.gens()
     S = _parts(
         _Z(tau),
-        tuple(_Z(*z) for z in p),
-        tuple(_Z(*z) for z in d),
-        tuple(_Z(a, -b) for a, b in p),
-        tuple(_Z(a, -b) for a, b in d),
+        _z_pair(p),
+        _z_pair(d),
+        _z_pair(p, conjugate=True),
+        _z_pair(d, conjugate=True),
         _Z(ua),
         _Z(ub),
         _Z(uc),
@@ -255,7 +268,9 @@ def positive_real_roots(poly: fmpq_poly, bits: int = 60, positive: bool = True) 
     num = fmpz_poly(list(sqf.numer()))
     out = []
     eps = fmpq(1, fmpz(2) ** bits)
-    for r, _ in num.complex_roots():
+    # python-flint's stub says list[acb]; fmpz_poly.complex_roots really returns (root, multiplicity) pairs
+    roots = cast("list[tuple[acb, int]]", num.complex_roots())
+    for r, _ in roots:
         if r.imag != 0 or (positive and not r.real > 0):
             continue
         lo, hi = _exact(r.real.lower()), _exact(r.real.upper())
