@@ -115,7 +115,7 @@ def _at(coeffs: list[fmpq_mpoly], u: tuple) -> list:
     """Coefficient values at ``u = (u_a, u_b, u_c)`` (rationals or balls)."""
     vals = []
     for f in coeffs:
-        total = 0
+        total: int | fmpq | arb = 0
         for m, c in zip(f.monoms(), f.coeffs()):
             term = c if not isinstance(u[0], arb) else arb(c)
             for v, e in zip(u, m[1:]):
@@ -178,15 +178,16 @@ def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: 
         exact = fmpq_poly(_at(coeffs[chart], tuple((a + nxt * e) ** 2 for a, e in zip(legs0, d))))
         guess = _predict(exact, lo, hi)
         ok = False
-        for widen in (1, 4, 16, 64) if guess is not None else ():  # ball overestimation needs a wider J
-            mid, half = (guess[0] + guess[1]) / 2, (guess[1] - guess[0]) * widen / 2
-            a, b = mid - half, mid + half
-            if not excludes_zero(poly.derivative()(arb(a).union(arb(b)))):
-                break
-            ends = value(arb(a)), value(arb(b))
-            if (ends[0] > 0 and ends[1] < 0) or (ends[0] < 0 and ends[1] > 0):
-                ok = True
-                break
+        if guess is not None:
+            for widen in (1, 4, 16, 64):  # ball overestimation needs a wider J
+                mid, spread = (guess[0] + guess[1]) / 2, (guess[1] - guess[0]) * widen / 2
+                a, b = mid - spread, mid + spread
+                if not excludes_zero(poly.derivative()(arb(a).union(arb(b)))):
+                    break
+                ends = value(arb(a)), value(arb(b))
+                if (ends[0] > 0 and ends[1] < 0) or (ends[0] < 0 and ends[1] > 0):
+                    ok = True
+                    break
         if not ok:
             h /= 2
             if h < _MIN_STEP:
@@ -222,7 +223,7 @@ def _predict(exact: fmpq_poly, lo: fmpq, hi: fmpq) -> tuple[fmpq, fmpq] | None:
 
 
 def track_loop(
-    sa: object, center: tuple[object, object], radius: object, geometry: Geometry, samples: int = 48
+    sa: object, center: tuple[object, object], radius: object, geometry: Geometry, samples: object = 48
 ) -> Track:
     """Carry every real posture around the loop of legs of the module docstring.
 
@@ -258,7 +259,7 @@ def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Trac
     coeffs = (_coefficients(R, 0), _coefficients(R, 1))
     slopes = tuple([[c.derivative(v) for v in ("ua", "ub", "uc")] for c in cs] for cs in coeffs)
     legs = [(a, fraction_to_fmpq(sb), fraction_to_fmpq(sc)) for sb, sc in pts]
-    roots = [_isolate(coeffs, tuple(v * v for v in L)) for L in legs]
+    roots = [_isolate(coeffs, (x * x, y * y, z * z)) for x, y, z in legs]
     start = max(range(samples), key=lambda k: (len(roots[k]), -k))
     legs, pts, roots = (
         legs[start:] + legs[:start],
@@ -270,10 +271,12 @@ def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Trac
     rank = [{i: j for j, i in enumerate(o)} for o in order]
     paths: list[list[int] | None] = []
     for i0 in range(len(roots[0])):
-        path, state = [rank[0][i0]], roots[0][i0]
+        path = [rank[0][i0]]
+        current = roots[0][i0]
+        state: tuple[int, fmpq, fmpq] | None = current
         for k in range(samples):
             nxt = (k + 1) % samples
-            state = _carry(coeffs, slopes, *state, legs[k], legs[nxt])
+            state = _carry(coeffs, slopes, *current, legs[k], legs[nxt])
             if state is None:
                 break
             ball = _circle(*state)
@@ -281,7 +284,7 @@ def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Trac
             if len(hits) != 1:
                 state = None
                 break
-            state = roots[nxt][hits[0]]
+            current = state = roots[nxt][hits[0]]
             path.append(rank[nxt][hits[0]])
         paths.append(path if state is not None else None)
     alphas = [[circle_alpha(bs[i]) for i in o] for bs, o in zip(balls, order)]
