@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, TypedDict
 
 from matplotlib.axes import Axes
 
@@ -24,6 +24,7 @@ from .style import LABEL_FONTSIZE
 __all__ = [
     "LABEL_CLASH",
     "LABEL_GAP",
+    "Anchor",
     "Box",
     "anchor",
     "point_label",
@@ -39,7 +40,14 @@ __all__ = [
 Box = tuple[float, float, float, float]  # x0, y0, x1, y1
 
 
-def anchor(direction: complex) -> dict[str, str]:
+class Anchor(TypedDict):
+    """Horizontal and vertical text alignment, as keyword arguments of :meth:`Axes.annotate`."""
+
+    ha: str
+    va: str
+
+
+def anchor(direction: complex) -> Anchor:
     """Text alignment putting a label on the side ``direction`` points to.
 
     Like TikZ's ``above left`` etc.: the text's corner or edge facing the point.

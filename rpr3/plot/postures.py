@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
+from typing import TypedDict
 
 import matplotlib as mpl
 import numpy as np
@@ -97,8 +98,10 @@ def _ground_block(ax: Axes, at: complex, angle_deg: float, bounds: _Bounds) -> N
     """
     r = BLOCK_HALF_WIDTH
     arch = Path.arc(0, 180)
-    verts = np.concatenate([[[r, -r], [r, 0]], arch.vertices[1:] * r, [[-r, -r], [r, -r]]])
-    codes = np.concatenate([[Path.MOVETO, Path.LINETO], arch.codes[1:], [Path.LINETO, Path.LINETO]])
+    # the stubs type Path.vertices/codes as ArrayLike; they are ndarrays (asarray returns them as they are)
+    arch_verts, arch_codes = np.asarray(arch.vertices), np.asarray(arch.codes)
+    verts = np.concatenate([[[r, -r], [r, 0]], arch_verts[1:] * r, [[-r, -r], [r, -r]]])
+    codes = np.concatenate([[Path.MOVETO, Path.LINETO], arch_codes[1:], [Path.LINETO, Path.LINETO]])
     place = Affine2D().rotate_deg(angle_deg).translate(at.real, at.imag)
     outline = Path(place.transform(verts), codes)
     ax.add_patch(PathPatch(outline, fill=False, edgecolor=INK, zorder=2, label="_block"))
@@ -108,7 +111,7 @@ def _ground_block(ax: Axes, at: complex, angle_deg: float, bounds: _Bounds) -> N
         LineCollection(strokes, colors=INK, linewidths=mpl.rcParams["lines.linewidth"], zorder=2, label="_hatching"),
         autolim=False,
     )
-    bounds.add(*(complex(*p) for p in outline.vertices), *(complex(*s[1]) for s in strokes))
+    bounds.add(*(complex(*p) for p in np.asarray(outline.vertices)), *(complex(*s[1]) for s in strokes))
 
 
 def _leg(ax: Axes, k: int, base: complex, joint: complex) -> None:
@@ -170,7 +173,11 @@ def _joint_label_candidates(at: complex, neighbours: Sequence[complex]) -> list[
     return out
 
 
-def _italic_unless_math(text: str) -> dict[str, str]:
+class _FontStyle(TypedDict, total=False):
+    fontstyle: str
+
+
+def _italic_unless_math(text: str) -> _FontStyle:
     # Point names are italic in the paper; mathtext sets its own style.
     return {} if "$" in text else {"fontstyle": "italic"}
 
