@@ -129,7 +129,7 @@ def _sweep(args: argparse.Namespace) -> None:
 
     try:
         k, n, workers = int(args.k), int(args.n), int(args.workers)
-        ranges = [tuple(float(v) for v in r) for r in (args.sb_range, args.sc_range)]
+        ranges = [(float(r[0]), float(r[1])) for r in (args.sb_range, args.sc_range)]  # nargs=2: two values each
         float(args.sa)
     except ValueError as err:
         raise InputError(f"sweep: {err}") from None

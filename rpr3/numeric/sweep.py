@@ -28,6 +28,7 @@ import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TypeAlias
 
 import numpy as np
 
@@ -38,12 +39,16 @@ __all__ = ["SweepResult", "design_grid", "design_feature", "run_sweep"]
 
 FIELDS = ("i", "j", "c_re", "c_im", "six_share", "max_modes", "cusps")
 
+#: A row value: ``i, j, max_modes`` ints, ``c_re, c_im`` rational strings,
+#: ``six_share`` a float, ``cusps`` an int or "" (not computed).
+Cell: TypeAlias = "int | float | str"
+
 
 @dataclass(frozen=True)
 class SweepResult:
     """One row per design, in grid order (``i`` along the real axis, ``j`` along the imaginary one)."""
 
-    rows: list[dict[str, object]]
+    rows: list[dict[str, Cell]]
     k: int
 
     def to_csv(self) -> str:
@@ -59,7 +64,7 @@ class SweepResult:
         """``field`` as a ``K x K`` array indexed ``[j, i]`` (rows: imaginary part)."""
         out = np.zeros((self.k, self.k))
         for row in self.rows:
-            out[int(row["j"]), int(row["i"])] = float(row[field])  # type: ignore[arg-type]
+            out[int(row["j"]), int(row["i"])] = float(row[field])
         return out
 
 
@@ -91,7 +96,7 @@ def design_feature(
     sc_range: tuple[float, float],
     n: int,
     with_cusps: bool = False,
-) -> dict[str, object]:
+) -> dict[str, Cell]:
     """The row of one design: ``base`` with its platform joint ``c`` moved to ``point``.
 
     Examples
@@ -115,7 +120,7 @@ def design_feature(
     B, C = np.meshgrid(sb, sc)
     legs = np.column_stack([np.full(B.size, float(sa)), B.ravel(), C.ravel()])
     counts = count_batch(legs, geometry, workers=1)
-    row: dict[str, object] = {
+    row: dict[str, Cell] = {
         "i": i,
         "j": j,
         "c_re": str(re),
@@ -166,7 +171,7 @@ def run_sweep(
     from tqdm import tqdm
 
     bar = tqdm(total=len(points), desc="designs", file=sys.stderr, disable=not show)
-    args = (sa, tuple(sb_range), tuple(sc_range), n, with_cusps)
+    args = (sa, (sb_range[0], sb_range[1]), (sc_range[0], sc_range[1]), n, with_cusps)
     try:
         if workers == 0 and scheduler is None:
             rows = []
@@ -188,7 +193,7 @@ def _on_dask(
     scheduler: str | None,
     retries: int,
     bar: object,
-) -> list[dict[str, object]]:
+) -> list[dict[str, Cell]]:
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None

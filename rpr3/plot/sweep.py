@@ -23,8 +23,8 @@ def sweep_figure(result: SweepResult, field: str = "six_share", *, label: str | 
     from fractions import Fraction
 
     values = result.grid(field)
-    re = [float(Fraction(r["c_re"])) for r in result.rows]  # type: ignore[arg-type]
-    im = [float(Fraction(r["c_im"])) for r in result.rows]  # type: ignore[arg-type]
+    re = [float(Fraction(r["c_re"])) for r in result.rows]
+    im = [float(Fraction(r["c_im"])) for r in result.rows]
     dx = (max(re) - min(re)) / (2 * (result.k - 1))
     dy = (max(im) - min(im)) / (2 * (result.k - 1))
     fig = Figure(figsize=(4.8, 3.8))
