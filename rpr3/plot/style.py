@@ -18,11 +18,14 @@ import functools
 import math
 import pathlib
 from collections.abc import Callable, Sequence
-from typing import Any, BinaryIO, TypeVar
+from typing import TYPE_CHECKING, Any, BinaryIO, TypeVar, cast, overload
 
 import matplotlib as mpl
 import matplotlib.style
 from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from matplotlib.typing import RcKeyType
 
 __all__ = ["PAPER_STYLE", "INK", "LABEL_FONTSIZE", "paper_styled", "save_svg", "as_points"]
 
@@ -41,7 +44,7 @@ PAPER_STYLE: dict[str, Any] = {
 #: rcParams applied while an SVG is written.  A fixed salt makes the ids of
 #: clip paths, markers and glyphs reproducible; glyphs become paths so the file
 #: needs no font; 'savefig.bbox' is pinned so a matplotlibrc cannot crop.
-_SVG_RC: dict[str, Any] = {
+_SVG_RC: dict[RcKeyType, Any] = {
     "svg.hashsalt": "rpr3",
     "svg.fonttype": "path",
     "svg.image_inline": True,
@@ -84,6 +87,10 @@ def paper_styled(func: _F) -> _F:
 # --- saving ------------------------------------------------------------------
 
 
+@overload
+def save_svg(fig: Figure, path: str | pathlib.Path) -> pathlib.Path: ...
+@overload
+def save_svg(fig: Figure, path: BinaryIO) -> BinaryIO: ...
 def save_svg(fig: Figure, path: str | pathlib.Path | BinaryIO) -> pathlib.Path | BinaryIO:
     """Write ``fig`` to ``path`` as an SVG whose bytes depend only on the figure.
 
@@ -117,6 +124,8 @@ def save_svg(fig: Figure, path: str | pathlib.Path | BinaryIO) -> pathlib.Path |
     if not hasattr(path, "write"):
         path = pathlib.Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
+    else:  # hasattr cannot rule out str for mypy, but a str has no ``write``
+        path = cast(BinaryIO, path)
     with mpl.rc_context(_SVG_RC):
         # Explicit arguments, so that savefig.* settings cannot change the file.
         fig.savefig(
