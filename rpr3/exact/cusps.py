@@ -53,8 +53,10 @@ candidate raises instead of being guessed.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Any, TypeVar
 
 import mpmath
 import sympy
@@ -154,10 +156,14 @@ def _univariate(f: fmpq_mpoly, var: int) -> fmpq_poly:
     return fmpq_poly(coeffs)
 
 
-def _eval(f: fmpq_mpoly, point: tuple, conv) -> object:
-    total = conv(fmpq(0))
+_T = TypeVar("_T")
+
+
+def _eval(f: fmpq_mpoly, point: tuple, conv: Callable[[fmpq], _T]) -> _T:
+    """``f`` at ``point`` in the arithmetic of ``conv`` (``arb`` balls or ``_mpf`` floats)."""
+    total: Any = conv(fmpq(0))  # the ring operations of _T are not expressible as a bound
     for m, c in zip(f.monoms(), f.coeffs()):
-        term = conv(c)
+        term: Any = conv(c)
         for v, e in zip(point, m):
             if e:
                 term = term * v ** int(e)
@@ -286,7 +292,9 @@ def _decide(
                 x = _newton(system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)])
             except ZeroDivisionError:
                 return None
-            kbox = _krawczyk(system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16])
+            kbox: Sequence[arb] | None = _krawczyk(
+                system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16]
+            )
             inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
             if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
                 kbox = next((d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None)
