@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import cmath
 import math
+from typing import SupportsFloat
 
 __all__ = ["degrees_of", "normalize_degrees", "angle_gap"]
 
@@ -29,8 +30,8 @@ def degrees_of(z: complex) -> float:
     return normalize_degrees(math.degrees(cmath.phase(z)))
 
 
-def angle_gap(a: float | str, b: float | str) -> float:
-    """``a - b`` (degrees, or decimal strings of degrees) reduced to ``(-180, 180]``.
+def angle_gap(a: SupportsFloat | str, b: SupportsFloat | str) -> float:
+    """``a - b`` (degrees: numbers such as floats or Decimals, or decimal strings) reduced to ``(-180, 180]``.
 
     Examples
     --------

@@ -199,7 +199,7 @@ def latex_terms(poly: sympy.Expr | sympy.Poly) -> list[str]:
     >>> terms[1]
     '+\\left(1 - \\frac{\\mathrm{i}}{2}\\right) {\\overline{\\operatorname{cis}}_{\\alpha}}'
     """
-    out = []
+    out: list[str] = []
     for monom, coeff in as_poly(poly).terms():
         mono = " ".join(
             VARIABLE_LATEX[name] + (f"^{{{e}}}" if e > 1 else "") for name, e in zip(VARIABLE_NAMES, monom) if e

@@ -296,15 +296,15 @@ def check_tikz(values: Mapping[str, Any], sols: Mapping[str, Any], out: list[Che
                 )
             )
             for (edge_angle, length), (name, p) in zip(fig["platform_edges"], (("b", g.p_ab), ("c", g.p_ac))):
-                direction = mod360_degrees(edge_angle, posture.alpha + degrees_of(gaussian_to_complex(p)))
-                kind = classify_decimal(edge_angle, direction, DEGREE_DIGITS)
+                edge_direction = mod360_degrees(edge_angle, posture.alpha + degrees_of(gaussian_to_complex(p)))
+                kind = classify_decimal(edge_angle, edge_direction, DEGREE_DIGITS)
                 kind = None if kind is None else "drawing slip"
                 out.append(
                     Check(
                         cat,
                         f"{sub}, edge O_a O_{name}, angle",
                         edge_angle,
-                        format_degrees(direction),
+                        format_degrees(edge_direction),
                         kind,
                         "" if kind is None else f"recomputed alpha = {posture.alpha:.4f}",
                     )

@@ -106,7 +106,7 @@ class PaperCheck:
 
     @property
     def errata(self) -> list[Erratum]:
-        return [c.erratum() for c in self.checks if c.kind is not None]
+        return [e for c in self.checks if (e := c.erratum()) is not None]  # None exactly when kind is None
 
     def counts(self) -> list[tuple[str, int, int]]:
         """``(category, values checked, values that agree)`` for each category."""
