@@ -41,7 +41,7 @@ Box = tuple[float, float, float, float]  # x0, y0, x1, y1
 
 
 class Anchor(TypedDict):
-    """Horizontal and vertical text alignment, as keyword arguments of :meth:`Axes.annotate`."""
+    """Horizontal and vertical text alignment, as keyword arguments of ``Axes.annotate``."""
 
     ha: str
     va: str
