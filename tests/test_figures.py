@@ -363,7 +363,7 @@ def test_assembly_map_accepts_integral_floats_and_title():
 @pytest.mark.parametrize("counts, match", [
     (np.array([[0, 2.5], [4, 6]]), "integers"),
     (np.array([[0, np.nan], [4, 6]]), "integers"),
-    (np.array([[0, -2], [4, 6]]), "non-negative"),
+    (np.array([[0, -2], [4, 6]]), "or -1 for a continuum"),
     (np.array([[0, 2], [4, 8]]), "at most 6"),
     (np.array([[True, False], [False, True]]), "integers"),
     (np.array(["0", "2"]), "2-D"),

@@ -39,8 +39,9 @@ def test_continuum_on_the_map() -> None:
     modes = assembly_mode_counts(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
     assert modes.continuum.tolist() == [[True, False, False], [False] * 3, [False] * 3]
     assert modes.counts[0, 0] == CONTINUUM and modes.resolved >= 1
-    with pytest.raises(ValueError, match="infinitely many"):
-        assembly_mode_map(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
+    fig = assembly_mode_map(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
+    assert fig.axes[0].images[0].get_array()[0, 0] == CONTINUUM  # drawn, in its own colour
+    assert [t.get_text() for t in fig.axes[1].get_yticklabels()][0] == r"$\infty$"
 
 
 def test_map_figure() -> None:

@@ -80,8 +80,6 @@ def test_map_output_validates_and_echoes_inputs(cli_json, tmp_path):
     assert sum(data["counts"].values()) + data["continuum"] == 16
 
 
-@pytest.mark.xfail(raises=ValueError, reason="rpr3.plot.modemap_figure refuses the count -1 (a continuum) "
-                                             "that rpr3.numeric.batch reports: map crashes with a traceback")
 def test_map_counts_a_continuum_apart(cli_json, tmp_path):
     data = cli_json("map", "--geometry", geometry_file(CASES[-2][1], tmp_path), "--sa", "5",
                     "--sb-range", "4", "6", "--sc-range", "4", "6", "--n", "3", "--out", str(tmp_path / "m.svg"))

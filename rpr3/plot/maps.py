@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 from matplotlib.figure import Figure
 
 from ..core.geometry import PAPER_GEOMETRY, Geometry
@@ -26,8 +25,8 @@ def assembly_mode_map(
     Raises
     ------
     ValueError
-        If a sample has infinitely many postures (a continuum has no colour),
-        or as :func:`rpr3.numeric.modemap.assembly_mode_counts` does.
+        As :func:`rpr3.numeric.modemap.assembly_mode_counts` does.  Samples with
+        infinitely many postures are drawn in their own colour.
 
     Examples
     --------
@@ -36,7 +35,4 @@ def assembly_mode_map(
     (3, 3)
     """
     modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
-    if modes.continuum.any():
-        i, j = (int(k) for k in np.argwhere(modes.continuum)[0])
-        raise ValueError(f"sample [{i}, {j}] has infinitely many postures: no finite count to draw")
     return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title)

@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 
 from .style import paper_styled
 
-__all__ = ["MAX_REAL_POSTURES", "COUNT_COLORS", "assembly_mode_map_figure"]
+__all__ = ["MAX_REAL_POSTURES", "COUNT_COLORS", "CONTINUUM_COLOR", "CONTINUUM", "assembly_mode_map_figure"]
 
 #: Largest number of real postures (assembly modes) of a 3-RPR.
 MAX_REAL_POSTURES = 6
@@ -34,6 +34,11 @@ COUNT_COLORS: tuple[str, ...] = (
 )
 
 
+#: Colour of the samples with infinitely many postures (count -1).
+CONTINUUM_COLOR = "#404040"
+#: The count that stands for a continuum (as :data:`rpr3.numeric.batch.CONTINUUM`).
+CONTINUUM = -1
+
 # --- assembly-mode map ---------------------------------------------------------------
 
 
@@ -48,9 +53,9 @@ def _validated_counts(counts: np.ndarray) -> np.ndarray:
         if bad.any():
             idx = tuple(int(i) for i in np.argwhere(bad)[0])
             raise ValueError(f"counts must be integers (numbers of real postures), got {arr[idx]} at index {idx}")
-    if (arr < 0).any():
-        idx = tuple(int(i) for i in np.argwhere(arr < 0)[0])
-        raise ValueError(f"counts must be non-negative, got {arr[idx]} at index {idx}")
+    if (arr < CONTINUUM).any():
+        idx = tuple(int(i) for i in np.argwhere(arr < CONTINUUM)[0])
+        raise ValueError(f"counts must be 0 to 6, or -1 for a continuum, got {arr[idx]} at index {idx}")
     if (arr > MAX_REAL_POSTURES).any():
         idx = tuple(int(i) for i in np.argwhere(arr > MAX_REAL_POSTURES)[0])
         raise ValueError(f"a 3-RPR has at most {MAX_REAL_POSTURES} real postures, got {arr[idx]} at index {idx}")
@@ -89,8 +94,9 @@ def assembly_mode_map_figure(
     Parameters
     ----------
     counts : array_like of int, shape (n_sc, n_sb)
-        Integers 0 to 6, at least 2 samples per axis; integer-valued floats
-        are accepted.
+        Integers 0 to 6, or -1 for a continuum of postures (drawn in
+        :data:`.CONTINUUM_COLOR`, labelled infinity), at least 2 samples per
+        axis; integer-valued floats are accepted.
     sb_range, sc_range : (float, float)
         First and last sampled ``s_b`` and ``s_c``, first < last.
     sa : float
@@ -107,7 +113,7 @@ def assembly_mode_map_figure(
     Raises
     ------
     ValueError
-        If ``counts`` is not 2-D, holds non-integers, negatives or counts
+        If ``counts`` is not 2-D, holds non-integers, counts below -1 or
         above 6, or a range is not increasing.
 
     Examples
@@ -127,9 +133,13 @@ def assembly_mode_map_figure(
 
     fig = Figure(figsize=(5.0, 4.0), layout="constrained")
     ax = fig.add_subplot()
-    n = MAX_REAL_POSTURES + 1
-    cmap = ListedColormap(COUNT_COLORS, name="rpr3_counts")
-    norm = BoundaryNorm(np.arange(n + 1) - 0.5, n)
+    # A continuum (count -1, infinitely many postures) gets its own colour and
+    # legend entry, added only when one occurs so that other maps are unchanged.
+    first = CONTINUUM if (data == CONTINUUM).any() else 0
+    colours = ((CONTINUUM_COLOR,) if first == CONTINUUM else ()) + COUNT_COLORS
+    n = len(colours)
+    cmap = ListedColormap(colours, name="rpr3_counts")
+    norm = BoundaryNorm(np.arange(first, first + n + 1) - 0.5, n)
     # 'none' keeps the pixels unresampled (crisp in SVG, exact in the file).
     im = ax.imshow(
         data,
@@ -140,7 +150,9 @@ def assembly_mode_map_figure(
         interpolation="none",
         aspect="auto",
     )
-    bar = fig.colorbar(im, ax=ax, ticks=range(n), drawedges=True)
+    bar = fig.colorbar(im, ax=ax, ticks=range(first, MAX_REAL_POSTURES + 1), drawedges=True)
+    if first == CONTINUUM:
+        bar.ax.set_yticklabels([r"$\infty$", *map(str, range(MAX_REAL_POSTURES + 1))])
     bar.set_label("number of real postures")
     bar.ax.tick_params(which="both", length=0)
     ax.set_xlabel(r"$s_b$")
