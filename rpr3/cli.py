@@ -321,7 +321,9 @@ def _map(args: argparse.Namespace) -> None:
         )
         return
     shares = ", ".join(f"{k}: {v}" for k, v in samples.items() if v)
-    _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}")
+    continua = int(modes.continuum.sum())
+    extra = f", infinitely many: {continua}" if continua else ""
+    _emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}{extra}")
 
 
 _COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
