@@ -51,7 +51,7 @@ _EXPORTS: dict[str, str] = {
     "load_geometry": "rpr3.core.geometry",
     "parse_legs": "rpr3.core.geometry",
     # the ideal
-    "VARIABLE_NAMES": "rpr3.core.ideal",
+    "VARIABLE_NAMES": "rpr3.core.variables",
     "VARIABLES": "rpr3.core.ideal",
     "PositionIdeal": "rpr3.core.ideal",
     "position_ideal": "rpr3.core.ideal",

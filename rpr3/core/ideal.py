@@ -26,20 +26,10 @@ import sympy
 from sympy import QQ_I, Poly, conjugate, expand, symbols
 
 from .geometry import PAPER_GEOMETRY, Geometry, parse_legs
+from .variables import VARIABLE_NAMES
 
-__all__ = ["VARIABLE_NAMES", "VARIABLES", "PositionIdeal", "position_ideal", "as_poly", "leading_variable"]
+__all__ = ["VARIABLES", "PositionIdeal", "position_ideal", "as_poly", "leading_variable"]
 
-#: Variable names in the paper's lex order, highest first.
-VARIABLE_NAMES: tuple[str, ...] = (
-    "cis_a",
-    "cis_b",
-    "cis_c",
-    "cis_alpha",
-    "cisbar_a",
-    "cisbar_b",
-    "cisbar_c",
-    "cisbar_alpha",
-)
 #: The eight unknowns as sympy symbols, in the same order.
 VARIABLES: tuple[sympy.Symbol, ...] = symbols(VARIABLE_NAMES)
 cis_a, cis_b, cis_c, cis_alpha, cisbar_a, cisbar_b, cisbar_c, cisbar_alpha = VARIABLES
@@ -118,7 +108,7 @@ def as_poly(poly: sympy.Expr | Poly) -> Poly:
 
 
 def leading_variable(poly: sympy.Expr | Poly) -> str:
-    """Name of the lex-largest variable of ``poly`` (of :data:`VARIABLE_NAMES`).
+    """Name of the lex-largest variable of ``poly`` (of :data:`~rpr3.core.variables.VARIABLE_NAMES`).
 
     The elements of a reduced lex basis are told apart by it: ``g1`` leads
     with ``cis_a``, ..., the eliminant ``g8`` with ``cisbar_alpha``.

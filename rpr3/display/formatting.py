@@ -137,7 +137,7 @@ def format_fixed(x: Any, digits: int | None = None) -> str:
 
 def _real_and_imaginary(z: Any) -> tuple[Any, Any]:
     if isinstance(z, sympy.Basic):
-        return sympy.sympify(z).as_real_imag()
+        return z.as_real_imag()
     z = mpmath.mpc(z)
     return z.real, z.imag
 
@@ -204,7 +204,7 @@ def latex_terms(poly: sympy.Expr | sympy.Poly) -> list[str]:
         mono = " ".join(
             VARIABLE_LATEX[name] + (f"^{{{e}}}" if e > 1 else "") for name, e in zip(VARIABLE_NAMES, monom) if e
         )
-        c = sympy.sympify(coeff)
+        c = coeff
         if not mono:
             term = sympy.latex(c, imaginary_unit="ri")
         elif c == 1:

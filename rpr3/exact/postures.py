@@ -37,23 +37,12 @@ from flint import acb, acb_poly, arb, ctx, fmpq
 from ..core.convert import fraction_to_fmpq, qi_from_fmpq, qi_to_acb
 from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry, parse_legs
 from ..core.numbers import QI
+from ..core.variables import VARIABLE_NAMES
 from .gausspoly import GaussPoly
 from .roots import MAX_PREC, CertifiedRoot, certified_roots, round_ball, self_inversive_unit
 from .separating import ShapeData, separating_shape
 
-__all__ = ["Posture", "Solution", "solve", "is_real_point", "pose_legs", "VARIABLE_NAMES"]
-
-#: The eight unknowns in the paper's lex order (as :data:`rpr3.core.ideal.VARIABLE_NAMES`, without sympy).
-VARIABLE_NAMES: tuple[str, ...] = (
-    "cis_a",
-    "cis_b",
-    "cis_c",
-    "cis_alpha",
-    "cisbar_a",
-    "cisbar_b",
-    "cisbar_c",
-    "cisbar_alpha",
-)
+__all__ = ["Posture", "Solution", "solve", "is_real_point", "pose_legs"]
 
 
 @dataclass(frozen=True)

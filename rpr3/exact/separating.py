@@ -41,7 +41,7 @@ from .shape import shape_basis_of, split_spurious
 
 __all__ = ["ShapeData", "separating_shape", "circle_eliminant", "BARRED_ORDER"]
 
-#: Indices (in :data:`rpr3.core.ideal.VARIABLE_NAMES`) of the last variables tried, in turn.
+#: Indices (in :data:`rpr3.core.variables.VARIABLE_NAMES`) of the last variables tried, in turn.
 BARRED_ORDER: tuple[int, ...] = (7, 4, 5, 6)
 
 

@@ -10,9 +10,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import sympy
-from sympy import I
 
-from ..core.convert import rational_to_fraction
+from ..core.convert import qi_to_sympy, rational_to_fraction
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.ideal import VARIABLE_NAMES, leading_variable
 from ..core.numbers import gaussian
@@ -26,6 +25,22 @@ __all__ = ["check_data", "check_counts", "check_basis"]
 
 #: The recomputed basis leaves less than this on V(I) (reported, not measured: robust output).
 _EXACT_RESIDUAL = 1e-40
+
+
+def _printed_datum(text: str) -> Any:
+    """A printed datum, a Gaussian rational or a rational multiple of pi (``"8*I"``, ``"pi/2"``).
+
+    Read by the package's grammar, never by ``sympify``.
+
+    Examples
+    --------
+    >>> _printed_datum("8*I"), _printed_datum("pi/2")
+    (8*I, pi/2)
+    """
+    if "pi" in text:
+        factor = text.replace("pi", "1", 1)
+        return qi_to_sympy(gaussian(factor)) * sympy.pi
+    return qi_to_sympy(gaussian(text))
 
 
 def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
@@ -54,7 +69,7 @@ def check_data(values: Mapping[str, Any], out: list[Check]) -> None:
         "beta": sympy.arg(sympy.simplify(p_ac / p_ab)),
     }
     for key, text in values["data"].items():
-        printed = sympy.sympify(text, locals={"I": I, "pi": sympy.pi})
+        printed = _printed_datum(text)
         true = sympy.simplify(recomputed[key])
         ok = sympy.simplify(printed - true) == 0
         out.append(

@@ -117,7 +117,7 @@ def parse_printed_polynomial(text: str) -> Poly:
     """A polynomial transcribed from the paper, as a Poly over ``QQ_I``.
 
     ``text`` is checked before sympy sees it: only digits, the variable
-    names of :data:`rpr3.core.ideal.VARIABLE_NAMES`, ``I``, arithmetic
+    names of :data:`rpr3.core.variables.VARIABLE_NAMES`, ``I``, arithmetic
     operators, parentheses and small literal powers are allowed, so no
     function can be called and no huge power evaluated.
 
