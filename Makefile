@@ -35,7 +35,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 JB_FLAGS := --builder html -W -n --keep-going --all
 
-.PHONY: book book-stored test bench lint clean venv
+.PHONY: book book-stored notebooks test bench lint clean venv
 
 venv: $(STAMP)
 
@@ -113,6 +113,10 @@ lint: $(STAMP)
 	$(PY) -m ruff check . || rc=1; \
 	$(PY) -m mypy || rc=1; \
 	exit $$rc
+
+# Re-execute every chapter in place (stored outputs = a fresh run; no timing metadata).
+notebooks: $(STAMP)
+	$(PY) -m rpr3.display.notebooks book/*.ipynb
 
 clean:
 	rm -rf _build
