@@ -32,14 +32,14 @@ from fractions import Fraction
 from functools import cached_property
 from typing import Any
 
-from flint import acb, acb_poly, arb, ctx, fmpq
+from flint import acb, arb, ctx, fmpq
 
 from ..core.convert import fraction_to_fmpq, qi_from_fmpq, qi_to_acb
 from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry, parse_legs
 from ..core.numbers import QI
 from ..core.variables import VARIABLE_NAMES
 from .gausspoly import GaussPoly
-from .roots import MAX_PREC, CertifiedRoot, certified_roots, round_ball, self_inversive_unit
+from .roots import MAX_PREC, CertifiedRoot, certified_roots, midpoint, round_ball, self_inversive_unit, to_acb_poly
 from .separating import ShapeData, separating_shape
 
 __all__ = ["Posture", "Solution", "solve", "is_real_point", "pose_legs"]
@@ -256,10 +256,6 @@ class Solution:
         return f"Solution({self.describe()!r})"
 
 
-def _acb(f: GaussPoly) -> acb_poly:
-    return acb_poly([acb(arb(a), arb(b)) for a, b in f.coeffs()])
-
-
 def _degrees(z: acb) -> arb:
     """``arg z`` in degrees as a ball, continuous across the negative real axis."""
     if z.real > 0 or z.imag > 0 or z.imag < 0:
@@ -301,7 +297,7 @@ def _posture(
     o_a, o_b, o_c = (complex(reported[4 + 2 * i], reported[5 + 2 * i]) for i in range(3))
     # float() of the exact upper bound may round down by half an ulp: step up once.
     radius = math.nextafter(error, math.inf) if error else 0.0
-    point = tuple(_midpoint(v) for v in values)
+    point = tuple(midpoint(v) for v in values)
     return Posture(
         theta_a,
         theta_b,
@@ -322,10 +318,6 @@ def _horner(f: GaussPoly, z: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
     for a, b in reversed(f.coeffs()):
         re, im = re * x - im * y + a, re * y + im * x + b
     return re, im
-
-
-def _midpoint(z: acb) -> complex:
-    return complex(float(z.real.mid()), float(z.imag.mid()))
 
 
 def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str = "fast") -> Solution:
@@ -376,7 +368,7 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
             final = prec >= MAX_PREC
             roots = certified_roots(shape.eliminant, prec=prec)
             ctx.prec = prec
-            coords = [_acb(h) for h in shape.coordinates]
+            coords = [to_acb_poly(h) for h in shape.coordinates]
             variety: list[tuple[complex, ...]] = []
             postures: list[Posture | None] = []
             for root in roots:
@@ -385,7 +377,7 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
                     if root.exact
                     else [h(root.ball) for h in coords]
                 )
-                variety.append(tuple(_midpoint(v) for v in values))
+                variety.append(tuple(midpoint(v) for v in values))
                 if root.on_circle:
                     postures.append(_posture(values, legs, geometry, root, final))
             if all(p is not None for p in postures):

@@ -42,6 +42,7 @@ from typing import cast
 
 from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_poly, nmod_poly
 
+from ..core.convert import qi_to_acb
 from ..errors import CertificationError
 from .gausspoly import GaussPoly
 
@@ -52,6 +53,8 @@ __all__ = [
     "certified_roots",
     "self_inversive_unit",
     "is_squarefree_mod_p",
+    "to_acb_poly",
+    "midpoint",
     "cayley_real_form",
     "circle_root_count",
     "arb_to_fraction_bounds",
@@ -62,6 +65,17 @@ __all__ = [
 START_PREC = 64
 #: The precision cap in bits; past it a question that should be decidable raises CertificationError.
 MAX_PREC = 1 << 14
+
+
+def midpoint(z: acb) -> complex:
+    """The midpoint of the ball ``z`` as a complex double (for display, never for a decision).
+
+    Examples
+    --------
+    >>> midpoint(acb(arb(1) / 4, 2))
+    (0.25+2j)
+    """
+    return complex(float(z.real.mid()), float(z.imag.mid()))
 
 
 @dataclass(frozen=True)
@@ -92,7 +106,7 @@ class CertifiedRoot:
     @property
     def value(self) -> complex:
         """The midpoint, as a complex double (display only)."""
-        return complex(float(self.ball.real.mid()), float(self.ball.imag.mid()))
+        return midpoint(self.ball)
 
 
 def self_inversive_unit(f: GaussPoly) -> tuple[fmpq, fmpq] | None:
@@ -155,8 +169,15 @@ def is_squarefree_mod_p(f: GaussPoly) -> bool:
     return fp.gcd(fp.derivative()).degree() == 0
 
 
-def _to_acb_poly(f: GaussPoly) -> acb_poly:
-    return acb_poly([acb(arb(a), arb(b)) for a, b in f.coeffs()])
+def to_acb_poly(f: GaussPoly) -> acb_poly:
+    """``f`` with every coefficient as a ball containing it, at the current ``flint.ctx.prec``.
+
+    Examples
+    --------
+    >>> to_acb_poly(GaussPoly.gen() * 2 + 1).degree()
+    1
+    """
+    return acb_poly([qi_to_acb(c) for c in f.coeffs()])
 
 
 def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, tuple[fmpq, fmpq] | None]]:
@@ -168,7 +189,7 @@ def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, 
             a0, b0 = F.coeff(0)
             out.append((acb(arb(-a0), arb(-b0)), k, index, (-a0, -b0)))
             continue
-        poly = _to_acb_poly(F)
+        poly = to_acb_poly(F)
         try:
             # Arb's own refinement, in C, when it reaches the tolerance at this precision ...
             refined = poly.roots(tol=arb(2) ** (16 - ctx.prec), maxprec=ctx.prec)

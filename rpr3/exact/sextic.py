@@ -46,7 +46,7 @@ from typing import TYPE_CHECKING, Any
 
 from flint import fmpq
 
-from ..core.convert import fraction_to_fmpq
+from ..core.convert import fraction_to_fmpq, qi_to_sympy
 from ..core.geometry import Geometry, parse_legs
 from ..core.numbers import QI
 from .gausspoly import GaussPoly, gaussian_parts
@@ -247,8 +247,8 @@ def sextic_tensor(geometry: Geometry) -> np.ndarray:
 
     t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
     g = geometry
-    p = tuple(sympy.sympify(z) for z in (g.p_ab, g.p_ac))
-    d = tuple(sympy.sympify(z) for z in (g.d_ab, g.d_ac))
+    p = tuple(qi_to_sympy(z) for z in (g.p_ab, g.p_ac))
+    d = tuple(qi_to_sympy(z) for z in (g.d_ab, g.d_ac))
     S = _parts(t, p, d, tuple(sympy.conjugate(z) for z in p), tuple(sympy.conjugate(z) for z in d), ua, ub, uc)[0]
     poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
     out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
