@@ -5,8 +5,9 @@ the position ideal over Q(i) (see ``benchmarks/routes.py``), each cell the
 min and median wall time per basis over interleaved rounds (route A, B, C,
 ..., then again, so that load on the shared machine hits every route alike);
 then the end-to-end ``rpr3.solve`` against sympy's lex ``groebner`` on the
-same ideal, and the whole ``python -m rpr3 solve --json`` process against
-``python -c "import numpy, flint"``.  Every route's basis is checked equal to
+same ideal, the whole ``python -m rpr3 solve --json`` process against
+``python -c "import numpy, flint"``, and the exact-count batch throughput
+against numpy's batched eigenvalues (``benchmarks/bench_batch.py``).  Every route's basis is checked equal to
 every other's, row by row, after :func:`routes.normal_form`.
 
 Printed as Markdown and written to ``benchmarks/results.md`` and
@@ -34,6 +35,7 @@ import mpmath
 import sympy
 import sympy.external.gmpy
 
+import bench_batch
 import routes
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, TEN_DIGIT_LEGS
 from rpr3.core.geometry import GSR_GEOMETRY, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, parse_legs
@@ -258,6 +260,13 @@ def markdown(result: dict) -> str:
         out.append(f"| `{name}` | {ms(s)} |")
     a, b = cli.values()
     out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
+    out += ["## Batch: exact counts of 1e6 leg triples on 2 threads (target >= 1e6 triples/s)", "",
+            "Triples per second, `min / median` over interleaved rounds (`benchmarks/bench_batch.py`): "
+            "`count_batch` is the kernel plus the exact re-solve of every row it flags; the peer is "
+            "`numpy.linalg.eigvals` on the stacked companion matrices of the sextic (uncertified, "
+            "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), and `numpy wrong` counts its rows whose count "
+            "differs from the exact one.", ""]
+    out += bench_batch.markdown(result["batch"]) + [""]
     return "\n".join(out)
 
 
@@ -274,6 +283,7 @@ def main() -> None:
     result["basis"] = basis_table(singular, args.only or list(CASES), args.rounds, args.target)
     result["solve"] = solve_table(args.rounds, args.target)
     result["cli"] = cli_table(args.rounds)
+    result["batch"] = bench_batch.table(rounds=5)
     text = markdown(result)
     print(text)
     (HERE / "results.md").write_text(text)

@@ -1,24 +1,42 @@
-"""Throughput of the exact-count batch solver at N = 1e6 (``python benchmarks/bench_batch.py``); not a test.
+"""Throughput of the exact-count batch solver (``python benchmarks/bench_batch.py``; also a table of ``make bench``).
 
-For the paper's geometry and the six-mode one, on the legs of random poses
-(:func:`random_pose_legs`), prints how many rows the kernel flags and
-the exact re-solve of them takes, the kernel's min and median triples per
-second with a fresh output array and with a reused ``out=`` buffer, and the
-resulting throughput of :func:`rpr3.numeric.batch.count_batch` (median),
-with today's re-solve and with the planned 0.1 ms per row.
+For the paper's geometry and the six-mode one, on the legs of ``N = 1e6``
+random poses (:func:`random_pose_legs`), four routes run in interleaved
+rounds (a rotating order, so that load on the shared machine hits each
+alike), each reported as triples per second, min and median:
+
+* ``count_batch, out=``: :func:`rpr3.numeric.batch.count_batch` writing into
+  a reused buffer -- the kernel on 2 threads *and* the exact re-solve of every
+  row it flags: exact counts for all rows (the target: >= 1e6 triples/s);
+* ``count_batch, fresh``: the same returning a new array;
+* ``solve_batch, out=``: :func:`rpr3.numeric.batch.solve_batch` into the
+  reused arrays of an earlier result (528 MB at ``N = 1e6``): every posture
+  as well, polished and checked, and the same exact counts;
+* ``kernel alone``: the counting kernel without the re-solve (``exact=False``);
+* ``numpy eigvals``: the peer, the textbook vectorised route -- the sextic's
+  coefficients as one matrix product, then ``numpy.linalg.eigvals`` of the
+  stacked companion matrices and a count of moduli within ``1e-6`` of one
+  (uncertified; on the first ``N / 10`` rows, its rate scaled per triple).
+
+The re-solved rows are counted, and every route's counts are checked against
+``count_batch``'s (the peer's may differ where its tolerance guesses wrong:
+the number of such rows is reported, not asserted).
 """
 from __future__ import annotations
 
 import statistics
 import time
+from typing import Callable
 
-import numba
 import numpy as np
 
 from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
+from rpr3.exact.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.numeric import batch
 
+GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY}
+ROUTES = ("count_batch, out=", "count_batch, fresh", "solve_batch, out=", "kernel alone", "numpy eigvals")
 
 
 def random_pose_legs(geometry: Geometry, n: int, rng: np.random.Generator) -> np.ndarray:
@@ -31,56 +49,81 @@ def random_pose_legs(geometry: Geometry, n: int, rng: np.random.Generator) -> np
     w = np.exp(1j * rng.uniform(-np.pi, np.pi, n))
     return np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :])
 
-def timings(run, rounds: int) -> tuple[float, float]:
-    """``(min, median)`` seconds of ``run()`` over ``rounds`` rounds, after one warm-up."""
-    run()
-    times = []
-    for _ in range(rounds):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return min(times), statistics.median(times)
+
+def numpy_counts(legs: np.ndarray, geometry: Geometry) -> np.ndarray:
+    """The peer: roots of the sextic by companion-matrix eigenvalues, ``| |z| - 1 | < 1e-6`` counted."""
+    squares = legs**2
+    monomials = np.stack([np.prod(squares ** np.array(e), axis=1) for e in LEG_MONOMIALS], axis=1)
+    coeffs = monomials @ sextic_tensor(geometry)  # t**0 .. t**6
+    companion = np.zeros((len(legs), 6, 6), dtype=complex)
+    companion[:, 1:, :-1] = np.eye(5)
+    companion[:, :, -1] = -coeffs[:, :6] / coeffs[:, 6:]
+    roots = np.linalg.eigvals(companion)
+    return np.sum(np.abs(np.abs(roots) - 1.0) < 1e-6, axis=1)
 
 
-def measure(geometry: Geometry, n: int = 10**6, rounds: int = 5, workers: int = 2, seed: int = 0,
-            sample: int = 20) -> dict[str, float]:
-    """Throughput of ``count_batch`` on ``n`` random pose legs, split into kernel and exact re-solve.
-
-    The kernel alone (``exact=False``) is timed, min and median of ``rounds``,
-    with fresh output arrays and with a reused ``out=`` buffer; the exact
-    re-solve is timed on ``sample`` of the flagged rows and scaled to all of
-    them.  ``total_*`` is ``n`` over the median kernel time plus that
-    re-solve time: what ``count_batch`` on all ``n`` rows takes.
-    """
+def measure(geometry: Geometry, n: int = 10**6, rounds: int = 5, workers: int = 2, seed: int = 0) -> dict:
+    """Triples per second of each route (min, median over ``rounds`` interleaved rounds) and the checks."""
     legs = random_pose_legs(geometry, n, np.random.default_rng(seed))
+    peer_rows = legs[: n // 10]
     buffer = np.empty(n, dtype=np.int64)
-    kernel = lambda out=None: batch.count_batch_resolved(legs, geometry, workers=workers, out=out, exact=False)
-    fresh = timings(kernel, rounds)
-    reused = timings(lambda: kernel(buffer), rounds)
-    _, flagged = kernel()
-    some = np.flatnonzero(flagged)[:sample]
-    start = time.perf_counter()
-    batch.resolve_flagged(legs[some], buffer[:len(some)].copy(), np.ones(len(some), dtype=bool), geometry)
-    per_row = (time.perf_counter() - start) / max(len(some), 1)
-    resolve = per_row * int(flagged.sum())
-    result = {"resolved": int(flagged.sum()), "resolve_row_ms": 1e3 * per_row, "resolve_s": resolve}
-    for name, (t_min, t_median) in (("fresh", fresh), ("out", reused)):
-        result[f"{name}_kernel_min"] = n / t_min
-        result[f"{name}_kernel_median"] = n / t_median
-        result[f"{name}_total_median"] = n / (t_median + resolve)
-        result[f"{name}_total_fast"] = n / (t_median + 1e-4 * int(flagged.sum()))
-    return result
+    solution = batch.solve_batch(legs, geometry, workers=workers)
+    runs: dict[str, tuple[Callable[[], object], int]] = {
+        "count_batch, out=": (lambda: batch.count_batch(legs, geometry, workers=workers, out=buffer), n),
+        "count_batch, fresh": (lambda: batch.count_batch(legs, geometry, workers=workers), n),
+        "solve_batch, out=": (lambda: batch.solve_batch(legs, geometry, workers=workers, out=solution), n),
+        "kernel alone": (lambda: batch.count_batch_resolved(legs, geometry, workers=workers, exact=False), n),
+        "numpy eigvals": (lambda: numpy_counts(peer_rows, geometry), len(peer_rows)),
+    }
+    for run, _ in runs.values():
+        run()  # warm-up: compiled code, caches, the per-geometry model
+    samples: dict[str, list[float]] = {name: [] for name in runs}
+    names = list(runs)
+    for r in range(rounds):
+        for k in range(len(names)):
+            name = names[(k + r) % len(names)]
+            run, rows = runs[name]
+            start = time.perf_counter()
+            run()
+            samples[name].append(rows / (time.perf_counter() - start))
+    exact = batch.count_batch(legs, geometry, workers=workers)
+    kernel, flagged = batch.count_batch_resolved(legs, geometry, workers=workers, exact=False)
+    assert np.array_equal(buffer, exact) and np.array_equal(solution.count, exact)
+    assert np.array_equal(kernel[~flagged], exact[~flagged])
+    return {
+        "rates": {k: {"min": min(v), "median": statistics.median(v), "n": len(v)} for k, v in samples.items()},
+        "n": n,
+        "resolved": int(flagged.sum()),
+        "peer_disagrees": int(np.sum(numpy_counts(peer_rows, geometry) != exact[: len(peer_rows)])),
+        "peer_rows": len(peer_rows),
+    }
+
+
+def table(rounds: int = 5, n: int = 10**6) -> dict[str, dict]:
+    """:func:`measure` for each of :data:`GEOMETRIES`."""
+    return {name: measure(geometry, n=n, rounds=rounds) for name, geometry in GEOMETRIES.items()}
+
+
+def markdown(result: dict[str, dict]) -> list[str]:
+    """The table as Markdown lines (rates in triples/s, ``min / median``; ratios of medians to the peer)."""
+    out = [
+        "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong |",
+        "|---" * (len(ROUTES) + 4) + "|",
+    ]
+    for name, r in result.items():
+        rates = r["rates"]
+        cells = [f"{rates[k]['min']:,.0f} / {rates[k]['median']:,.0f}" for k in ROUTES]
+        speedup = rates["count_batch, out="]["median"] / rates["numpy eigvals"]["median"]
+        out.append(
+            f"| {name} | {r['resolved']} of {r['n']:,} | " + " | ".join(cells)
+            + f" | {speedup:.3g} | {r['peer_disagrees']} of {r['peer_rows']:,} |"
+        )
+    return out
 
 
 def main() -> None:
-    print(f"numba threads available: {numba.config.NUMBA_NUM_THREADS}; 2 used; N = 1e6, 5 rounds; triples/s")
-    print(f"  {'geometry':9s} {'re-solved':>9s} {'ms/row':>7s} {'re-solve s':>10s} {'kernel min':>11s} {'kernel med':>11s}"
-          f" {'out= min':>11s} {'out= med':>11s} {'total med':>11s} {'out= total':>11s} {'@0.1ms/row':>11s}")
-    for name, geometry in (("paper", PAPER_GEOMETRY), ("six-mode", SIX_MODE_GEOMETRY)):
-        r = measure(geometry)
-        print(f"  {name:9s} {r['resolved']:9d} {r['resolve_row_ms']:7.1f} {r['resolve_s']:10.3f} {r['fresh_kernel_min']:11,.0f}"
-              f" {r['fresh_kernel_median']:11,.0f} {r['out_kernel_min']:11,.0f} {r['out_kernel_median']:11,.0f}"
-              f" {r['fresh_total_median']:11,.0f} {r['out_total_median']:11,.0f} {r['out_total_fast']:11,.0f}")
+    print(f"N = 1e6 random poses, 2 threads, 5 interleaved rounds; triples/s, min / median")
+    print("\n".join(markdown(table())))
 
 
 if __name__ == "__main__":

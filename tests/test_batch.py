@@ -6,15 +6,19 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from geometry_strategies import geometry_and_legs
-from rpr3.numeric.batch import CONTINUUM, MAX_POSTURES, count_batch, count_batch_resolved, solve_batch
+from rpr3.numeric.batch import (CONTINUUM, GRID, MAX_POSTURES, _safe_cells, count_batch, count_batch_resolved,
+                                grid_tables, solve_batch)
 from rpr3.exact.counting import count_real_postures, exact_count
 from rpr3.core.designs import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
                           SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from rpr3.exact.postures import solve
+from rpr3.exact.sextic import exact_sextic_parts
+from flint import fmpq
 
 
 def floats(legs) -> list[float]:
@@ -100,6 +104,10 @@ def exact_counts(legs: np.ndarray, geometry) -> np.ndarray:
     return np.array([CONTINUUM if c is None else c for c in counts])
 
 
+#: Offsets from a boundary (in the segment's parameter) at which :func:`boundary_rows` samples.
+STEPS = np.concatenate([-np.logspace(-6, -14, 17), [0.0], np.logspace(-14, -6, 17)])
+
+
 def boundary_rows(low: tuple, high: tuple, geometry, gap: float = 1e-14) -> np.ndarray:
     """Legs on the segment ``low -> high`` around a change of the exact count, bisected to ``gap``.
 
@@ -117,8 +125,7 @@ def boundary_rows(low: tuple, high: tuple, geometry, gap: float = 1e-14) -> np.n
             lo = mid
         else:
             hi = mid
-    steps = np.concatenate([-np.logspace(-6, -14, 17), [0.0], np.logspace(-14, -6, 17)])
-    us = np.concatenate([[lo, hi], lo + steps, hi + steps])
+    us = np.concatenate([[lo, hi], lo + STEPS, hi + STEPS])
     return a + us[:, None] * (b - a)
 
 
@@ -138,6 +145,25 @@ def test_counts_are_exact_at_and_near_a_boundary(geometry, low, high) -> None:
     assert not np.any((count % 2 == 1) & (exact % 2 == 0))    # never odd unless exactly odd
     assert resolved[:len(near)].any()                          # the boundary region is re-solved
     assert np.array_equal(solve_batch(legs, geometry).count, exact)
+    kernel, flagged = count_batch_resolved(legs, geometry, exact=False)
+    assert np.array_equal(kernel[~flagged], exact[~flagged])   # the kernel alone, where it certifies
+    offsets = np.abs(np.concatenate([[0.0, 0.0], STEPS, STEPS]))
+    assert not flagged[:len(near)][offsets >= 1e-9].any()     # certified down to 1e-9 from the boundary
+
+
+@settings(max_examples=12, deadline=None)
+@given(geometry_and_legs(), st.tuples(*[st.floats(0.5, 2.0)] * 3))
+def test_kernel_counts_next_to_a_boundary_are_exact_unless_flagged(case, factors) -> None:
+    """On random designs, legs bisected to within 1e-14 of a change of the exact count."""
+    geometry, legs = case
+    low = np.array(floats(legs))
+    high = low * np.array(factors)
+    assume(exact_count(list(low), geometry) != exact_count(list(high), geometry))
+    near = boundary_rows(tuple(low), tuple(high), geometry)
+    kernel, flagged = count_batch_resolved(near, geometry, exact=False)
+    exact = exact_counts(near, geometry)
+    assert np.array_equal(kernel[~flagged], exact[~flagged])
+    assert np.array_equal(count_batch(near, geometry), exact)
 
 
 def test_continuum_is_reported_not_counted() -> None:
@@ -160,3 +186,36 @@ def test_out_buffers_are_reused_and_checked() -> None:
         count_batch(legs, out=np.empty(3, dtype=np.int64))
     with pytest.raises(ValueError):
         count_batch(legs, out=np.empty(2))
+
+
+def zeros_of_d_on_the_circle(geometry) -> list[float]:
+    """The angles ``theta`` (``t = exp(i theta)``) where the exact ``D(t)`` of rpr3.exact.sextic vanishes on the circle."""
+    d = exact_sextic_parts((fmpq(1), fmpq(1), fmpq(1)), geometry).d            # D does not depend on the legs
+    roots = np.roots([complex(float(a), float(b)) for a, b in d.coeffs()][::-1])
+    return [float(np.angle(t)) for t in roots if abs(abs(t) - 1) < 1e-9]
+
+
+@pytest.mark.parametrize("geometry", [SIX_MODE_GEOMETRY, NON_SEPARATING_GEOMETRY, PAPER_GEOMETRY])
+def test_cells_holding_a_zero_of_d_are_not_safe(geometry) -> None:
+    points = grid_tables(GRID)[0]
+    safe = _safe_cells(geometry, points)
+    zeros = zeros_of_d_on_the_circle(geometry)
+    assert len(zeros) == (0 if geometry is PAPER_GEOMETRY else 2) == np.sum(~safe)
+    h = points[1] - points[0]
+    for theta in zeros:
+        cell = int(((theta - points[0]) % (2 * math.pi)) // h)
+        assert not safe[cell]
+
+
+@settings(max_examples=40, deadline=None)
+@given(geometry_and_legs())
+def test_no_zero_of_d_in_a_safe_cell(case) -> None:
+    """Where the kernel skips the D != 0 check, the exact D(t) has no zero (its roots, found independently)."""
+    geometry = case[0]
+    points = grid_tables(GRID)[0]
+    safe = _safe_cells(geometry, points)
+    h = points[1] - points[0]
+    for theta in zeros_of_d_on_the_circle(geometry):
+        offset = (theta - points[0]) % (2 * math.pi)
+        for cell in {int(offset // h), int((offset - 1e-9) // h) % GRID, int((offset + 1e-9) // h) % GRID}:
+            assert not safe[cell]

@@ -83,13 +83,15 @@ def test_each_kernel_function_is_compiled_once():
     a second specialisation, from a literal argument say, would add seconds to it."""
     import numba
 
-    from rpr3.numeric import kernel
+    from rpr3.numeric import kernel, trigroots
     from rpr3.numeric.batch import count_batch, solve_batch
 
     count_batch([[2, 3.5, 2.5]])
     solve_batch([[2, 3.5, 2.5]])
-    dispatchers = [f for f in vars(kernel).values() if isinstance(f, numba.core.registry.CPUDispatcher)]
-    assert len(dispatchers) == 13
+    found = {id(f): f for module in (kernel, trigroots) for f in vars(module).values()
+             if isinstance(f, numba.core.registry.CPUDispatcher)}
+    dispatchers = list(found.values())
+    assert len(dispatchers) == 22                  # every compiled function of the two modules
     assert all(len(f.signatures) <= 1 for f in dispatchers), {f.__name__: f.signatures for f in dispatchers}
 
 

@@ -4,7 +4,8 @@ Strict nbval compares the stored outputs with a new run, and ``make test``
 builds the book from them: after a change to :mod:`rpr3` that shows in a
 chapter, run ``make notebooks`` (``python -m rpr3.display.notebooks
 book/*.ipynb``).  Cells run in ``book/`` as in the build, and no timing
-metadata is written, so an unchanged chapter gives unchanged bytes.
+metadata is written and stream outputs are merged, so an unchanged chapter
+gives unchanged bytes.
 
 Examples
 --------
@@ -28,8 +29,15 @@ def execute(nb: Any, cwd: str, timeout: int = 600) -> Any:
     """Run every cell of the notebook ``nb`` with ``cwd`` as working directory, in place."""
     from nbclient import NotebookClient
 
+    # coalesce_streams: how a cell's printing is split into stream chunks depends on
+    # timing; merged, the stored outputs are the same bytes run after run.
     NotebookClient(
-        nb, timeout=timeout, kernel_name="python3", record_timing=False, resources={"metadata": {"path": cwd}}
+        nb,
+        timeout=timeout,
+        kernel_name="python3",
+        record_timing=False,
+        coalesce_streams=True,
+        resources={"metadata": {"path": cwd}},
     ).execute()
     return nb
 

@@ -142,6 +142,18 @@ _P = 9223372036854775337  # the largest prime below 2**63 that is 1 mod 4 (fits 
 _I_MOD_P = _sqrt_minus_one(_P)
 
 
+def _mod_p(f: GaussPoly) -> nmod_poly | None:
+    """``f`` in ``F_p[t]`` with ``i -> r``, ``r**2 = -1 mod p``; ``None`` if a denominator or the degree is lost."""
+    coeffs = []
+    for a, b in f.coeffs():
+        da, db = int(a.q), int(b.q)
+        if da % _P == 0 or db % _P == 0:
+            return None
+        coeffs.append((int(a.p) * pow(da, -1, _P) + _I_MOD_P * int(b.p) * pow(db, -1, _P)) % _P)
+    fp = nmod_poly(coeffs, _P)
+    return fp if fp.degree() == f.degree() else None
+
+
 def is_squarefree_mod_p(f: GaussPoly) -> bool:
     """A proof that ``f`` is square-free over Q(i), when it answers ``True``.
 
@@ -157,16 +169,27 @@ def is_squarefree_mod_p(f: GaussPoly) -> bool:
     >>> is_squarefree_mod_p(t * t + 1), is_squarefree_mod_p((t - 1) * (t - 1))
     (True, False)
     """
-    coeffs = []
-    for a, b in f.coeffs():
-        da, db = int(a.q), int(b.q)
-        if da % _P == 0 or db % _P == 0:
-            return False
-        coeffs.append((int(a.p) * pow(da, -1, _P) + _I_MOD_P * int(b.p) * pow(db, -1, _P)) % _P)
-    fp = nmod_poly(coeffs, _P)
-    if fp.degree() != f.degree():
-        return False
-    return fp.gcd(fp.derivative()).degree() == 0
+    fp = _mod_p(f)
+    return fp is not None and fp.gcd(fp.derivative()).degree() == 0
+
+
+def are_coprime_mod_p(f: GaussPoly, g: GaussPoly) -> bool:
+    """A proof that ``f`` and ``g`` have no common root, when it answers ``True``.
+
+    As :func:`is_squarefree_mod_p`: with both degrees kept modulo ``p``,
+    ``gcd(f_p, g_p) = 1`` makes ``Res(f, g)`` nonzero.  ``False`` proves
+    nothing; the caller then takes the gcd over Q(i).
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> are_coprime_mod_p(t * t + 1, t - 1), are_coprime_mod_p(t * t + 1, t * t - 2 * t + 5)
+    (True, True)
+    >>> are_coprime_mod_p((t - 1) * (t + 2), t - 1)
+    False
+    """
+    fp, gp = _mod_p(f), _mod_p(g)
+    return fp is not None and gp is not None and fp.gcd(gp).degree() == 0
 
 
 def to_acb_poly(f: GaussPoly) -> acb_poly:

@@ -36,6 +36,7 @@ from ..core.convert import qq_i_to_fmpq_pair
 from ..core.geometry import Geometry
 from ..errors import CertificationError, NotInShapePosition
 from .gausspoly import GaussPoly
+from .roots import are_coprime_mod_p
 from .sextic import exact_sextic_parts, legs_to_fmpq
 from .shape import shape_basis_of, split_spurious
 
@@ -223,7 +224,7 @@ def circle_eliminant(legs: Sequence[Fraction], geometry: Geometry) -> GaussPoly 
     """
     parts = exact_sextic_parts(legs_to_fmpq(legs), geometry)
     S, D = parts.sextic, parts.d
-    if S.gcd(D).degree() == 0:
+    if are_coprime_mod_p(S, D) or S.gcd(D).degree() == 0:
         return S.monic()
     E, S2 = split_spurious(S, D)
     if S2.gcd(parts.n_x).gcd(parts.n_y).degree() > 0:

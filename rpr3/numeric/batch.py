@@ -20,9 +20,12 @@ of ``F`` are isolated without eigenvalues, on a grid of :data:`GRID` cells:
   ``F`` monotone, or no room for three).
 * Where clustered roots make ``F`` flat the global ``B_k`` are poor, and the
   cell is looked at again with local bounds: ``max|F''|`` on the cell is at
-  most ``max(|F''(lo)|, |F''(hi)|) + B4 h**2 / 8`` (and so on), and a cell
-  with a single extremum of ``F`` holds two roots exactly when ``F`` at the
-  extremum has the sign opposite to its ends.
+  most ``max(|F''(lo)|, |F''(hi)|) + B4 h**2 / 8`` (and so on); ``F`` is
+  within ``B4 h**4 / 384`` of its cubic Hermite interpolant, whose extremum
+  settles most such cells; and a cell with a single extremum of ``F`` holds
+  two roots exactly when ``F`` at the extremum has the sign opposite to its
+  ends -- at the computed extremum ``x~`` that sign is trusted only beyond
+  ``2 tol`` plus a proven bound on ``|F(x~) - F(x*)|``.
 * A cell that still resists is cut into :data:`SUBDIVIDE` pieces, up to
   :data:`MAX_DEPTH` times; past that ``F`` and ``F'`` both vanish to about
   ``1e-13`` there -- a double root to working precision.
@@ -30,20 +33,31 @@ of ``F`` are isolated without eigenvalues, on a grid of :data:`GRID` cells:
 A triple is *flagged* whenever its numeric count could be wrong: the kernel
 carries a bound ``tol`` on the rounding error of ``F`` and its derivatives
 (from the coefficients' own cancellation) and flags a triple when a sign of
-``F`` or ``F'`` it relies on is within ``tol`` of zero, ``tol`` itself is
-large (above ``1e-10``: ``F`` identically zero -- a continuum -- or nearly),
-``F`` is within ``1e-9`` of zero at an extremum (a double root, or a pair of
-roots or of complex roots about to meet: a near-singular configuration), two
-roots closer than ``2e-6`` merged into one, a root of ``F`` has no posture, the
-two linear equations for the posture are (nearly) dependent, or the count is
-odd (possible only at a double root).  All other bound tests carry a slack of
-``2 tol``, so an unflagged count is the number of roots of the exact ``F``.
+``F`` or ``F'`` it relies on -- at a grid point, a cell's end or an extremum
+-- is within its error bound of zero (two roots, or two complex ones, about
+to meet: legs within about ``1e-11`` of a singular configuration), ``tol``
+itself is large (above ``1e-10``: ``F`` identically zero -- a continuum -- or
+nearly), a subdivision ran out, or the count is odd (possible only at a
+double root).  All other bound tests carry a slack of ``2 tol``, so an
+unflagged count is the number of roots of the exact ``F``.
+
+A root ``t`` of ``S`` on the circle is exactly one real posture when ``D(t)
+!= 0`` (:mod:`rpr3.exact.sextic`).  **Counting** (:func:`count_batch`, maps)
+therefore isolates the roots without polishing them and proves ``D != 0`` at
+each: at once on the grid cells where ``D`` has no zero for any legs
+(:func:`_safe_cells`; all of them for the paper's geometry), else from the
+root's bracket, polished if that is too wide; a root where that fails flags
+the triple.  **Solving** (:func:`solve_batch`) polishes every root and
+computes its posture; it flags a triple also when two roots closer than
+``2e-6`` merged into one, a root of ``F`` has no posture, or the two linear
+equations for the posture are (nearly) dependent.
 **Flagged rows are re-solved exactly** by
 :func:`rpr3.exact.counting.exact_count` on the rational value of the legs'
 decimals (``repr``), so every count returned is exact, and a continuum of
 postures is reported as :data:`CONTINUUM` (``-1``) and in ``continuum``.
 
-Each root is polished by a bracketed Halley iteration.  The posture then
+When solving, each root is polished by a bracketed Halley iteration from
+the zero of the quintic Hermite interpolant of ``F`` on its cell.  The posture then
 follows in closed form: with ``w = cis(alpha) = conj(t)`` and ``P_k = (k -
 a) w - (K - A)``, the leg equations ``|z + P_k|**2 = s_k**2`` minus ``|z|**2
 = s_a**2`` are two real linear equations for ``z = O_a - A``; where they
@@ -100,6 +114,8 @@ CONTINUUM = -1
 _OFFSET = (math.sqrt(5) - 1) / 2
 #: Fewer rows than this per thread are not worth a thread.
 _MIN_ROWS_PER_THREAD = 2048
+#: Slices of rows per thread (see :func:`_run`).
+_SLICES_PER_THREAD = 8
 
 
 @dataclass(frozen=True)
@@ -112,6 +128,7 @@ class _Model:
     p: np.ndarray  # (2,) complex: p_b, p_c
     d: np.ndarray  # (2,) complex: d_b, d_c
     base: np.ndarray  # (3,) complex: A, B, C
+    safe: np.ndarray  # (GRID,) bool: D proven nonzero on the grid cell (no check there when counting)
 
 
 @lru_cache(maxsize=16)
@@ -130,11 +147,45 @@ def _model(geometry: Geometry) -> _Model:
         p=np.array([gaussian_to_complex(geometry.p_ab), gaussian_to_complex(geometry.p_ac)]),
         d=np.array([gaussian_to_complex(geometry.d_ab), gaussian_to_complex(geometry.d_ac)]),
         base=np.array([gaussian_to_complex(k) for k in geometry.base]),
+        safe=_safe_cells(geometry, grid_tables(GRID)[0]),
     )
 
 
+def _safe_cells(geometry: Geometry, points: np.ndarray) -> np.ndarray:
+    """Which cells of the grid ``points`` (in ``theta``) ``D`` is proven not to vanish on.
+
+    ``D``, the determinant of the posture's two linear equations, is on
+    ``w = cis(alpha) = exp(-i theta)`` the first-degree trigonometric
+    polynomial ``det = 2 Im(conj(p_b w - d_b) (p_c w - d_c)) = A + Im(beta
+    w)``, ``A = 2 Im(conj(p_b) p_c + conj(d_b) d_c)``, ``beta = 2 (p_b conj(d_c) -
+    conj(d_b) p_c)``.  It has no zero at all when ``|A| > |beta|``; else, as
+    ``|det''| <= |beta|``, none on a cell whose ends have one sign and
+    ``min |det(end)| > |beta| h**2 / 8``.  Either is decided with a relative
+    margin of ``1e-9``, far beyond rounding; a cell not proven safe is checked
+    root by root (:func:`rpr3.numeric.kernel.solve_kernel`).
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> points = grid_tables(GRID)[0]
+    >>> bool(_safe_cells(PAPER_GEOMETRY, points).all()), int((~_safe_cells(SIX_MODE_GEOMETRY, points)).sum())
+    (True, 2)
+    """
+    pb, pc = gaussian_to_complex(geometry.p_ab), gaussian_to_complex(geometry.p_ac)
+    db, dc = gaussian_to_complex(geometry.d_ab), gaussian_to_complex(geometry.d_ac)
+    constant = 2.0 * (pb.conjugate() * pc + db.conjugate() * dc).imag
+    beta = 2.0 * abs(pb * dc.conjugate() - db.conjugate() * pc)
+    margin = 1e-9 * (abs(constant) + beta)
+    w = np.exp(-1j * points)
+    det = 2.0 * (np.conj(pb * w - db) * (pc * w - dc)).imag
+    h = points[1] - points[0]
+    same_sign = np.sign(det[:-1]) == np.sign(det[1:])
+    cells = same_sign & (np.minimum(np.abs(det[:-1]), np.abs(det[1:])) > beta * h * h / 8.0 + margin)
+    return cells | (abs(constant) > beta + margin)
+
+
 @lru_cache(maxsize=4)
-def _tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
+def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     """The closed grid and ``[point, k, j]``: the ``k``-th derivative of basis function ``j`` there.
 
     The basis is ``1, cos t, sin t, cos 2t, sin 2t, cos 3t, sin 3t``.
@@ -252,7 +303,7 @@ def _run(
     exact: bool = True,
 ) -> BatchSolution:
     model = _model(geometry)
-    points, tabs = _tables(GRID)
+    points, tabs = grid_tables(GRID)
     n = len(arr)
     shape = (n, MAX_POSTURES) if store else (0, MAX_POSTURES)
     given = out
@@ -290,6 +341,7 @@ def _run(
             model.base,
             SUBDIVIDE,
             MAX_DEPTH,
+            model.safe,
             store,
             out.count[rows],
             alpha,
@@ -304,8 +356,12 @@ def _run(
     threads = min(max(1, workers or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
     if threads <= 1:
         run_rows(slice(0, n))
-    else:  # the kernel releases the interpreter lock: one slice of rows per thread
-        bounds = np.linspace(0, n, threads + 1).astype(int)
+    else:
+        # The kernel releases the interpreter lock.  Several slices per thread, taken
+        # as threads come free: on a shared machine one slowed core then delays the
+        # batch by a slice, not by half the rows.
+        slices = min(threads * _SLICES_PER_THREAD, -(-n // _MIN_ROWS_PER_THREAD))
+        bounds = np.linspace(0, n, slices + 1).astype(int)
         with ThreadPoolExecutor(threads) as pool:
             list(pool.map(run_rows, [slice(lo, hi) for lo, hi in pairwise(bounds)]))
     if exact:
