@@ -12,6 +12,8 @@ only_build_toc_files: true
 exclude_patterns:
   - .venv
   - .venv/**
+  - .bench-venv
+  - .bench-venv/**
   - _build
   - _build/**
   - tests

@@ -45,7 +45,7 @@ A root ``t`` of ``S`` on the circle is exactly one real posture when ``D(t)
 != 0`` (:mod:`rpr3.exact.sextic`).  **Counting** (:func:`count_batch`, maps)
 therefore isolates the roots without polishing them and proves ``D != 0`` at
 each: at once on the grid cells where ``D`` has no zero for any legs
-(:func:`_safe_cells`; all of them for the paper's geometry), else from the
+(``_safe_cells``; all of them for the paper's geometry), else from the
 root's bracket, polished if that is too wide; a root where that fails flags
 the triple.  **Solving** (:func:`solve_batch`) polishes every root and
 computes its posture; it flags a triple also when two roots closer than

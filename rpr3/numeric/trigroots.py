@@ -1,9 +1,9 @@
 """Certified roots of a real trigonometric polynomial of degree three, compiled (numba).
 
-The root-isolation half of :mod:`rpr3.numeric.kernel`: :func:`isolate_roots`
+The root-isolation half of :mod:`rpr3.numeric.kernel`: ``isolate_roots``
 finds the zeros of ``F(theta) = a0 + sum_{m<=3} a_m cos(m theta) + b_m
 sin(m theta)`` on certified cells of a grid and polishes each by a bracketed
-Halley iteration; :func:`dedupe_roots` sorts them modulo ``2 pi``.  The
+Halley iteration (or, to count only, brackets them); ``dedupe_roots`` sorts them modulo ``2 pi``.  The
 mathematics (global and local derivative bounds, the slack ``2 tol`` that
 makes a test on computed values hold for the exact ``F``) is in
 :mod:`rpr3.numeric.batch`.  Called from compiled code only.
