@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import statistics
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -122,7 +122,7 @@ def markdown(result: dict[str, dict]) -> list[str]:
 
 
 def main() -> None:
-    print(f"N = 1e6 random poses, 2 threads, 5 interleaved rounds; triples/s, min / median")
+    print("N = 1e6 random poses, 2 threads, 5 interleaved rounds; triples/s, min / median")
     print("\n".join(markdown(table())))
 
 

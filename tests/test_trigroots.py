@@ -64,7 +64,7 @@ def test_isolated_roots_are_the_known_ones(case) -> None:
     roots, pairs = case
     c = coefficients(roots, pairs)
     points, tabs = grid_tables(GRID)
-    polished, brackets, flagged = _isolate(c, 1e-13, tabs, points, True)
+    polished, _, flagged = _isolate(c, 1e-13, tabs, points, True)
     counted, count_brackets, count_flagged = _isolate(c, 1e-13, tabs, points, False)
     assert flagged == count_flagged and len(polished) == len(counted)
     if flagged:
