@@ -53,7 +53,7 @@ _POSTURE_OK = 1e-10
 #: that is trusted (the bound is pessimistic: typically 1e-12 .. 1e-11).  A larger
 #: ``tol`` (cancellation in the coefficients, or ``F = 0`` identically: a continuum)
 #: flags the triple.
-COND = 1e-10
+_COND = 1e-10
 
 
 @njit(**HELPER)
@@ -65,10 +65,9 @@ def _norm2(z):
 @njit(**HELPER)
 def _residual(z, w, s, p, d):
     """``max_k | |O_k - K| - s_k | / s_k``, to first order: ``| |v|**2 - s**2 | / (2 s**2)``."""
-    r = abs(z.real * z.real + z.imag * z.imag - s[0] * s[0]) / (2.0 * s[0] * s[0])
+    r = abs(_norm2(z) - s[0] * s[0]) / (2.0 * s[0] * s[0])
     for k in range(2):
-        v = z + p[k] * w - d[k]
-        r = max(r, abs(v.real * v.real + v.imag * v.imag - s[k + 1] * s[k + 1]) / (2.0 * s[k + 1] * s[k + 1]))
+        r = max(r, abs(_norm2(z + p[k] * w - d[k]) - s[k + 1] * s[k + 1]) / (2.0 * s[k + 1] * s[k + 1]))
     return r
 
 
@@ -106,6 +105,18 @@ def _refine(z, w, s, p, d):
 
 
 @njit(**HELPER)
+def _linear(theta, p, d):
+    """``(w, P_b, P_c, det)`` over ``t = exp(i theta)``: ``w = cis(alpha)``, ``P_k = p_k w - d_k``.
+
+    ``det = 2 Im(conj(P_b) P_c)`` is the determinant of the posture's two
+    real linear equations (``D(t)`` up to a unit).
+    """
+    w = complex(math.cos(theta), -math.sin(theta))
+    P0, P1 = p[0] * w - d[0], p[1] * w - d[1]
+    return w, P0, P1, 2.0 * (P0.real * P1.imag - P0.imag * P1.real)
+
+
+@njit(**HELPER)
 def _postures(theta, s, p, d):
     """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, res1, z2, w2, res2)``.
 
@@ -114,12 +125,10 @@ def _postures(theta, s, p, d):
     When they are dependent (``D(t) = 0``: ``cisbar_alpha`` does not separate)
     the line they share meets ``|z| = s_a`` in up to two postures.
     """
-    w = complex(math.cos(theta), -math.sin(theta))
-    P0, P1 = p[0] * w - d[0], p[1] * w - d[1]
+    w, P0, P1, det = _linear(theta, p, d)
     n0, n1 = _norm2(P0), _norm2(P1)
     r0 = s[1] * s[1] - s[0] * s[0] - n0
     r1 = s[2] * s[2] - s[0] * s[0] - n1
-    det = 2.0 * (P0.real * P1.imag - P0.imag * P1.real)
     if det * det > _DEPENDENT * _DEPENDENT * n0 * n1:  # |det| > _DEPENDENT |P0| |P1|, without square roots
         z = complex(r0 * P1.imag - r1 * P0.imag, r1 * P0.real - r0 * P1.real) / det
         res = _residual(z, w, s, p, d)
@@ -187,31 +196,20 @@ def _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r):
 
 
 @njit(**HELPER)
-def _det(th, p, d):
-    """``(det, det')`` at ``theta``: the determinant of the posture's two linear equations (``D(t)`` up to a unit).
-
-    On ``w = cis(alpha) = exp(-i theta)``, ``det = 2 Im(conj(p_b w - d_b)
-    (p_c w - d_c)) = A + Im(beta w)`` with ``beta = 2 (p_b conj(d_c) -
-    conj(d_b) p_c)``, so ``det' = -Re(beta w)`` and ``|det''| <= |beta|``.
-    """
-    w = complex(math.cos(th), -math.sin(th))
-    P0, P1 = p[0] * w - d[0], p[1] * w - d[1]
-    beta = 2.0 * (p[0] * d[1].conjugate() - d[0].conjugate() * p[1])
-    return 2.0 * (P0.real * P1.imag - P0.imag * P1.real), -(beta * w).real
-
-
-@njit(**HELPER)
 def _nonzero_near(th, r, p, d):
-    """Whether ``det`` is proven nonzero on ``[th - r, th + r]``.
+    """Whether ``det`` (:func:`_linear`) is proven nonzero on ``[th - r, th + r]``.
 
-    Taylor at ``th``: ``|det(x) - det(th)| <= |det'(th)| r + |beta| r**2 / 2``;
-    ``noise`` bounds the rounding of the computed ``det`` and ``det'``.
+    On ``w = exp(-i theta)``, ``det = A + Im(beta w)`` with ``beta = 2 (p_b
+    conj(d_c) - conj(d_b) p_c)``, so ``det' = -Re(beta w)``, ``|det''| <=
+    |beta|`` and, by Taylor at ``th``, ``|det(x) - det(th)| <= |det'(th)| r +
+    |beta| r**2 / 2``; ``noise`` bounds the rounding of the computed ``det``
+    and ``det'``.
     """
-    a0, a1, b0, b1 = abs(p[0]), abs(p[1]), abs(d[0]), abs(d[1])
-    beta = 2.0 * abs(p[0] * d[1].conjugate() - d[0].conjugate() * p[1])
-    noise = 64.0 * EPS * (a0 + b0) * (a1 + b1)
-    value, slope = _det(th, p, d)
-    return abs(value) > (abs(slope) + noise) * r + 0.5 * beta * r * r + noise
+    w, _, _, value = _linear(th, p, d)
+    beta = 2.0 * (p[0] * d[1].conjugate() - d[0].conjugate() * p[1])
+    slope = -(beta * w).real
+    noise = 64.0 * EPS * (abs(p[0]) + abs(d[0])) * (abs(p[1]) + abs(d[1]))
+    return abs(value) > (abs(slope) + noise) * r + 0.5 * abs(beta) * r * r + noise
 
 
 @njit(**HELPER)
@@ -338,7 +336,7 @@ def solve_kernel(
             # roots merged, a posture failed, the two linear equations were
             # (near-)dependent, or the count is odd (a finite ideal gives that only
             # at a double root, which the exact re-solve then confirms).
-            certain = tol <= COND
+            certain = tol <= _COND
             nr, flag = isolate_roots(
                 c, tol if certain else 1.0, tabs, points, subdivide, max_depth, store, roots, brackets, stack, Fg
             )
