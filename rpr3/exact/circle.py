@@ -90,8 +90,8 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
         P += minus**k * plus ** (n - k) * c
     P = P * (I if u == -1 else 1 + u)
     real = []
-    for c in P.all_coeffs():
-        re, im = sympy.sympify(c).as_real_imag()
+    for c in P.all_coeffs():  # sympy expressions already: nothing to convert
+        re, im = c.as_real_imag()
         if im != 0:  # cannot happen for self-inversive f; never round it away
             raise ArithmeticError("the Cayley transform is not real")
         real.append(re)
