@@ -72,8 +72,11 @@ def _residual(z, w, s, p, d):
 
 
 @njit(**HELPER)
-def _refine(z, w, s, p, d):
-    """Newton steps on ``|O_k - K|**2 = s_k**2`` in ``(Re z, Im z, alpha)``; returns ``(z, w, residual)``.
+def _refine(z, w, a, s, p, d):
+    """Newton steps on ``|O_k - K|**2 = s_k**2`` in ``(Re z, Im z, alpha)``; returns ``(z, w, alpha, residual)``.
+
+    ``w = cis(alpha)``, ``a = alpha`` in radians: it follows the steps, so
+    that no ``atan2`` is needed for it.
 
     A step is kept only if it lowers the residual: at a singular posture the
     Jacobian is singular and a full step would throw the point away.
@@ -100,8 +103,8 @@ def _refine(z, w, s, p, d):
         res2 = _residual(z2, w2, s, p, d)
         if not res2 < res:
             break
-        z, w, res = z2, w2, res2
-    return z, w, res
+        z, w, a, res = z2, w2, a - x2, res2
+    return z, w, a, res
 
 
 @njit(**HELPER)
@@ -118,14 +121,16 @@ def _linear(theta, p, d):
 
 @njit(**HELPER)
 def _postures(theta, s, p, d):
-    """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, res1, z2, w2, res2)``.
+    """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, a1, res1, z2, w2, a2, res2)``.
 
-    ``z = O_a - A``, ``w = cis(alpha)``.  ``|z + P_k|**2 - |z|**2 = s_k**2 -
+    ``z = O_a - A``, ``w = cis(alpha)``, ``a = alpha`` in radians (``-theta``
+    unless refined).  ``|z + P_k|**2 - |z|**2 = s_k**2 -
     s_a**2`` are two real linear equations in ``z``; normally one solution.
     When they are dependent (``D(t) = 0``: ``cisbar_alpha`` does not separate)
     the line they share meets ``|z| = s_a`` in up to two postures.
     """
     w, P0, P1, det = _linear(theta, p, d)
+    a = -theta
     n0, n1 = _norm2(P0), _norm2(P1)
     r0 = s[1] * s[1] - s[0] * s[0] - n0
     r1 = s[2] * s[2] - s[0] * s[0] - n1
@@ -133,21 +138,21 @@ def _postures(theta, s, p, d):
         z = complex(r0 * P1.imag - r1 * P0.imag, r1 * P0.real - r0 * P1.real) / det
         res = _residual(z, w, s, p, d)
         if not res <= _CRAMER_OK:
-            z, w, res = _refine(z, w, s, p, d)
-        return 1, False, z, w, res, z, w, res
+            z, w, a, res = _refine(z, w, a, s, p, d)
+        return 1, False, z, w, a, res, z, w, a, res
     P, r = (P0, r0) if abs(P0) >= abs(P1) else (P1, r1)
     if abs(P) == 0.0:
-        return 0, True, 0j, w, math.inf, 0j, w, math.inf
+        return 0, True, 0j, w, a, math.inf, 0j, w, a, math.inf
     foot = (r / (2.0 * _norm2(P))) * P  # nearest point of the line Re(conj(z) P) = r / 2
     reach = s[0] * s[0] - _norm2(foot)
     if reach < -1e-9 * s[0] * s[0]:
-        return 0, True, 0j, w, math.inf, 0j, w, math.inf
+        return 0, True, 0j, w, a, math.inf, 0j, w, a, math.inf
     along = 1j * P / abs(P) * math.sqrt(max(reach, 0.0))
-    za, wa, ra = _refine(foot + along, w, s, p, d)
+    za, wa, aa, ra = _refine(foot + along, w, a, s, p, d)
     if reach <= 0.0:
-        return 1, True, za, wa, ra, za, wa, ra
-    zb, wb, rb = _refine(foot - along, w, s, p, d)
-    return 2, True, za, wa, ra, zb, wb, rb
+        return 1, True, za, wa, aa, ra, za, wa, aa, ra
+    zb, wb, ab, rb = _refine(foot - along, w, a, s, p, d)
+    return 2, True, za, wa, aa, ra, zb, wb, ab, rb
 
 
 @njit(
@@ -159,7 +164,7 @@ def _postures(theta, s, p, d):
 def _seen(a, z, keep_a, keep_z, m, scale):
     # An explicit loop: numba compiles no generator inside any().
     for j in range(m):  # noqa: SIM110
-        if abs(keep_a[j] - a) < 1e-6 and abs(keep_z[j] - z) < 1e-8 * scale:
+        if abs(keep_a[j] - a) < 1e-6 and _norm2(keep_z[j] - z) < (1e-8 * scale) ** 2:
             return True
     return False
 
@@ -176,14 +181,15 @@ def _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r):
     failed = False
     m = 0
     for k in range(nr):
-        found, dependent, z1, w1, r1, z2, w2, r2 = _postures(roots[k], s, p, d)
+        found, dependent, z1, w1, a1, r1, z2, w2, a2, r2 = _postures(roots[k], s, p, d)
         failed = failed or dependent
         for q in range(found):
-            z, w, res = (z1, w1, r1) if q == 0 else (z2, w2, r2)
+            z, w, a, res = (z1, w1, a1, r1) if q == 0 else (z2, w2, a2, r2)
             if not res <= _POSTURE_OK or m == MAX_ROOTS:
                 failed = True
                 continue
-            a = math.degrees(math.atan2(w.imag, w.real))
+            # alpha in (-180, 180], as atan2 would give it (the roots are in [0, 2 pi)).
+            a = math.degrees(a + 2.0 * math.pi if a <= -math.pi else a - 2.0 * math.pi if a > math.pi else a)
             if _seen(a, z, keep_a, keep_z, m, s[0]):
                 continue  # the dependent branch met a posture twice
             j = m - 1  # insertion by alpha

@@ -31,8 +31,17 @@ from numba import njit, types
 
 __all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK", "derivatives", "bracketed_zero", "isolate_roots", "dedupe_roots"]
 
-#: Options of the helper functions, called from compiled code only: no Python or C wrapper to build.
-HELPER: dict[str, Any] = {"cache": True, "error_model": "numpy", "no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+#: Options of the helper functions, called from compiled code only: no Python or C wrapper to build,
+#: and no reference counting (``_nrt``): a helper neither allocates nor keeps an array, and
+#: otherwise each call increments and decrements the count of every array argument, atomic
+#: operations that took about a tenth of the kernel's time.
+HELPER: dict[str, Any] = {
+    "cache": True,
+    "error_model": "numpy",
+    "no_cpython_wrapper": True,
+    "no_cfunc_wrapper": True,
+    "_nrt": False,
+}
 # Explicit signatures for the helpers called with literal integers: without one, numba
 # compiles a specialisation per literal (``_dot`` four times, ``_local`` four times).
 _f64, _i64, _vec = types.float64, types.int64, types.float64[::1]
@@ -298,7 +307,10 @@ def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, bra
     them.
     """
     M = points.shape[0] - 1
-    R1, R2, R3 = math.hypot(c[1], c[2]), math.hypot(c[3], c[4]), math.hypot(c[5], c[6])
+    # Unit amplitude: no overflow to guard against, so no (slow) hypot.
+    R1 = math.sqrt(c[1] * c[1] + c[2] * c[2])
+    R2 = math.sqrt(c[3] * c[3] + c[4] * c[4])
+    R3 = math.sqrt(c[5] * c[5] + c[6] * c[6])
     B2 = R1 + 4.0 * R2 + 9.0 * R3
     B3 = R1 + 8.0 * R2 + 27.0 * R3
     B4 = R1 + 16.0 * R2 + 81.0 * R3
