@@ -8,10 +8,10 @@ python-flint ball arithmetic (:mod:`rpr3.exact.roots`):
 * the distinct roots of ``E`` in disjoint balls, each with its exact
   multiplicity; ``singular`` means multiplicity > 1, an exact property of the
   ideal, unchanged when the design is scaled;
-* which roots lie on the unit circle, by proof: they, and only they, are the
-  real postures, so the number of postures equals the exact count
-  (:func:`rpr3.exact.roots.circle_root_count`, which the proof is checked
-  against);
+* which roots lie on the unit circle, by proof (the real roots of the
+  rational Cayley form): they, and only they, are the real postures, so the
+  number of postures is the exact count of
+  :func:`rpr3.exact.roots.circle_root_count` by construction;
 * the angles and platform joints, as balls from ``h_x(t)``; the precision
   doubles until each printed float is the correctly rounded value of the
   exact one (up to :data:`rpr3.exact.roots.MAX_PREC` bits; past it the

@@ -1,25 +1,23 @@
-"""Certified roots of a polynomial over Q(i): enclosures, exact multiplicities, the unit circle.
+"""Certified roots of a self-inversive polynomial over Q(i): enclosures, exact multiplicities, the unit circle.
 
-Three facts are decided here, none by comparing a float with a tolerance:
+A self-inversive ``E`` (``E* = u E``) of degree ``n`` has a real Cayley
+form: ``P(tau) = c (tau + i)**n E((tau - i) / (tau + i))`` has rational
+coefficients (:func:`cayley_real_form`), and ``t = (tau - i) / (tau + i)``
+maps the real line onto the unit circle minus ``t = 1``, whose roots are the
+``m = n - deg P`` lost to the degree drop.  Three facts are then decided,
+none by comparing a float with a tolerance:
 
-* **Multiplicity**, exactly: Yun's square-free factorisation over Q(i)
-  (:meth:`~rpr3.exact.gausspoly.GaussPoly.squarefree_factors`) splits ``E``
-  into coprime square-free factors ``F_k``; a root of ``F_k`` has multiplicity
-  ``k``.
-* **Where each root is**: python-flint's ``acb_poly.roots`` isolates the
-  roots of each ``F_k`` in disjoint complex balls, from coefficient balls that
-  contain the exact Gaussian rationals (Arb's inclusion principle makes the
-  enclosures valid for the exact polynomial).  The working precision doubles
-  until every ball is isolated and the balls of all factors are pairwise
-  disjoint.
-* **On the unit circle or not**, by proof: the roots of a self-inversive ``E``
-  (``E* = u E``) are permuted, with their multiplicities, by inversion in the
-  circle ``sigma(z) = 1/conj(z)``.  With all roots in disjoint balls ``B_j``,
-  a root is fixed by ``sigma`` (on the circle) when ``sigma(B_j)`` meets no
-  ball but ``B_j``, and is not when ``sigma(B_j)`` misses ``B_j``.  The
-  number of circle roots is cross-checked against the Cayley-map count of
-  :func:`circle_root_count`, an independent certificate (real roots of a
-  rational polynomial, certified real by Arb).
+* **Multiplicity**, exactly: FLINT's square-free factorisation of ``P`` over
+  Z; a Moebius map keeps multiplicities.
+* **Where each root is**: Arb isolates the roots of each square-free factor
+  in disjoint balls to the working precision (``fmpz_poly.complex_roots``),
+  and ``t`` follows in ball arithmetic; the precision doubles until the balls
+  of ``t`` are pairwise disjoint.
+* **On the unit circle or not**, by proof: ``t`` is on the circle exactly
+  when ``tau`` is real, and Arb returns the real roots of a rational
+  polynomial with an imaginary part of exactly zero (isolated on the real
+  line), the others with balls off it.  :func:`circle_root_count` counts them
+  without computing the roots of ``E`` (:mod:`rpr3.exact.counting`).
 
 Examples
 --------
@@ -52,7 +50,6 @@ __all__ = [
     "CertifiedRoot",
     "certified_roots",
     "self_inversive_unit",
-    "is_squarefree_mod_p",
     "to_acb_poly",
     "midpoint",
     "cayley_real_form",
@@ -88,19 +85,15 @@ class CertifiedRoot:
         An enclosure that contains this root and no other root.
     multiplicity : int
         Exact multiplicity (from the square-free factorisation).
-    on_circle : bool or None
-        Proven ``|z| = 1`` (``True``) or ``|z| != 1`` (``False``); ``None``
-        when the polynomial is not self-inversive and nothing was asked.
-    factor : int
-        Index of the square-free factor the root belongs to.
+    on_circle : bool
+        Proven ``|z| = 1`` (``True``) or ``|z| != 1`` (``False``).
     exact : tuple of fmpq, or None
-        ``(re, im)`` of the root when it is a Gaussian rational (a linear factor).
+        ``(re, im)`` of the root when it is known exactly (``t = 1``).
     """
 
     ball: acb
     multiplicity: int
-    on_circle: bool | None
-    factor: int
+    on_circle: bool
     exact: tuple[fmpq, fmpq] | None = None
 
     @property
@@ -154,30 +147,12 @@ def _mod_p(f: GaussPoly) -> nmod_poly | None:
     return fp if fp.degree() == f.degree() else None
 
 
-def is_squarefree_mod_p(f: GaussPoly) -> bool:
-    """A proof that ``f`` is square-free over Q(i), when it answers ``True``.
-
-    ``f`` is mapped to ``F_p[t]`` with ``i -> r``, ``r**2 = -1 mod p``.  If
-    the degree is kept and ``gcd(f_p, f_p') = 1`` then ``Res(f, f')`` is not
-    divisible by the prime above ``p``, so it is nonzero and ``f`` is
-    square-free.  ``False`` proves nothing (an unlucky prime or a multiple
-    root); the caller then factors over Q(i).
-
-    Examples
-    --------
-    >>> t = GaussPoly.gen()
-    >>> is_squarefree_mod_p(t * t + 1), is_squarefree_mod_p((t - 1) * (t - 1))
-    (True, False)
-    """
-    fp = _mod_p(f)
-    return fp is not None and fp.gcd(fp.derivative()).degree() == 0
-
-
 def are_coprime_mod_p(f: GaussPoly, g: GaussPoly) -> bool:
     """A proof that ``f`` and ``g`` have no common root, when it answers ``True``.
 
-    As :func:`is_squarefree_mod_p`: with both degrees kept modulo ``p``,
-    ``gcd(f_p, g_p) = 1`` makes ``Res(f, g)`` nonzero.  ``False`` proves
+    ``f`` and ``g`` are mapped to ``F_p[t]`` with ``i -> r``, ``r**2 = -1
+    mod p``; with both degrees kept, ``gcd(f_p, g_p) = 1`` makes ``Res(f,
+    g)`` prime to the prime above ``p``, hence nonzero.  ``False`` proves
     nothing; the caller then takes the gcd over Q(i).
 
     Examples
@@ -203,141 +178,64 @@ def to_acb_poly(f: GaussPoly) -> acb_poly:
     return acb_poly([qi_to_acb(c) for c in f.coeffs()])
 
 
-def _isolate(factors: list[tuple[GaussPoly, int]]) -> list[tuple[acb, int, int, tuple[fmpq, fmpq] | None]]:
-    """Root balls of every factor at the current ``ctx.prec``, or raise ValueError."""
-    out: list[tuple[acb, int, int, tuple[fmpq, fmpq] | None]] = []
-    for index, (F, k) in enumerate(factors):
-        if F.degree() == 1:
-            # A monic linear factor's root is the Gaussian rational -c0, known exactly.
-            a0, b0 = F.coeff(0)
-            out.append((acb(arb(-a0), arb(-b0)), k, index, (-a0, -b0)))
-            continue
-        poly = to_acb_poly(F)
-        try:
-            # Arb's own refinement, in C, when it reaches the tolerance at this precision ...
-            refined = poly.roots(tol=arb(2) ** (16 - ctx.prec), maxprec=ctx.prec)
-        except ValueError:
-            # ... else isolation (maxprec lets Arb iterate longer on hard clusters) and Krawczyk.
-            slope = poly.derivative()
-            refined = [_newton(poly, slope, z) for z in poly.roots(maxprec=8 * ctx.prec)]
-        out.extend((z, k, index, None) for z in refined)
-    for i, (z, *_) in enumerate(out):
-        for w, *_ in out[i + 1 :]:
-            if z.overlaps(w):
-                raise ValueError("root balls of different factors overlap")
-    return out
+def _disjoint(balls: list[acb]) -> bool:
+    return not any(z.overlaps(w) for i, z in enumerate(balls) for w in balls[i + 1 :])
 
 
-def _newton(f: acb_poly, df: acb_poly, ball: acb) -> acb:
-    """Shrink an isolating ``ball`` of a simple root to about the working precision, with proof.
+def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRoot]:
+    """All distinct roots of the self-inversive ``f`` in disjoint balls, exact multiplicities, circle by proof.
 
-    Plain Newton steps on the midpoint give an approximation ``m``; a small
-    box ``B`` around it is then checked with the Krawczyk operator
-    ``K = m - f(m)/c + (1 - f'(B)/c)(B - m)``, ``c = f'(m)``: if ``K`` lies
-    in the interior of ``B``, then ``B`` holds exactly one root (Krawczyk's
-    theorem; ``f(z) - f(m)`` is ``(z - m)`` times the mean of ``f'`` on the
-    segment, which lies in the convex box ``f'(B)``).  As ``B`` sits inside
-    the isolating ``ball``, that root is ours, and ``K`` encloses it.  If the
-    check fails the isolating ball is returned unchanged (still correct).
-    """
-    m = ball.mid()
-    for _ in range(2 * ctx.prec):
-        slope = df(m)
-        if slope.contains(0):
-            return ball
-        nxt = (m - f(m) / slope).mid()
-        if not ball.contains(nxt):
-            return ball
-        done = (nxt - m).abs_upper() <= arb(2) ** (8 - ctx.prec) * (1 + m.abs_upper())
-        m = nxt
-        if done:
-            break
-    c = df(m)
-    radius = 4 * (f(m) / c).abs_upper() + arb(2) ** (4 - ctx.prec) * (1 + m.abs_upper())
-    for _ in range(8):
-        box = m + acb(arb(0, radius), arb(0, radius))
-        if not ball.contains(box):
-            return ball
-        k = m - f(m) / c + (1 - df(box) / c) * (box - m)
-        if box.contains_interior(k):
-            return k
-        radius *= 4
-    return ball
-
-
-def _circle_flags(balls: list[acb]) -> list[bool] | None:
-    """The sigma-test above for every ball, or ``None`` if some ball is undecided."""
-    flags = []
-    for j, z in enumerate(balls):
-        if z.contains(0):
-            return None
-        image = 1 / z.conjugate()
-        hits = [k for k, w in enumerate(balls) if image.overlaps(w)]
-        if hits == [j]:
-            flags.append(True)
-        elif j not in hits:
-            flags.append(False)
-        else:
-            return None
-    return flags
-
-
-def certified_roots(f: GaussPoly, *, circle: bool = True, prec: int = START_PREC) -> list[CertifiedRoot]:
-    """All distinct roots of ``f`` in disjoint balls, with exact multiplicities.
+    The roots come from the Cayley form ``P`` of :func:`cayley_real_form`,
+    a polynomial over Q: FLINT factors it square-free over Z (exact
+    multiplicities) and Arb isolates the roots of each factor to ``prec``
+    bits (``fmpz_poly.complex_roots``), returning the real ones with an
+    imaginary part of exactly zero.  Each root ``tau`` maps back to ``t =
+    (tau - i) / (tau + i)`` in ball arithmetic, and ``t`` is on the unit
+    circle exactly when ``tau`` is real; the ``m`` roots lost to the degree
+    drop are ``t = 1``.  The precision doubles until the balls of ``t`` are
+    pairwise disjoint.
 
     Parameters
     ----------
     f : GaussPoly
-        Nonzero, over Q(i).
-    circle : bool
-        Also decide, by proof, which roots lie on the unit circle; ``f`` must
-        then be self-inversive (``f* = u f``).
+        Nonzero and self-inversive (``f* = u f``) over Q(i).
     prec : int
         Starting precision in bits (doubles until everything is decided).
 
     Raises
     ------
+    ValueError
+        If ``f`` is zero or not self-inversive.
     CertificationError
-        If the precision cap :data:`MAX_PREC` is reached first, or if the
-        circle count disagrees with :func:`circle_root_count` (never seen; it
-        would be a bug, reported rather than hidden).
+        If the precision cap :data:`MAX_PREC` is reached first.
 
     Examples
     --------
     >>> t = GaussPoly.gen()
     >>> f = (t - 1) * (t - 1) * (t - 2) * (t - GaussPoly.const("1/2"))
     >>> [(round(r.value.real, 6), r.multiplicity, r.on_circle) for r in certified_roots(f)]
-    [(0.5, 1, False), (2.0, 1, False), (1.0, 2, True)]
+    [(1.0, 2, True), (0.5, 1, False), (2.0, 1, False)]
+    >>> [(r.multiplicity, r.on_circle) for r in certified_roots(t * t * t - 1)]
+    [(1, True), (1, True), (1, True)]
     """
     if f.is_zero():
         raise ValueError("the zero polynomial has no isolated roots")
-    factors = [(f.monic(), 1)] if is_squarefree_mod_p(f) else f.squarefree_factors()
-    if circle and self_inversive_unit(f) is None:
-        raise ValueError("the circle test needs a self-inversive polynomial")
-    expected = circle_root_count(f) if circle else None
+    P, m = cayley_real_form(f)
+    numer = P.numer()
     saved = ctx.prec
     try:
         p = prec
         while p <= MAX_PREC:
             ctx.prec = p
-            try:
-                isolated = _isolate(factors)
-            except ValueError:
-                p *= 2
-                continue
-            balls = [z for z, *_ in isolated]
-            flags: list[bool | None] = [None] * len(balls)
-            if circle:
-                proven = _circle_flags(balls)
-                if proven is None:
-                    p *= 2
-                    continue
-                if sum(proven) != expected:
-                    raise CertificationError(
-                        f"{sum(proven)} roots proven on the unit circle, but the Cayley count is {expected}"
-                    )
-                flags = list(proven)
-            return [CertifiedRoot(z, k, flag, index, exact) for (z, k, index, exact), flag in zip(isolated, flags)]
+            i = acb(0, 1)
+            roots = [CertifiedRoot(acb(1), m, True, (fmpq(1), fmpq(0)))] if m else []
+            if numer.degree() > 0:
+                # python-flint's stub says ``list[acb]``; complex_roots returns (root, multiplicity) pairs.
+                for tau, k in cast("list[tuple[acb, int]]", numer.complex_roots()):
+                    roots.append(CertifiedRoot((tau - i) / (tau + i), k, tau.imag.is_zero()))
+            if _disjoint([r.ball for r in roots]):
+                return roots
+            p *= 2
         raise CertificationError(f"roots not isolated below {MAX_PREC} bits of precision")
     finally:
         ctx.prec = saved
