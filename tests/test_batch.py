@@ -15,7 +15,7 @@ from rpr3.numeric.batch import (CONTINUUM, GRID, MAX_POSTURES, _safe_cells, coun
 from rpr3.exact.counting import count_real_postures, exact_count
 from rpr3.core.designs import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
                           SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
 from rpr3.exact.postures import solve
 from rpr3.exact.sextic import exact_sextic_parts
 from flint import fmpq
@@ -173,6 +173,31 @@ def test_continuum_is_reported_not_counted() -> None:
     assert sol.count.tolist() == [CONTINUUM, exact_count([5, 6, 5], TRANSLATION_GEOMETRY)]
     assert sol.continuum.tolist() == [True, False] and sol.resolved[0]
     assert np.array_equal(count_batch(legs, TRANSLATION_GEOMETRY), sol.count)
+
+
+#: Directly congruent designs: the platform is the base translated, or turned by -90 degrees and translated.
+CONGRUENT = [TRANSLATION_GEOMETRY, Geometry(0, 6, "2+3*I", "1+I", "1+7*I", "-2+3*I")]
+
+
+@pytest.mark.parametrize("geometry", CONGRUENT)
+def test_congruent_designs_are_counted_by_the_kernel(geometry) -> None:
+    """The double root of S that every congruent design has is divided out: rows are not all re-solved.
+
+    Before, every row was flagged (about 1 ms each in the exact re-solve).  Counts are checked against
+    :func:`exact_count` on every flagged row and on a sample of the others; equal legs are a continuum.
+    """
+    rng = np.random.default_rng(5)
+    legs = np.vstack([rng.uniform(1, 12, (3000, 3)), [[5, 5, 5], [5, 5, 5.0000000000001], [7, 7, 7]]])
+    kernel, flagged = count_batch_resolved(legs, geometry, exact=False)
+    assert flagged.sum() <= 10 and flagged[-3] and flagged[-1]
+    exact = count_batch(legs, geometry)
+    rows = np.concatenate([np.flatnonzero(flagged), rng.choice(len(legs) - 3, 150, replace=False)])
+    for i in rows:
+        e = exact_count([float(x) for x in legs[i]], geometry)
+        assert exact[i] == (CONTINUUM if e is None else e)
+    assert np.array_equal(kernel[~flagged], exact[~flagged])
+    assert exact[-3:].tolist() == [CONTINUUM, 4, CONTINUUM]
+    assert np.array_equal(solve_batch(legs, geometry).count, exact)
 
 
 def test_out_buffers_are_reused_and_checked() -> None:

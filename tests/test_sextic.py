@@ -3,16 +3,20 @@ from __future__ import annotations
 
 import numpy as np
 import sympy
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 from sympy import QQ_I, Poly
 
 from geometry_strategies import geometry_and_legs
 from rpr3.exact.groebner import reduced_basis
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from rpr3.core.numbers import QI
+from rpr3.exact.gausspoly import GaussPoly, gaussian_parts
 from rpr3.core.ideal import VARIABLES, position_ideal
 from rpr3.exact.selfinversive import self_inversive_factor
-from rpr3.exact.sextic import LEG_MONOMIALS, leading_coefficient, sextic_parts, sextic_tensor, unimodular_factor
+from rpr3.exact.sextic import (LEG_MONOMIALS, congruence_rotation, leading_coefficient, sextic_parts, sextic_tensor,
+                               unimodular_factor)
 
 T = VARIABLES[-1]
 
@@ -47,3 +51,33 @@ def test_tensor_gives_the_numeric_coefficients() -> None:
     mono = np.array([np.prod(u ** np.array(e)) for e in LEG_MONOMIALS])
     exact = [complex(float(a), float(b)) for a, b in sextic_parts(GENERAL_LEGS, GENERAL_GEOMETRY).sextic.coeffs()]
     assert np.allclose(mono @ T6, exact, rtol=1e-12)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.tuples(*(st.integers(-9, 9) for _ in range(4))), st.tuples(st.integers(-4, 4), st.integers(-4, 4)),
+       st.tuples(st.integers(-3, 3), st.integers(1, 3)), st.tuples(*(st.integers(1, 9) for _ in range(3))))
+def test_congruent_designs_have_the_double_root_t0(base, shift, turn, legs) -> None:
+    """Base ``A, B, C``, platform = base turned by ``w0`` (a rational point of the circle) and shifted.
+
+    ``(t - t0)**2`` divides ``S`` exactly for any legs (``t0 = conj(w0)``), and the reduced tensor gives
+    the coefficients of ``t0 S / (t - t0)**2``.
+    """
+    A, B, C = QI(0), QI(base[0], base[1]), QI(base[2], base[3])
+    assume(B != 0 and C != 0 and B != C)
+    p, q = turn
+    w0 = QI(p * p - q * q, 2 * p * q) / (p * p + q * q)
+    offset = QI(*shift)
+    geometry = Geometry(A, B, C, *(k * w0.conjugate() + offset for k in (A, B, C)))
+    t0 = congruence_rotation(geometry)
+    assert t0 == w0.conjugate()
+    S = sextic_parts(legs, geometry).sextic
+    factor = (GaussPoly.gen() - GaussPoly.const(t0)) * (GaussPoly.gen() - GaussPoly.const(t0))
+    quotient, remainder = S.divrem(factor)
+    assert remainder.is_zero()
+    u = np.array([float(s) ** 2 for s in legs])
+    mono = np.array([np.prod(u ** np.array(e)) for e in LEG_MONOMIALS])
+    expected = [complex(float(a), float(b)) for a, b in quotient.scale(*gaussian_parts(t0)).coeffs()]
+    assert np.allclose(mono @ sextic_tensor(geometry, reduced=True), expected, rtol=1e-12, atol=1e-9)
+    # A platform similar but not congruent to the base has no such root on the circle.
+    scaled = Geometry(A, B, C, *(2 * k * w0.conjugate() + offset for k in (A, B, C)))
+    assert congruence_rotation(scaled) is None

@@ -61,6 +61,7 @@ __all__ = [
     "leading_coefficient",
     "unimodular_factor",
     "sextic_tensor",
+    "congruence_rotation",
     "LEG_MONOMIALS",
 ]
 
@@ -214,6 +215,32 @@ def unimodular_factor(geometry: Geometry) -> QI:
     return L / L.conjugate()
 
 
+def congruence_rotation(geometry: Geometry) -> QI | None:
+    """``t0`` with ``S = (t - t0)**2 S~`` for all legs, when the platform is directly congruent to the base.
+
+    Directly congruent: turned by ``w0 = conj(t0)``, ``|w0| = 1``, the
+    platform is the base translated (``p_k w0 = d_k``, ``k = b, c``).  At
+    that orientation every leg is ``|O_a - A|``: the postures there form a
+    circle when ``s_a = s_b = s_c`` and there are none otherwise, yet
+    ``t0`` is a double root of ``S`` (and of ``D``) whatever the legs.
+    ``None`` for every other geometry.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> congruence_rotation(TRANSLATION_GEOMETRY), congruence_rotation(PAPER_GEOMETRY)
+    (QI('1'), None)
+    >>> S = sextic_parts([3, 4, 6], TRANSLATION_GEOMETRY).sextic
+    >>> S.rem((GaussPoly.gen() - 1) * (GaussPoly.gen() - 1)).is_zero()
+    True
+    """
+    w0 = geometry.d_ab / geometry.p_ab
+    if w0 * geometry.p_ac != geometry.d_ac or w0.abs2() != 1:
+        return None
+    return w0.conjugate()
+
+
 #: Exponents of ``(s_a**2, s_b**2, s_c**2)`` in the monomials of :func:`sextic_tensor`.
 LEG_MONOMIALS: tuple[tuple[int, int, int], ...] = tuple(
     (i, j, k) for i in range(3) for j in range(3) for k in range(3) if i + j + k <= 2
@@ -221,12 +248,21 @@ LEG_MONOMIALS: tuple[tuple[int, int, int], ...] = tuple(
 
 
 @lru_cache(maxsize=32)
-def sextic_tensor(geometry: Geometry) -> np.ndarray:
+def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
     """Complex coefficients of ``S`` as a polynomial in ``t`` and the squared legs.
+
+    Parameters
+    ----------
+    geometry : Geometry
+    reduced : bool
+        For a directly congruent design (:func:`congruence_rotation`),
+        the coefficients of ``t0 S / (t - t0)**2`` instead, of degree four
+        and, like ``S``, equal to their own conjugate reciprocal; the
+        division is exact, before rounding.  Other designs: ``S`` either way.
 
     Returns
     -------
-    numpy.ndarray, complex, shape ``(len(LEG_MONOMIALS), 7)``
+    numpy.ndarray, complex, shape ``(len(LEG_MONOMIALS), 7)`` (or ``5``, reduced)
         Entry ``[m, k]`` is the coefficient of ``t**k`` times the leg monomial
         ``LEG_MONOMIALS[m]``, so that the coefficients of ``S`` for legs
         ``(s_a, s_b, s_c)`` are ``monomials @ tensor``.
@@ -251,7 +287,14 @@ def sextic_tensor(geometry: Geometry) -> np.ndarray:
     d = tuple(qi_to_sympy(z) for z in (g.d_ab, g.d_ac))
     S = _parts(t, p, d, tuple(sympy.conjugate(z) for z in p), tuple(sympy.conjugate(z) for z in d), ua, ub, uc)[0]
     poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
-    out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
+    t0 = congruence_rotation(geometry) if reduced else None
+    if t0 is not None:
+        root = qi_to_sympy(t0)
+        quotient, remainder = sympy.div(poly, sympy.Poly((t - root) ** 2, t, ua, ub, uc))
+        if not remainder.is_zero:  # cannot happen (see congruence_rotation); never round it away
+            raise ArithmeticError("S is not divisible by (t - t0)**2")
+        poly = quotient * root
+    out = np.zeros((len(LEG_MONOMIALS), poly.degree(t) + 1), dtype=complex)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
     for (k, *legs), coeff in poly.terms():
         out[row[tuple(legs)], k] = complex(coeff)

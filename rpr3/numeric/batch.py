@@ -51,6 +51,11 @@ the triple.  **Solving** (:func:`solve_batch`) polishes every root and
 computes its posture; it flags a triple also when two roots closer than
 ``2e-6`` merged into one, a root of ``F`` has no posture, or the two linear
 equations for the posture are (nearly) dependent.
+For a design whose platform is directly congruent to its base
+(:func:`rpr3.exact.sextic.congruence_rotation`), ``S`` has the double root
+``t0`` whatever the legs, and no posture there unless the three legs are
+equal (then a circle of them).  The kernel works on ``t0 S / (t - t0)**2``
+instead (degree two in ``theta``), and triples of equal legs are flagged.
 **Flagged rows are re-solved exactly** by
 :func:`rpr3.exact.counting.exact_count` on the rational value of the legs'
 decimals (``repr``), so every count returned is exact, and a continuum of
@@ -82,7 +87,7 @@ import numpy as np
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
 from ..exact.counting import exact_count
-from ..exact.sextic import LEG_MONOMIALS, sextic_tensor
+from ..exact.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from .kernel import solve_kernel
 
 __all__ = [
@@ -129,16 +134,20 @@ class _Model:
     d: np.ndarray  # (2,) complex: d_b, d_c
     base: np.ndarray  # (3,) complex: A, B, C
     safe: np.ndarray  # (GRID,) bool: D proven nonzero on the grid cell (no check there when counting)
+    congruent: bool  # trig is of t0 S / (t - t0)**2 (congruence_rotation): equal legs are a continuum
 
 
 @lru_cache(maxsize=16)
 def _model(geometry: Geometry) -> _Model:
-    e = sextic_tensor(geometry)  # coefficients of t**0..t**6
-    trig = np.empty((e.shape[0], 7))
-    trig[:, 0] = e[:, 3].real  # t**-3 S(t) on |t| = 1, e_{3-m} = conj(e_{3+m})
-    for m in (1, 2, 3):
-        trig[:, 2 * m - 1] = 2 * e[:, 3 + m].real
-        trig[:, 2 * m] = -2 * e[:, 3 + m].imag
+    # Coefficients of t**0..t**6 of S, or of t**0..t**4 of t0 S / (t - t0)**2 for a congruent
+    # design (whose double root t0 is no posture unless the legs are equal: see _run).
+    e = sextic_tensor(geometry, reduced=True)
+    half = (e.shape[1] - 1) // 2
+    trig = np.zeros((e.shape[0], 7))
+    trig[:, 0] = e[:, half].real  # t**-half e(t) on |t| = 1, e_{half-m} = conj(e_{half+m})
+    for m in range(1, half + 1):
+        trig[:, 2 * m - 1] = 2 * e[:, half + m].real
+        trig[:, 2 * m] = -2 * e[:, half + m].imag
     factors = [[v for v, k in enumerate(exps) for _ in range(k)] + [3, 3] for exps in LEG_MONOMIALS]
     return _Model(
         trig=trig,
@@ -148,6 +157,7 @@ def _model(geometry: Geometry) -> _Model:
         d=np.array([gaussian_to_complex(geometry.d_ab), gaussian_to_complex(geometry.d_ac)]),
         base=np.array([gaussian_to_complex(k) for k in geometry.base]),
         safe=_safe_cells(geometry, grid_tables(GRID)[0]),
+        congruent=congruence_rotation(geometry) is not None,
     )
 
 
@@ -364,6 +374,9 @@ def _run(
         bounds = np.linspace(0, n, slices + 1).astype(int)
         with ThreadPoolExecutor(threads) as pool:
             list(pool.map(run_rows, [slice(lo, hi) for lo, hi in pairwise(bounds)]))
+    if model.congruent:
+        # The kernel saw S without its double root t0, where equal legs give a circle of postures.
+        out.resolved |= (arr[:, 0] == arr[:, 1]) & (arr[:, 1] == arr[:, 2])
     if exact:
         resolve_flagged(arr, out.count, out.resolved, geometry)
     np.equal(out.count, CONTINUUM, out=out.continuum)
