@@ -26,17 +26,18 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from fractions import Fraction
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
+import bench_batch
 import flint
 import mpmath
+import routes
 import sympy
 import sympy.external.gmpy
 
-import bench_batch
-import routes
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, TEN_DIGIT_LEGS
 from rpr3.core.geometry import GSR_GEOMETRY, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, parse_legs
 from rpr3.core.ideal import VARIABLES, position_ideal
@@ -157,10 +158,11 @@ def basis_table(singular: Singular, cases: list[str], rounds: int, target: float
             "flint": routes.flint_normal(routes.flint_basis(vec)),
         }
         timed = [
-            Timed("rpr3", local(lambda: shape_basis_of(parsed, geometry)), target),
+            Timed("rpr3", local(lambda parsed=parsed, geometry=geometry: shape_basis_of(parsed, geometry)), target),
             Timed("rpr3 -> sympy", local(shape.groebner), target),
-            Timed("sympy", local(lambda: sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I)), target),
-            Timed("flint", local(lambda: routes.flint_basis(vec)), target),
+            Timed("sympy", local(lambda exprs=exprs: sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I)),
+                  target),
+            Timed("flint", local(lambda vec=vec: routes.flint_basis(vec)), target),
         ]
         normals["sympy"] = routes.sympy_normal(sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I))
         if singular.proc:
@@ -184,9 +186,9 @@ def solve_table(rounds: int, target: float) -> list[dict]:
         legs, geometry = CASES[case]
         ideal = position_ideal(legs, geometry)
         exprs = ideal.exprs()
-        timed = [Timed("rpr3.solve", local(lambda: rpr3.solve(legs, geometry)), target),
-                 Timed("sympy groebner", local(lambda: sympy.groebner(exprs, *VARIABLES, order="lex",
-                                                                       domain=sympy.QQ_I)), target)]
+        timed = [Timed("rpr3.solve", local(lambda legs=legs, geometry=geometry: rpr3.solve(legs, geometry)), target),
+                 Timed("sympy groebner", local(lambda exprs=exprs: sympy.groebner(exprs, *VARIABLES, order="lex",
+                                                                                  domain=sympy.QQ_I)), target)]
         interleave(timed, rounds)
         rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}})
     return rows

@@ -22,9 +22,10 @@ dropped and ``I`` read as ``i``.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from fractions import Fraction
 from math import lcm
-from typing import Any, Iterable
+from typing import Any
 
 from rpr3.core.ideal import VARIABLE_NAMES, PositionIdeal
 
@@ -92,7 +93,8 @@ def sympy_normal(basis: Any) -> Normal:
     polys = []
     for p in basis.polys:
         polys.append({e: (Fraction(int(c.x.numerator), int(c.x.denominator)),
-                          Fraction(int(c.y.numerator), int(c.y.denominator))) for e, c in p.as_dict(native=True).items()})
+                          Fraction(int(c.y.numerator), int(c.y.denominator)))
+                      for e, c in p.as_dict(native=True).items()})
     return normal_form(polys)
 
 

@@ -386,10 +386,7 @@ def _analyse(d: _Design) -> tuple[list[_Exact], dict[str, _System]] | None:
     try:
         postures = _finite_postures(systems["w"])
         sw = systems["w"]
-        if sw.det.is_zero:
-            mult_inf = None
-        else:
-            mult_inf = _NOMINAL_DEGREE - sw.resultant.degree()
+        mult_inf = None if sw.det.is_zero else _NOMINAL_DEGREE - sw.resultant.degree()
         v_root = _cpoly([Fraction(1), Fraction(0)])
         zero = Rational(0)
         postures += _solve_at_root(systems["v"], "v", v_root, (zero, zero), mult_inf)
@@ -456,10 +453,7 @@ def _numeric(ex: _Exact, sys: _System, d: _Design) -> ReferencePosture:
         ok = oa + mpmath.mpc(_mpq(kr - ar), _mpq(ki - ai)) * e
         vec = ok - mpmath.mpc(_mpq(Kr), _mpq(Ki))
         thetas.append(float(mpmath.degrees(mpmath.atan2(vec.imag, vec.real))))
-    if ex.chart == "v":
-        alpha = 180.0
-    else:
-        alpha = float(mpmath.degrees(2 * mpmath.atan(x)))
+    alpha = 180.0 if ex.chart == "v" else float(mpmath.degrees(2 * mpmath.atan(x)))
     return ReferencePosture(*thetas, alpha, ex.multiplicity, ex.shared)
 
 

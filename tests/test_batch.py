@@ -1,24 +1,39 @@
 """The numeric batch solver against the exact one."""
 from __future__ import annotations
 
-import cmath
 import math
 
 import numpy as np
 import pytest
+from flint import fmpq
+from geometry_strategies import geometry_and_legs
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from geometry_strategies import geometry_and_legs
-from rpr3.numeric.batch import (CONTINUUM, GRID, MAX_POSTURES, _safe_cells, count_batch, count_batch_resolved,
-                                grid_tables, solve_batch)
-from rpr3.exact.counting import count_real_postures, exact_count
-from rpr3.core.designs import (NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS,
-                          SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
+from rpr3.core.designs import (
+    NON_SEPARATING_GEOMETRY,
+    NON_SEPARATING_LEGS,
+    SINGULAR_GEOMETRY,
+    SINGULAR_LEGS,
+    SIX_MODE_GEOMETRY,
+    SIX_MODE_LEGS,
+    TRANSLATION_GEOMETRY,
+    TRANSLATION_LEGS,
+)
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from rpr3.exact.counting import count_real_postures, exact_count
 from rpr3.exact.postures import solve
 from rpr3.exact.sextic import exact_sextic_parts
-from flint import fmpq
+from rpr3.numeric.batch import (
+    CONTINUUM,
+    GRID,
+    MAX_POSTURES,
+    _safe_cells,
+    count_batch,
+    count_batch_resolved,
+    grid_tables,
+    solve_batch,
+)
 
 
 def floats(legs) -> list[float]:
@@ -115,7 +130,10 @@ def boundary_rows(low: tuple, high: tuple, geometry, gap: float = 1e-14) -> np.n
     sides of it: both sides of the boundary and the boundary region itself.
     """
     a, b = np.array(low, float), np.array(high, float)
-    count = lambda u: exact_count(list(a + u * (b - a)), geometry)
+
+    def count(u: float) -> int | None:
+        return exact_count(list(a + u * (b - a)), geometry)
+
     lo, hi = 0.0, 1.0
     c_lo = count(lo)
     assert c_lo != count(hi)

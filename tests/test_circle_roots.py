@@ -9,7 +9,7 @@ import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from sympy import I, QQ_I, Poly, Rational
+from sympy import QQ_I, I, Poly, Rational
 
 from rpr3.exact.circle import cayley_real_form, circle_roots, count_circle_roots, sturm_count
 from rpr3.exact.selfinversive import self_inversive_factor

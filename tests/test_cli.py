@@ -177,7 +177,7 @@ def test_help_lists_every_subcommand_in_plain_text(capsys):
     for command in ("solve", "basis", "count", "map"):
         assert command in out
         sub_code, sub_out, _ = run(capsys, command, "--help")
-        assert sub_code == 0 and sub_out.startswith(f"usage: ") and f" {command} " in sub_out and "``" not in sub_out
+        assert sub_code == 0 and sub_out.startswith("usage: ") and f" {command} " in sub_out and "``" not in sub_out
 
 
 def test_version(capsys):

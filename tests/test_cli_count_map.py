@@ -57,7 +57,7 @@ def test_map_writes_svg(capsys, tmp_path) -> None:
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30"],
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "²", "--svg", "x.svg"],
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "٣٠", "--svg", "x.svg"],
-    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "３０", "--svg", "x.svg"],
+    ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "３０", "--svg", "x.svg"],  # noqa: RUF001 (fullwidth digits, refused)
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "x.txt"],
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "x"],
     ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "30", "--svg", "no/such/x.svg"],
@@ -104,4 +104,4 @@ def test_map_svg_to_stdout() -> None:
                            "--sc-range", "1", "8", "--n", "4", "--svg", "-"], capture_output=True, cwd=root,
                           env={**os.environ, "PYTHONPATH": str(root)})
     assert done.returncode == 0 and done.stdout.startswith(b"<?xml") and done.stdout.rstrip().endswith(b"</svg>")
-    assert done.stderr == b"" 
+    assert done.stderr == b""

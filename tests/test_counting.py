@@ -5,16 +5,25 @@ import json
 
 import pytest
 import sympy
+from geometry_strategies import geometry_and_legs
 from hypothesis import given, settings
 
-from geometry_strategies import geometry_and_legs
+from rpr3.core.designs import (
+    GENERAL_GEOMETRY,
+    GENERAL_LEGS,
+    NON_SEPARATING_GEOMETRY,
+    NON_SEPARATING_LEGS,
+    SINGULAR_GEOMETRY,
+    SINGULAR_LEGS,
+    SIX_MODE_GEOMETRY,
+    SIX_MODE_LEGS,
+    TRANSLATION_GEOMETRY,
+    TRANSLATION_LEGS,
+)
+from rpr3.core.geometry import PAPER_EXAMPLES
+from rpr3.core.ideal import position_ideal
 from rpr3.exact.counting import conjugation_symmetry, count_real_postures, is_shape_basis
 from rpr3.exact.groebner import reduced_basis
-from rpr3.core.designs import (GENERAL_GEOMETRY, GENERAL_LEGS, NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS,
-                          SINGULAR_GEOMETRY, SINGULAR_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS,
-                          TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
-from rpr3.core.ideal import position_ideal
 from rpr3.exact.postures import solve
 
 

@@ -117,17 +117,8 @@ def test_cusps_match_the_independent_elimination(geometry, base, platform, sa, c
     for c in found:
         w0 = mpmath.tan(mpmath.radians(c.alpha) / 2)  # e = cis(alpha), w = tan(alpha/2)
         assert min(abs(float(w0) - w) for w in candidates) < 1e-9
-        w0 = mpmath.findroot(
-            lambda w: _ev(
-                derivs[2],
-                (
-                    w,
-                    mpmath.mpf(c.ub.mid().str(60, radius=False)),
-                    mpmath.mpf(c.uc.mid().str(60, radius=False)),
-                ),
-            ),
-            w0,
-        )
+        ub, uc = (mpmath.mpf(u.mid().str(60, radius=False)) for u in (c.ub, c.uc))
+        w0 = mpmath.findroot(lambda w, ub=ub, uc=uc: _ev(derivs[2], (w, ub, uc)), w0)
         point = (
             w0,
             mpmath.mpf(c.ub.mid().str(60, radius=False)),

@@ -1,9 +1,9 @@
 import pytest
-from sympy import I, Poly, QQ_I, Rational
+from sympy import I, Rational
 
-from rpr3.exact.groebner import eliminate, elimination_basis, reduced_basis
 from rpr3.core.geometry import PAPER_EXAMPLES, Geometry
 from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES, position_ideal
+from rpr3.exact.groebner import eliminate, elimination_basis
 from rpr3.paper.transcription import compare_basis, max_residual
 
 #: Coefficients where the paper's appendices differ from the recomputed basis.
@@ -42,7 +42,7 @@ def test_in_text_copies_agree_with_the_appendix(paper_values):
 
 def test_elimination_ideals_nest(paper_eliminations):
     G = paper_eliminations["example1"].basis
-    sizes = [len(elimination_basis(G, l)) for l in range(8, -1, -1)]
+    sizes = [len(elimination_basis(G, k)) for k in range(8, -1, -1)]
     assert sizes == [0, 1, 2, 3, 4, 5, 6, 7, 8]
     (g8,) = elimination_basis(G, 7)
     assert g8.as_expr().free_symbols == {VARIABLES[-1]}

@@ -4,9 +4,14 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from sympy import Rational
 
+from rpr3.core.geometry import PAPER_EXAMPLES
+from rpr3.core.numbers import gaussian
+from rpr3.display.formatting import DEGREE_DIGITS, format_complex
+from rpr3.exact.postures import solve
 from rpr3.paper.conclusions import check_conclusions
 from rpr3.paper.errata import check_paper, errata_to_json, load_errata, write_errata
 from rpr3.paper.errata_records import CATEGORIES, Erratum
@@ -19,13 +24,9 @@ from rpr3.paper.errata_rules import (
     classify_fraction,
     classify_pair,
 )
+from rpr3.paper.figures import PAPER_S, example_solution, postures_in_paper_order
 from rpr3.paper.matching import match_printed, posture_distance
 from rpr3.paper.tikz import drawn_platform, vertex_tolerance
-from rpr3.display.formatting import DEGREE_DIGITS, format_complex
-from rpr3.core.geometry import PAPER_EXAMPLES
-from rpr3.core.numbers import gaussian
-from rpr3.paper.figures import PAPER_S, example_solution, postures_in_paper_order
-from rpr3.exact.postures import solve
 
 ERRATA_JSON = Path(__file__).resolve().parent.parent / "rpr3" / "data" / "errata.json"
 

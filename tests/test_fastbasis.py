@@ -3,19 +3,29 @@ from __future__ import annotations
 
 import pytest
 import sympy
+from geometry_strategies import geometry_and_legs
 from hypothesis import given, settings
 from sympy import QQ_I, groebner
 
-from geometry_strategies import geometry_and_legs
-from rpr3.exact.groebner import METHODS, eliminate, reduced_basis
-from rpr3.exact.shape import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
-from rpr3.core.designs import (GENERAL_GEOMETRY, GENERAL_LEGS, NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS,
-                          SINGULAR_GEOMETRY, SINGULAR_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS, TEN_DIGIT_LEGS,
-                          TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
-from rpr3.exact.gausspoly import GaussPoly
+from rpr3.core.designs import (
+    GENERAL_GEOMETRY,
+    GENERAL_LEGS,
+    NON_SEPARATING_GEOMETRY,
+    NON_SEPARATING_LEGS,
+    SINGULAR_GEOMETRY,
+    SINGULAR_LEGS,
+    SIX_MODE_GEOMETRY,
+    SIX_MODE_LEGS,
+    TEN_DIGIT_LEGS,
+    TRANSLATION_GEOMETRY,
+    TRANSLATION_LEGS,
+)
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from rpr3.core.ideal import VARIABLES, position_ideal
+from rpr3.exact.gausspoly import GaussPoly
+from rpr3.exact.groebner import METHODS, eliminate, reduced_basis
 from rpr3.exact.postures import solve
+from rpr3.exact.shape import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
 
 CASES = {
     "paper example 1": (PAPER_GEOMETRY, PAPER_EXAMPLES["example1"]),
@@ -85,7 +95,7 @@ def test_inconsistent_shape_basis_is_the_unit_ideal() -> None:
 def test_split_spurious_collects_multiplicities() -> None:
     t = GaussPoly.gen()
     S1, S2 = split_spurious((t - 2) * (t - 2) * (t - 2) * (t + 1), (t - 2) * (t - 5))
-    assert S1 == t + 1 and S2 == (t - 2) * (t - 2) * (t - 2)
+    assert t + 1 == S1 and (t - 2) * (t - 2) * (t - 2) == S2
 
 
 def test_methods_give_the_same_solution() -> None:

@@ -349,7 +349,7 @@ def test_assembly_map_image_equals_counts():
     assert "s_a = 2" in ax.get_title()
     assert "s_b" in ax.get_xlabel() and "s_c" in ax.get_ylabel()
     bar = fig.axes[1]
-    assert [t for t in bar.get_yticks()] == list(range(7))
+    assert list(bar.get_yticks()) == list(range(7))
     for k in range(7):
         assert mpl.colors.to_hex(im.cmap(im.norm(k))) == COUNT_COLORS[k]
 

@@ -6,6 +6,7 @@ import mpmath
 import pytest
 import sympy
 
+from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES
 from rpr3.display.formatting import (
     COMPLEX_DIGITS,
     DEGREE_DIGITS,
@@ -21,7 +22,6 @@ from rpr3.display.formatting import (
     round_decimal,
     to_decimal,
 )
-from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES
 
 
 def test_the_papers_precision():

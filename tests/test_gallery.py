@@ -1,12 +1,21 @@
 """The gallery's claims, checked exactly."""
 from __future__ import annotations
 
+from rpr3.core.designs import (
+    GENERAL_GEOMETRY,
+    GENERAL_LEGS,
+    NON_SEPARATING_GEOMETRY,
+    NON_SEPARATING_LEGS,
+    SINGULAR_GEOMETRY,
+    SINGULAR_LEGS,
+    SIX_MODE_GEOMETRY,
+    SIX_MODE_LEGS,
+    TRANSLATION_GEOMETRY,
+    TRANSLATION_LEGS,
+)
+from rpr3.core.ideal import VARIABLES, position_ideal
 from rpr3.exact.counting import count_real_postures
 from rpr3.exact.groebner import eliminate
-from rpr3.core.designs import (GENERAL_GEOMETRY, GENERAL_LEGS, NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS,
-                          SINGULAR_GEOMETRY, SINGULAR_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS,
-                          TRANSLATION_GEOMETRY, TRANSLATION_LEGS)
-from rpr3.core.ideal import VARIABLES, position_ideal
 
 
 def test_claims() -> None:

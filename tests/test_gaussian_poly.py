@@ -6,7 +6,7 @@ import sympy
 from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from sympy import I, QQ_I, Poly, Rational
+from sympy import QQ_I, I, Poly, Rational
 
 from rpr3.exact.gausspoly import GaussPoly, gaussian_parts
 

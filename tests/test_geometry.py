@@ -26,7 +26,7 @@ def test_geometry_from_json_equals_the_paper(tmp_path):
 def test_json_floats_are_read_from_their_text(tmp_path):
     path = tmp_path / "g.json"
     path.write_text('{"base": {"A": 0, "B": 6.1, "C": "8*I"}, "platform": {"a": 0, "b": 3, "c": "4*I"}}')
-    assert load_geometry(str(path)).B == Rational(61, 10)
+    assert Rational(61, 10) == load_geometry(str(path)).B
 
 
 @pytest.mark.parametrize("points", [(0, 0, "8*I"), ("1+I", 2, "1+I"), (5, "8*I", "8*I")])

@@ -1,5 +1,5 @@
 import pytest
-from sympy import I, QQ_I, Rational, conjugate, expand
+from sympy import QQ_I, I, Rational, conjugate, expand
 
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable, position_ideal

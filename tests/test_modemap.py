@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rpr3.numeric.batch import CONTINUUM, count_batch_resolved
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
 from rpr3.exact.counting import exact_count
+from rpr3.numeric.batch import CONTINUUM, count_batch_resolved
 from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts
 from rpr3.plot.maps import assembly_mode_map
 
@@ -41,7 +41,7 @@ def test_continuum_on_the_map() -> None:
     assert modes.counts[0, 0] == CONTINUUM and modes.resolved >= 1
     fig = assembly_mode_map(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 3)
     assert fig.axes[0].images[0].get_array()[0, 0] == CONTINUUM  # drawn, in its own colour
-    assert [t.get_text() for t in fig.axes[1].get_yticklabels()][0] == r"$\infty$"
+    assert next(t.get_text() for t in fig.axes[1].get_yticklabels()) == r"$\infty$"
 
 
 def test_map_figure() -> None:

@@ -4,7 +4,8 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from sympy import I, Rational
 
 from rpr3.core.geometry import parse_legs
@@ -60,7 +61,7 @@ def test_round_trip_through_the_printed_form(p, q):
 
 
 @pytest.mark.parametrize("bad", [
-    "٣", "３", "2²", "²", "1/٣", "٣+I",          # Arabic-Indic, fullwidth, superscript digits
+    "٣", "３", "2²", "²", "1/٣", "٣+I",  # noqa: RUF001 (Arabic-Indic, fullwidth, superscript digits)
     "1\x00", "1\n", "\x1b[31m1", "1\u200b", "1\r", "7/2\t\x07",  # control / invisible characters
     "1" * 121, " " * 60 + "1" * 61,
 ])

@@ -4,7 +4,6 @@ from pathlib import Path
 import pytest
 
 from rpr3 import PAPER_EXAMPLES, solve
-from rpr3.plot.style import save_svg
 from rpr3.paper.figures import (
     PAPER_FIGURES,
     PAPER_S,
@@ -13,6 +12,7 @@ from rpr3.paper.figures import (
     postures_in_paper_order,
     write_figures,
 )
+from rpr3.plot.style import save_svg
 
 FIGURES = Path(__file__).resolve().parent.parent / "book" / "figures"
 

@@ -1,10 +1,9 @@
-import cmath
 
-import mpmath
 import pytest
 import sympy
-from hypothesis import given, settings, strategies as st
-from sympy import I, Poly, QQ_I, Rational, Symbol, conjugate, expand
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from sympy import QQ_I, I, Poly, Rational, Symbol, conjugate, expand
 
 from rpr3.exact.selfinversive import (
     classify_roots,

@@ -2,13 +2,14 @@ import cmath
 import math
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings, strategies as st
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 from sympy import I, Rational, expand
 
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from rpr3.core.geometry import PAPER_EXAMPLES, Geometry
 from rpr3.core.numbers import InputError, gaussian_to_complex
-from rpr3.paper.transcription import max_residual, parse_printed_complex
 from rpr3.exact.postures import is_real_point, pose_legs, solve
+from rpr3.paper.transcription import max_residual, parse_printed_complex
 
 #: Where the paper's sets S differ from the recomputation beyond its rounding
 #: (example, posture index in the paper, angle index): printed, recomputed to 5 places.

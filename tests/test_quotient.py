@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import sympy
 
-from rpr3.exact.groebner import reduced_basis
 from rpr3.core.designs import NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.ideal import position_ideal
+from rpr3.exact.groebner import reduced_basis
 from rpr3.exact.quotient import point_count, real_point_count, standard_monomials
 
 

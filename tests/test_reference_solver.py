@@ -50,10 +50,10 @@ def assert_satisfies(base, platform, legs, postures: list[ReferencePosture]) -> 
     scale = max(abs(z) for z in K + k) + max(float(s) for s in legs)
     for p in postures:
         thetas = (p.theta_a, p.theta_b, p.theta_c)
-        O = [K[j] + float(legs[j]) * cis_deg(thetas[j]) for j in range(3)]
+        joints = [K[j] + float(legs[j]) * cis_deg(thetas[j]) for j in range(3)]
         e = cis_deg(p.alpha)
         for j in (1, 2):
-            assert abs(O[j] - O[0] - (k[j] - k[0]) * e) <= 1e-9 * scale
+            assert abs(joints[j] - joints[0] - (k[j] - k[0]) * e) <= 1e-9 * scale
 
 
 def assert_crosscheck_agrees(base, platform, legs) -> None:

@@ -17,9 +17,9 @@ from sympy import QQ_I, groebner
 from rpr3.core.geometry import Geometry
 from rpr3.core.ideal import VARIABLES, position_ideal
 from rpr3.core.numbers import QI
+from rpr3.errors import InputError
 from rpr3.exact.gausspoly import GaussPoly
 from rpr3.exact.shape import NotInShapePosition, _over_d, shape_basis_of
-from rpr3.errors import InputError
 
 _coord = st.fractions(min_value=-8, max_value=8, max_denominator=12)
 _leg = st.fractions(min_value=Fraction(1, 4), max_value=12, max_denominator=10**30)

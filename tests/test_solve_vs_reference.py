@@ -9,12 +9,11 @@ angles, and every count rpr3 reports is the exact count by construction.
 from __future__ import annotations
 
 import pytest
+from reference_solver import REFERENCE_CASES, reference_count, reference_postures
 
 from rpr3.core.geometry import Geometry
 from rpr3.core.numbers import QI
 from rpr3.exact.postures import solve
-
-from reference_solver import REFERENCE_CASES, reference_count, reference_postures
 
 
 def _geometry(case) -> Geometry:

@@ -9,7 +9,7 @@ from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.numeric.batch import count_batch
 from rpr3.numeric.sweep import design_grid, run_sweep
 
-KW = dict(sa=15, sb_range=(12.0, 20.0), sc_range=(12.0, 20.0), n=12)
+KW = {"sa": 15, "sb_range": (12.0, 20.0), "sc_range": (12.0, 20.0), "n": 12}
 
 
 @pytest.mark.slow

@@ -8,7 +8,7 @@ from rpr3.core.designs import GENERAL_GEOMETRY
 from rpr3.exact.counting import exact_count
 from rpr3.exact.track import track_loop
 
-LOOP = dict(sa=3, center=("7.0752", "8.0376"), radius="0.2", geometry=GENERAL_GEOMETRY, samples=48)
+LOOP = {"sa": 3, "center": ("7.0752", "8.0376"), "radius": "0.2", "geometry": GENERAL_GEOMETRY, "samples": 48}
 
 
 def test_loop_around_a_cusp_changes_the_assembly_mode():
