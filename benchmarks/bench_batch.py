@@ -1,6 +1,8 @@
 """Throughput of the exact-count batch solver (``python benchmarks/bench_batch.py``; also a table of ``make bench``).
 
-For the paper's geometry and the six-mode one, on the legs of ``N = 1e6``
+For the paper's geometry, the six-mode one and a congruent one (platform =
+base translated: ``S`` has a double root at ``t = 1`` for all legs, divided
+out by the kernel), on the legs of ``N = 1e6``
 random poses (:func:`random_pose_legs`), four routes run in interleaved
 rounds (a rotating order, so that load on the shared machine hits each
 alike), each reported as triples per second, min and median:
@@ -30,12 +32,12 @@ from collections.abc import Callable
 
 import numpy as np
 
-from rpr3.core.designs import SIX_MODE_GEOMETRY
+from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.exact.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.numeric import batch
 
-GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY}
+GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY, "congruent (translation)": TRANSLATION_GEOMETRY}
 ROUTES = ("count_batch, out=", "count_batch, fresh", "solve_batch, out=", "kernel alone", "numpy eigvals")
 
 

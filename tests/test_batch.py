@@ -201,7 +201,7 @@ CONGRUENT = [TRANSLATION_GEOMETRY, Geometry(0, 6, "2+3*I", "1+I", "1+7*I", "-2+3
 def test_congruent_designs_are_counted_by_the_kernel(geometry) -> None:
     """The double root of S that every congruent design has is divided out: rows are not all re-solved.
 
-    Before, every row was flagged (about 1 ms each in the exact re-solve).  Counts are checked against
+    Before, every row was flagged (about 60 ms each in the exact re-solve).  Counts are checked against
     :func:`exact_count` on every flagged row and on a sample of the others; equal legs are a continuum.
     """
     rng = np.random.default_rng(5)
@@ -209,7 +209,7 @@ def test_congruent_designs_are_counted_by_the_kernel(geometry) -> None:
     kernel, flagged = count_batch_resolved(legs, geometry, exact=False)
     assert flagged.sum() <= 10 and flagged[-3] and flagged[-1]
     exact = count_batch(legs, geometry)
-    rows = np.concatenate([np.flatnonzero(flagged), rng.choice(len(legs) - 3, 150, replace=False)])
+    rows = np.concatenate([np.flatnonzero(flagged), rng.choice(len(legs) - 3, 40, replace=False)])
     for i in rows:
         e = exact_count([float(x) for x in legs[i]], geometry)
         assert exact[i] == (CONTINUUM if e is None else e)

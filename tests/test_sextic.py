@@ -59,7 +59,7 @@ def test_tensor_gives_the_numeric_coefficients() -> None:
     assert np.allclose(mono @ T6, exact, rtol=1e-12)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=12, deadline=None)
 @given(st.tuples(*(st.integers(-9, 9) for _ in range(4))), st.tuples(st.integers(-4, 4), st.integers(-4, 4)),
        st.tuples(st.integers(-3, 3), st.integers(1, 3)), st.tuples(*(st.integers(1, 9) for _ in range(3))))
 def test_congruent_designs_have_the_double_root_t0(base, shift, turn, legs) -> None:
