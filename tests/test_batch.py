@@ -9,6 +9,7 @@ from flint import fmpq
 from geometry_strategies import geometry_and_legs
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+from numba import njit
 
 from rpr3.core.designs import (
     NON_SEPARATING_GEOMETRY,
@@ -24,6 +25,7 @@ from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
 from rpr3.exact.counting import count_real_postures, exact_count
 from rpr3.exact.postures import solve
 from rpr3.exact.sextic import exact_sextic_parts
+from rpr3.numeric import kernel
 from rpr3.numeric.batch import (
     CONTINUUM,
     GRID,
@@ -262,3 +264,26 @@ def test_no_zero_of_d_in_a_safe_cell(case) -> None:
         offset = (theta - points[0]) % (2 * math.pi)
         for cell in {int(offset // h), int((offset - 1e-9) // h) % GRID, int((offset + 1e-9) // h) % GRID}:
             assert not safe[cell]
+
+
+@njit(cache=False)
+def _kernel_atan2(y: np.ndarray, x: np.ndarray, out: np.ndarray) -> None:
+    for i in range(y.shape[0]):
+        out[i] = kernel._atan2(y[i], x[i])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.floats(-1e150, 1e150, allow_nan=False), st.floats(-1e150, 1e150, allow_nan=False)),
+                min_size=1, max_size=50))
+def test_the_kernels_atan2_agrees_with_the_c_library(points) -> None:
+    """The kernel's own atan2 (the angles theta_k) is within 2 ulp of pi of libm's, and +pi on the negative axis."""
+    y, x = (np.array(v, dtype=float) for v in zip(*points))
+    out = np.empty(len(y))
+    _kernel_atan2(y, x, out)
+    reference = np.arctan2(y, x)
+    on_negative_axis = (y == 0) & (x < 0)
+    reference[on_negative_axis] = math.pi
+    reference[(x == 0) & (y == 0)] = 0.0
+    assert np.all(np.abs(out - reference) <= 2 * math.ulp(math.pi))
+    small = np.abs(reference) < 1e-3
+    assert np.all(np.abs(out - reference)[small] <= 4 * np.finfo(float).eps * np.abs(reference[small]))

@@ -62,6 +62,44 @@ def _norm2(z):
     return z.real * z.real + z.imag * z.imag
 
 
+#: ``(tan(7.5), tan(22.5), tan(37.5))`` degrees: where the nearest of the reference angles changes.
+_MIDDLES = (math.tan(math.pi / 24), math.tan(math.pi / 8), math.tan(5 * math.pi / 24))
+_TAN15, _TAN30 = math.tan(math.pi / 12), math.tan(math.pi / 6)
+
+
+@njit(types.float64(types.float64, types.float64), **HELPER)
+def _atan2(y, x):
+    """``atan2(y, x)`` in ``[-pi, pi]`` (``+pi`` on the negative real axis), within 2 ulp of ``pi``.
+
+    Three of these per posture took a fifth of the solving kernel's time as
+    calls of the C library.  ``t = min(|x|, |y|) / max(|x|, |y|)`` in
+    ``[0, 1]`` is taken to ``u = (t - c) / (1 + t c)`` with ``c = tan(k pi / 12)``
+    the nearest of four, so that ``atan t = k pi / 12 + atan u`` with ``|u| <=
+    tan(pi / 24) < 0.132``; atan's Taylor series ``u - u**3/3 + ...`` to
+    ``u**21`` then leaves out less than ``1e-19`` relative.
+    """
+    ax, ay = abs(x), abs(y)
+    swap = ay > ax
+    num, den = (ax, ay) if swap else (ay, ax)
+    if den == 0.0:
+        return 0.0 if x >= 0.0 else math.pi
+    if num < _MIDDLES[1] * den:
+        c, base = (0.0, 0.0) if num < _MIDDLES[0] * den else (_TAN15, math.pi / 12.0)
+    else:
+        c, base = (_TAN30, math.pi / 6.0) if num < _MIDDLES[2] * den else (1.0, math.pi / 4.0)
+    u = (num - c * den) / (den + c * num)
+    u2 = u * u
+    series = 1.0 / 21.0
+    for k in range(9, -1, -1):  # Horner in u**2, unrolled by the compiler
+        series = 1.0 / (2 * k + 1) - u2 * series
+    a = base + u * series
+    if swap:
+        a = 0.5 * math.pi - a
+    if x < 0.0:
+        a = math.pi - a
+    return a if y >= 0.0 else -a
+
+
 @njit(**HELPER)
 def _residual(z, w, s, p, d):
     """``max_k | |O_k - K| - s_k | / s_k``, to first order: ``| |v|**2 - s**2 | / (2 s**2)``."""
@@ -370,11 +408,11 @@ def solve_kernel(
                 O_b = O_a + p[0] * w
                 O_c = O_a + p[1] * w
                 alpha[i, k] = keep_a[k]
-                theta_a[i, k] = math.degrees(math.atan2(z.imag, z.real))
+                theta_a[i, k] = math.degrees(_atan2(z.imag, z.real))
                 v = O_b - base[1]
-                theta_b[i, k] = math.degrees(math.atan2(v.imag, v.real))
+                theta_b[i, k] = math.degrees(_atan2(v.imag, v.real))
                 v = O_c - base[2]
-                theta_c[i, k] = math.degrees(math.atan2(v.imag, v.real))
+                theta_c[i, k] = math.degrees(_atan2(v.imag, v.real))
                 platform[i, k, 0], platform[i, k, 1], platform[i, k, 2] = O_a, O_b, O_c
                 residual[i, k] = keep_r[k]
             for k in range(m, alpha.shape[1]):
