@@ -37,7 +37,7 @@ from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.exact.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.numeric import batch
 
-GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY, "congruent (translation)": TRANSLATION_GEOMETRY}
+GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY, "congruent": TRANSLATION_GEOMETRY}
 ROUTES = ("count_batch, out=", "count_batch, fresh", "solve_batch, out=", "kernel alone", "numpy eigvals")
 
 
