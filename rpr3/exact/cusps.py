@@ -53,25 +53,34 @@ candidate raises instead of being guessed.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Any, TypeVar
 
 import mpmath
 import sympy
-from flint import acb, arb, arb_mat, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
+from flint import acb, arb, arb_mat, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_poly
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError
-from .discriminant import cayley_form, circle_alpha, excludes_zero, positive_real_roots, refine_root
+from .cuspform import (
+    XCTX,
+    ball,
+    cusp_polynomial,
+    evaluate,
+    exact_cusp_polynomial,
+    leg_part,
+    reverse,
+    to_mpf,
+    univariate,
+    x_coefficient,
+)
+from .discriminant import circle_alpha, excludes_zero, positive_real_roots, refine_root
 
 __all__ = ["Cusp", "cusps", "cusp_polynomial"]
 
-#: ``(x, u_b, u_c)`` with ``x = tau`` or ``tau**2``.
-XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
 _SEAM = fmpq(13, 10)
 _BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
 _DEGENERATE_PREC = 2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
@@ -114,90 +123,20 @@ class Cusp:
         }
 
 
-def cusp_polynomial(sa: object, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
-    """``(P(x; u_b, u_c), even)``: ``R`` at ``u_a = s_a**2``, in ``x = tau**2`` when ``R`` is even.
-
-    Examples
-    --------
-    >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> P, even = cusp_polynomial(2, PAPER_GEOMETRY)
-    >>> P.degrees(), even
-    ((2, 2, 2), True)
-    """
-    return _cusp_polynomial(fraction_to_fmpq(positive_rational(sa)), geometry)
-
-
-@lru_cache(maxsize=32)
-def _cusp_polynomial(sa: fmpq, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
-    R = cayley_form(geometry)
-    acc: dict[tuple[int, int, int], fmpq] = {}
-    for m, c in zip(R.monoms(), R.coeffs()):  # several powers of u_a fold onto one monomial
-        key = (m[0], m[2], m[3])
-        acc[key] = acc.get(key, fmpq(0)) + c * (sa * sa) ** int(m[1])
-    even = all(m[0] % 2 == 0 for m, c in acc.items() if c != 0)
-    if even:
-        acc = {(m[0] // 2, m[1], m[2]): c for m, c in acc.items()}
-    return XCTX.from_dict({m: c for m, c in acc.items() if c != 0}), even
-
-
-def _leg_part(f: fmpq_mpoly, odd: bool = False) -> fmpq_mpoly:
-    """The product of the distinct factors of ``f`` that involve ``u_b`` or ``u_c`` (of odd multiplicity if ``odd``)."""
-    out = XCTX.constant(1)
-    for factor, mult in f.factor()[1]:
-        if any(factor.degrees()[1:]) and (mult % 2 == 1 or not odd):
-            out *= factor
-    return out
-
-
-def _univariate(f: fmpq_mpoly, var: int) -> fmpq_poly:
-    coeffs = [fmpq(0)] * (f.degrees()[var] + 1)
-    for m, c in zip(f.monoms(), f.coeffs()):
-        coeffs[m[var]] += c
-    return fmpq_poly(coeffs)
-
-
-_T = TypeVar("_T")
-
-
-def _eval(f: fmpq_mpoly, point: tuple, conv: Callable[[fmpq], _T]) -> _T:
-    """``f`` at ``point`` in the arithmetic of ``conv`` (``arb`` balls or ``_mpf`` floats)."""
-    total: Any = conv(fmpq(0))  # the ring operations of _T are not expressible as a bound
-    for m, c in zip(f.monoms(), f.coeffs()):
-        term: Any = conv(c)
-        for v, e in zip(point, m):
-            if e:
-                term = term * v ** int(e)
-        total = total + term
-    return total
-
-
-def _mpf(q: fmpq) -> mpmath.mpf:
-    return mpmath.mpf(int(q.p)) / int(q.q)
-
-
-def _ball(lo: fmpq, hi: fmpq) -> arb:
-    return arb(lo).union(arb(hi))
-
-
 @lru_cache(maxsize=32)
 def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
     """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
-    P, _ = _cusp_polynomial(sa, geometry)
+    P, _ = exact_cusp_polynomial(sa, geometry)
     P1 = P.derivative("x")
     P2 = P1.derivative("x")
-    lead = _coefficient(P, P.degrees()[0])
-    F = _leg_part(P.resultant(P1, "x") / lead, odd=True)  # res = lc * disc: the formal discriminant
-    r2, r3 = _leg_part(P1.resultant(P2, "x")), _leg_part(P.resultant(P2, "x"))
+    lead = x_coefficient(P, P.degrees()[0])
+    F = leg_part(P.resultant(P1, "x") / lead, odd=True)  # res = lc * disc: the formal discriminant
+    r2, r3 = leg_part(P1.resultant(P2, "x")), leg_part(P.resultant(P2, "x"))
     hb = F.resultant(r2, "uc").gcd(F.resultant(r3, "uc"))
     hc = F.resultant(r2, "ub").gcd(F.resultant(r3, "ub"))
     if hb.is_zero() or hc.is_zero():
         raise CertificationError("the discriminant and the triple-root resultants share a curve")
-    return (F, r2, r3), _univariate(hb, 1), _univariate(hc, 2)
-
-
-def _reverse(f: fmpq_mpoly, n: int) -> fmpq_mpoly:
-    """``sigma**n f(1/sigma)`` in the first variable."""
-    return XCTX.from_dict({(n - m[0],) + tuple(m[1:]): c for m, c in zip(f.monoms(), f.coeffs())})
+    return (F, r2, r3), univariate(hb, 1), univariate(hc, 2)
 
 
 def _clusters(polys: list[arb_poly], lo: fmpq, hi: fmpq, width: fmpq) -> list[tuple[fmpq, fmpq]]:
@@ -205,7 +144,7 @@ def _clusters(polys: list[arb_poly], lo: fmpq, hi: fmpq, width: fmpq) -> list[tu
     stack, left = [(lo, hi)], []
     while stack:
         a, b = stack.pop()
-        x = _ball(a, b)
+        x = ball(a, b)
         if any(excludes_zero(p(x)) for p in polys):
             continue
         if b - a <= width:
@@ -229,9 +168,9 @@ def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -
     jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
     mid = [arb(mpmath.nstr(v, mpmath.mp.dps)).mid() for v in x0]
     box = [m + arb(0, float(r)) for m, r in zip(mid, rad)]
-    fm = arb_mat([[_eval(f, tuple(mid), arb)] for f in system])
-    J = arb_mat([[_eval(d, tuple(box), arb) for d in row] for row in jac])
-    Y = mpmath.inverse(mpmath.matrix([[_eval(d, tuple(x0), _mpf) for d in row] for row in jac]))
+    fm = arb_mat([[evaluate(f, tuple(mid), arb)] for f in system])
+    J = arb_mat([[evaluate(d, tuple(box), arb) for d in row] for row in jac])
+    Y = mpmath.inverse(mpmath.matrix([[evaluate(d, tuple(x0), to_mpf) for d in row] for row in jac]))
     Ya = arb_mat([[arb(mpmath.nstr(Y[i, j], 40)).mid() for j in range(k)] for i in range(k)])
     K = (
         arb_mat([[m] for m in mid])
@@ -248,20 +187,13 @@ def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> l
     jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
     tiny = mpmath.mpf(2) ** (-mpmath.mp.prec + 8)
     for _ in range(steps):
-        f = mpmath.matrix([_eval(g, tuple(x), _mpf) for g in system])
-        J = mpmath.matrix([[_eval(d, tuple(x), _mpf) for d in row] for row in jac])
+        f = mpmath.matrix([evaluate(g, tuple(x), to_mpf) for g in system])
+        J = mpmath.matrix([[evaluate(d, tuple(x), to_mpf) for d in row] for row in jac])
         step = mpmath.lu_solve(J, f)
         x = list(mpmath.matrix(x) - step)
         if mpmath.norm(step) <= tiny * (1 + mpmath.norm(mpmath.matrix(x))):
             break
     return x
-
-
-def _coefficient(g: fmpq_mpoly, k: int) -> fmpq_mpoly:
-    """The coefficient of ``x**k`` in ``g``, a polynomial in ``(u_b, u_c)``."""
-    return XCTX.from_dict(
-        {(0,) + tuple(m[1:]): c for m, c in zip(g.monoms(), g.coeffs()) if m[0] == k} or {(0, 0, 0): 0}
-    )
 
 
 def _decide(
@@ -272,24 +204,24 @@ def _decide(
 ) -> list[tuple[arb, int, arb, arb]] | None:
     """The triple roots ``(x or sigma ball, chart, u_b ball, u_c ball)`` at the box's root pair; None if undecided."""
     blo, bhi, clo, chi = box
-    B, C = _ball(blo, bhi), _ball(clo, chi)
+    B, C = ball(blo, bhi), ball(clo, chi)
     found = []
     for chart in (0, 1):
-        Q = P if chart == 0 else _reverse(P, P.degrees()[0])
+        Q = P if chart == 0 else reverse(P, P.degrees()[0])
         system = [Q]
         for _ in range(3):
             system.append(system[-1].derivative("x"))
         balls = [
-            arb_poly([_eval(_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
+            arb_poly([evaluate(x_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
             for g in system
         ]
         bound = _SEAM if chart == 0 else 1 / _SEAM
         lo = fmpq(0) if even else -bound
         for a, b in _clusters(balls[:3], lo, bound, fmpq(1, 2**40)):
-            if not excludes_zero(balls[3](_ball(a, b))):
+            if not excludes_zero(balls[3](ball(a, b))):
                 return None  # the third derivative may vanish: uniqueness and multiplicity unproven
             try:
-                x = _newton(system[:3], [_mpf((a + b) / 2), _mpf((blo + bhi) / 2), _mpf((clo + chi) / 2)])
+                x = _newton(system[:3], [to_mpf((a + b) / 2), to_mpf((blo + bhi) / 2), to_mpf((clo + chi) / 2)])
             except ZeroDivisionError:
                 return None
             kbox: Sequence[arb] | None = _krawczyk(
@@ -297,7 +229,7 @@ def _decide(
             )
             inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
             if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
-                kbox = next((d for d in degenerate[chart] if d[0].overlaps(_ball(a, b)) and inside(d)), None)
+                kbox = next((d for d in degenerate[chart] if d[0].overlaps(ball(a, b)) and inside(d)), None)
             if kbox is None or not inside(kbox):
                 return None
             xb = kbox[0]
@@ -322,7 +254,7 @@ def _circle_points(xb: arb, chart: int, even: bool) -> list[acb]:
 
 @lru_cache(maxsize=32)
 def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
-    P, even = _cusp_polynomial(sa, geometry)
+    P, even = exact_cusp_polynomial(sa, geometry)
     if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
         return ()
     polys, hb, hc = _candidates(sa, geometry)
@@ -346,8 +278,8 @@ def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
                     refine_root(sqb, blo, bhi, eps),
                     refine_root(sqc, clo, chi, eps),
                 )
-                point = (arb(0), _ball(blo, bhi), _ball(clo, chi))
-                if any(excludes_zero(_eval(f, point, arb)) for f in (F, r2, r3)):
+                point = (arb(0), ball(blo, bhi), ball(clo, chi))
+                if any(excludes_zero(evaluate(f, point, arb)) for f in (F, r2, r3)):
                     continue  # not a common zero of the candidate curves
                 roots = _decide(
                     P,
@@ -404,7 +336,7 @@ def _quadratic_form_degeneracy(Q: fmpq_mpoly) -> fmpq_poly:
     """``D(x) = 4 q_20 q_02 - q_11**2``: where the quadratic part of ``Q`` in ``(u_b, u_c)`` is degenerate."""
     q = {(int(m[1]), int(m[2])): None for m in Q.monoms()}
     coeff = {
-        k: _univariate(
+        k: univariate(
             XCTX.from_dict({m: c for m, c in zip(Q.monoms(), Q.coeffs()) if (m[1], m[2]) == k})
             if k in q
             else XCTX.constant(0),
@@ -458,8 +390,8 @@ def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, ar
 
 
 def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
-    P, _ = _cusp_polynomial(sa, geometry)
-    Q = P if chart == 0 else _reverse(P, P.degrees()[0])
+    P, _ = exact_cusp_polynomial(sa, geometry)
+    Q = P if chart == 0 else reverse(P, P.degrees()[0])
     x, ub, uc = sympy.symbols("x ub uc")
     system = [Q]
     for _ in range(3):
@@ -468,7 +400,7 @@ def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple
     for m, _ in _quadratic_form_degeneracy(Q).factor()[1]:
         if m.degree() < 1:
             continue
-        reals = [_ball(lo, hi) for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)]
+        reals = [ball(lo, hi) for lo, hi in positive_real_roots(m, bits=_DEGENERATE_PREC - 64, positive=False)]
         if not reals:
             continue
         G = sympy.groebner(
@@ -498,7 +430,7 @@ def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple
                 if not excludes_zero(lead):
                     raise CertificationError("a degenerate triple root whose leg u_b is not determined")
                 b = -rest / lead
-                third = _eval(system[3], (x0, b, u), arb)
+                third = evaluate(system[3], (x0, b, u), arb)
                 if not excludes_zero(third):
                     raise CertificationError("a degenerate root of multiplicity above three")
                 out.append((x0, b, u))
