@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import lru_cache
-from typing import Any, TypeVar
+from typing import Any
 
 import mpmath
 from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
@@ -44,8 +44,6 @@ __all__ = [
 
 #: ``(x, u_b, u_c)`` with ``x = tau`` or ``tau**2``.
 XCTX = fmpq_mpoly_ctx.get(("x", "ub", "uc"), "lex")
-
-_T = TypeVar("_T")
 
 
 def cusp_polynomial(sa: object, geometry: Geometry) -> tuple[fmpq_mpoly, bool]:
@@ -92,9 +90,9 @@ def univariate(f: fmpq_mpoly, var: int) -> fmpq_poly:
     return fmpq_poly(coeffs)
 
 
-def evaluate(f: fmpq_mpoly, point: tuple, conv: Callable[[fmpq], _T]) -> _T:
+def evaluate(f: fmpq_mpoly, point: tuple, conv: Callable[[fmpq], Any]) -> Any:
     """``f`` at ``point`` in the arithmetic of ``conv`` (``arb`` balls or ``to_mpf`` floats)."""
-    total: Any = conv(fmpq(0))  # the ring operations of _T are not expressible as a bound
+    total: Any = conv(fmpq(0))  # balls or mpmath floats: whatever ring conv maps into
     for m, c in zip(f.monoms(), f.coeffs()):
         term: Any = conv(c)
         for v, e in zip(point, m):
