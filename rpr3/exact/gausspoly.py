@@ -309,50 +309,5 @@ class GaussPoly:
         t = sympy.Symbol("t") if t is None else t
         return sympy.Poly.from_list(list(reversed(self.to_qq_i())), t, domain=sympy.QQ_I).as_expr()
 
-    def derivative(self) -> GaussPoly:
-        """``d/dt`` of ``self``."""
-        return GaussPoly(self.re.derivative(), self.im.derivative())
-
-    def exquo(self, other: GaussPoly) -> GaussPoly:
-        """``self / other`` for a divisor ``other`` (not necessarily monic)."""
-        a, b = other.coeff(other.degree())
-        norm = a * a + b * b
-        q, r = self.divrem(other.monic())
-        if not r.is_zero():
-            raise ArithmeticError("not an exact division")
-        return q.scale(a / norm, -b / norm)
-
-    def squarefree_factors(self) -> list[tuple[GaussPoly, int]]:
-        """Yun's square-free factorisation over Q(i): ``[(F_k, k)]`` with ``self ~ prod F_k**k``.
-
-        Each ``F_k`` is monic, square-free and coprime to the others; the
-        roots of ``F_k`` are exactly the roots of ``self`` of multiplicity
-        ``k``.  Exact: multiplicities come from gcds over Q(i), not from
-        distances between numbers.
-
-        Examples
-        --------
-        >>> t = GaussPoly.gen()
-        >>> [(f, k) for f, k in ((t - 1) * (t - 1) * (t + QI(0, 1))).squarefree_factors()]
-        [(GaussPoly(t + I), 1), (GaussPoly(t - 1), 2)]
-        """
-        if self.degree() <= 0:
-            return []
-        f = self.monic()
-        d = f.derivative()
-        a = f.gcd(d)
-        b = f.exquo(a)
-        c = d.exquo(a) - b.derivative()
-        out, k = [], 1
-        while b.degree() > 0:
-            g = b.gcd(c)
-            if g.degree() > 0:
-                out.append((g, k))
-            b_next = b.exquo(g)
-            c = c.exquo(g) - b_next.derivative()
-            b = b_next
-            k += 1
-        return out
-
     def __repr__(self) -> str:
         return f"GaussPoly({self.as_expr()})"

@@ -178,6 +178,14 @@ def to_acb_poly(f: GaussPoly) -> acb_poly:
     return acb_poly([qi_to_acb(c) for c in f.coeffs()])
 
 
+def _cayley_roots(P: fmpq_poly) -> list[tuple[acb, int]]:
+    """``(root, multiplicity)`` of the rational ``P`` at ``ctx.prec``; real roots have imaginary part exactly 0."""
+    if P.degree() <= 0:
+        return []
+    # python-flint's stub says ``list[acb]``; fmpz_poly.complex_roots returns (root, multiplicity) pairs.
+    return cast("list[tuple[acb, int]]", P.numer().complex_roots())
+
+
 def _disjoint(balls: list[acb]) -> bool:
     return not any(z.overlaps(w) for i, z in enumerate(balls) for w in balls[i + 1 :])
 
@@ -221,7 +229,6 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
     if f.is_zero():
         raise ValueError("the zero polynomial has no isolated roots")
     P, m = cayley_real_form(f)
-    numer = P.numer()
     saved = ctx.prec
     try:
         p = prec
@@ -229,10 +236,7 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
             ctx.prec = p
             i = acb(0, 1)
             roots = [CertifiedRoot(acb(1), m, True, (fmpq(1), fmpq(0)))] if m else []
-            if numer.degree() > 0:
-                # python-flint's stub says ``list[acb]``; complex_roots returns (root, multiplicity) pairs.
-                for tau, k in cast("list[tuple[acb, int]]", numer.complex_roots()):
-                    roots.append(CertifiedRoot((tau - i) / (tau + i), k, tau.imag.is_zero()))
+            roots += [CertifiedRoot((tau - i) / (tau + i), k, tau.imag.is_zero()) for tau, k in _cayley_roots(P)]
             if _disjoint([r.ball for r in roots]):
                 return roots
             p *= 2
@@ -301,13 +305,7 @@ def circle_root_count(f: GaussPoly) -> int:
     2
     """
     P, m = cayley_real_form(f)
-    count = int(m > 0)
-    if P.degree() > 0:
-        # python-flint's stub says ``list[acb]``; fmpz_poly.complex_roots returns
-        # (root, multiplicity) pairs.
-        roots = cast("list[tuple[acb, int]]", P.numer().complex_roots())
-        count += sum(1 for z, _ in roots if z.imag.is_zero())
-    return count
+    return int(m > 0) + sum(1 for tau, _ in _cayley_roots(P) if tau.imag.is_zero())
 
 
 def arb_to_fraction_bounds(x: arb) -> tuple[Fraction, Fraction]:
