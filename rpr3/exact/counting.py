@@ -256,8 +256,10 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
 def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
     """The exact number of real postures, ``None`` for infinitely many (see :func:`count_real_postures`).
 
-    The fast route, for the batch solver's re-solves: the closed-form
-    eliminant and the Cayley count on python-flint, with no sympy; only when
+    The fast route, for the batch solver's re-solves, on python-flint with
+    no sympy: the Cayley form of the sextic straight from the legs
+    (:func:`rpr3.exact.cayleytensor.separated_circle_count`); where ``S`` and
+    ``D`` share a root on the circle, the closed-form eliminant; only when
     ``cisbar_alpha`` does not separate the solutions does it hand over to
     :func:`count_real_postures`.
 
@@ -266,10 +268,15 @@ def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> 
     >>> exact_count([2, "7/2", "5/2"])
     2
     """
+    from .cayleytensor import separated_circle_count
     from .roots import circle_root_count
     from .separating import circle_eliminant
+    from .sextic import legs_to_fmpq
 
     parsed = parse_legs(legs)
+    count = separated_circle_count(legs_to_fmpq(parsed), geometry)
+    if count is not None:
+        return count
     eliminant = circle_eliminant(parsed, geometry)
     if eliminant is None:
         return count_real_postures(parsed, geometry).count

@@ -53,6 +53,8 @@ __all__ = [
     "to_acb_poly",
     "midpoint",
     "cayley_real_form",
+    "cayley_transform",
+    "cayley_circle_count",
     "circle_root_count",
     "arb_to_fraction_bounds",
     "round_ball",
@@ -277,17 +279,49 @@ def cayley_real_form(f: GaussPoly) -> tuple[fmpq_poly, int]:
     if u is None:
         raise ValueError("the polynomial is not self-inversive")
     n = f.degree()
-    # c * f = (ca + i cb) f has coefficients (ca + i cb)(a_k + i b_k); only the real part of P is kept,
-    # its imaginary part vanishing identically is checked below.
-    ca, cb = (fmpq(0), fmpq(1)) if u == (fmpq(-1), fmpq(0)) else (1 + u[0], u[1])
-    re, im = fmpq_poly(0), fmpq_poly(0)
-    for (a, b), (R, J) in zip(f.coeffs(), _cayley_basis(n)):
-        x, y = ca * a - cb * b, ca * b + cb * a
-        re += R * x - J * y
-        im += R * y + J * x
+    re, im = cayley_transform(f, n, (fmpq(0), fmpq(1)) if u == (fmpq(-1), fmpq(0)) else (1 + u[0], u[1]))
     if not im.is_zero():  # cannot happen for self-inversive f; never round it away
         raise ArithmeticError("the Cayley transform is not real")
     return re, n - re.degree()
+
+
+def cayley_transform(f: GaussPoly, n: int, c: tuple[fmpq, fmpq] = (fmpq(1), fmpq(0))) -> tuple[fmpq_poly, fmpq_poly]:
+    """Real and imaginary parts of ``c (tau + i)**n f((tau - i) / (tau + i))``, for ``deg f <= n``.
+
+    Linear in ``f``; ``c`` is given as ``(re, im)``.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> cayley_transform(t + 1, 1)
+    (2*x, 0)
+    >>> cayley_transform(t + 1, 2)
+    (2*x^2, 2*x)
+    """
+    ca, cb = c
+    re, im = fmpq_poly(0), fmpq_poly(0)
+    for (a, b), (R, J) in zip(f.coeffs(), _cayley_basis(n)):
+        # c * f has coefficients (ca + i cb)(a_k + i b_k) = x + i y
+        x, y = ca * a - cb * b, ca * b + cb * a
+        re += R * x - J * y
+        im += R * y + J * x
+    return re, im
+
+
+def cayley_circle_count(P: fmpq_poly, n: int) -> int:
+    """Distinct unit-circle roots of ``f`` from its Cayley form ``P`` at degree ``n`` (:func:`cayley_transform`).
+
+    The real roots of ``P`` (certified real by Arb), and ``t = 1`` when
+    ``deg P < n``.  ``P`` must be real and nonzero.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> P, _ = cayley_transform((t - 1) * (t - 1) * (t + 1), 3)   # f* = f: P is real
+    >>> P, cayley_circle_count(P, 3)
+    ((-8)*x, 2)
+    """
+    return int(P.degree() < n) + sum(1 for tau, _ in _cayley_roots(P) if tau.imag.is_zero())
 
 
 def circle_root_count(f: GaussPoly) -> int:
@@ -305,7 +339,7 @@ def circle_root_count(f: GaussPoly) -> int:
     2
     """
     P, m = cayley_real_form(f)
-    return int(m > 0) + sum(1 for tau, _ in _cayley_roots(P) if tau.imag.is_zero())
+    return cayley_circle_count(P, P.degree() + m)
 
 
 def arb_to_fraction_bounds(x: arb) -> tuple[Fraction, Fraction]:

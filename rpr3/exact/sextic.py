@@ -61,6 +61,7 @@ __all__ = [
     "leading_coefficient",
     "unimodular_factor",
     "sextic_tensor",
+    "sextic_pieces",
     "congruence_rotation",
     "LEG_MONOMIALS",
 ]
@@ -245,6 +246,44 @@ def congruence_rotation(geometry: Geometry) -> QI | None:
 LEG_MONOMIALS: tuple[tuple[int, int, int], ...] = tuple(
     (i, j, k) for i in range(3) for j in range(3) for k in range(3) if i + j + k <= 2
 )
+
+
+@lru_cache(maxsize=64)
+def sextic_pieces(geometry: Geometry) -> tuple[GaussPoly, ...]:
+    """``S_m`` with ``S = sum_m u**m S_m`` exactly, ``u = (s_a**2, s_b**2, s_c**2)``, ``m`` in :data:`LEG_MONOMIALS`.
+
+    ``N_x = X_0 + sum_k u_k X_k`` and ``N_y = Y_0 + sum_k u_k Y_k`` are
+    linear in the squared legs (the ``X_k``, ``Y_k`` are fixed by the geometry), so ``S = N_x N_y -
+    u_a t D**2`` is quadratic in them.  As ``S* = S`` for all real ``u``,
+    each ``S_m`` is its own conjugate reciprocal at degree six.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> pieces = sextic_pieces(PAPER_GEOMETRY)
+    >>> u = (fmpq(4), fmpq(49, 4), fmpq(25, 4))
+    >>> S = GaussPoly.const(0)
+    >>> for (i, j, k), piece in zip(LEG_MONOMIALS, pieces):
+    ...     S = S + piece * (u[0] ** i * u[1] ** j * u[2] ** k)
+    >>> S == sextic_parts([2, "7/2", "5/2"], PAPER_GEOMETRY).sextic
+    True
+    """
+    _, tq_b, tq_c, tP_b, tP_c, x0, y0, tD2 = _leg_free_parts(geometry)
+    X = (tq_c - tq_b, -tq_c, tq_b)
+    Y = (tP_b - tP_c, tP_c, -tP_b)
+    pieces = []
+    for exps in LEG_MONOMIALS:
+        k = [v for v, e in enumerate(exps) for _ in range(e)]
+        if not k:
+            pieces.append(x0 * y0)
+        elif len(k) == 1:
+            piece = X[k[0]] * y0 + x0 * Y[k[0]]
+            pieces.append(piece - tD2 if k[0] == 0 else piece)
+        elif k[0] == k[1]:
+            pieces.append(X[k[0]] * Y[k[0]])
+        else:
+            pieces.append(X[k[0]] * Y[k[1]] + X[k[1]] * Y[k[0]])
+    return tuple(pieces)
 
 
 @lru_cache(maxsize=32)
