@@ -268,8 +268,7 @@ def test_no_zero_of_d_in_a_safe_cell(case) -> None:
 
 @njit(cache=False)
 def _kernel_atan2(y: np.ndarray, x: np.ndarray, out: np.ndarray) -> None:
-    for i in range(y.shape[0]):
-        out[i] = kernel._atan2(y[i], x[i])
+    kernel._atan2_many(y, x, out, y.shape[0])
 
 
 @settings(max_examples=60, deadline=None)

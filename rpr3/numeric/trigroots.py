@@ -377,7 +377,10 @@ def dedupe_roots(roots, nr):
     """Sort ``roots[:nr]`` modulo ``2 pi`` and drop repeats; returns ``(count, dropped)``."""
     two_pi = 2.0 * math.pi
     for k in range(nr):
-        roots[k] = roots[k] % two_pi
+        # Every root lies on the grid, in (0, 2 pi + h): no call of fmod, and
+        # the subtraction is exact (Sterbenz).
+        if roots[k] >= two_pi:
+            roots[k] -= two_pi
     for k in range(1, nr):  # insertion sort: nr <= 16
         x, j = roots[k], k - 1
         while j >= 0 and roots[j] > x:
