@@ -16,14 +16,19 @@ core (the interpreter lock); this kernel does neither.
 
 Compilation: every function is compiled once and cached on disk
 (``cache=True``: next to this file, or in numba's per-user cache folder when
-the installation is read-only, or in ``NUMBA_CACHE_DIR``).  Three choices keep
-the first call of a fresh installation short (measured with an empty cache:
-about 10 s of compilation before, 4.5 s now, import included; 0.1 s once
-cached): the kernel is serial and ``nogil`` (the threads of
+the installation is read-only, or in ``NUMBA_CACHE_DIR``).  The first call
+of a fresh installation compiles for 10-15 s (measured with an empty cache,
+import included, on a shared 2-core machine; 0.2 s once cached).  Choices
+that keep it there: the kernel is serial and ``nogil`` (the threads of
 :func:`rpr3.numeric.batch.solve_batch` use the cores) rather than numba's
-``parallel=True``; no helper is force-inlined and none builds a Python
-wrapper; the helpers called with literal integers have explicit signatures,
-so that each is compiled once instead of once per literal.
+``parallel=True``; no helper builds a Python wrapper; the helpers called
+with literal integers have explicit signatures, so that each is compiled
+once instead of once per literal.  Three helpers called for every triple
+are inlined by numba (``inline="always"``: ``isolate_roots``,
+``_postures``, ``_coefficients``): a call between compiled functions
+passes every array as a struct of seven or more words, and the three calls
+cost 13-17 % of the kernel's time (measured, one thread); inlining more
+helpers gained nothing and doubled the compilation.
 
 Examples
 --------
@@ -161,7 +166,7 @@ def _linear(theta, p, d):
     return w, P0, P1, 2.0 * (P0.real * P1.imag - P0.imag * P1.real)
 
 
-@njit(**HELPER)
+@njit(inline="always", **HELPER)
 def _postures(theta, s, p, d):
     """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, a1, res1, z2, w2, a2, res2)``.
 
@@ -295,7 +300,7 @@ def _separated(c, tol, roots, brackets, nr, p, d, safe, points):
     return True
 
 
-@njit(**HELPER)
+@njit(inline="always", **HELPER)
 def _coefficients(s, trig, first, second, c):
     """``F``'s coefficients for legs ``s`` into ``c``, scaled to unit amplitude; returns ``tol``.
 

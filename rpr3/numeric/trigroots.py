@@ -294,7 +294,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
     return nr, ns + 1, unsure
 
 
-@njit(**HELPER)
+@njit(inline="always", **HELPER)  # inlined into the kernel: see rpr3.numeric.kernel
 def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, brackets, stack, Fg):
     """Roots of ``F`` for one triple into ``roots`` (``Fg``: scratch for F on the grid); returns ``(count, flagged)``.
 
