@@ -253,9 +253,10 @@ def sextic_pieces(geometry: Geometry) -> tuple[GaussPoly, ...]:
     """``S_m`` with ``S = sum_m u**m S_m`` exactly, ``u = (s_a**2, s_b**2, s_c**2)``, ``m`` in :data:`LEG_MONOMIALS`.
 
     ``N_x = X_0 + sum_k u_k X_k`` and ``N_y = Y_0 + sum_k u_k Y_k`` are
-    linear in the squared legs (the ``X_k``, ``Y_k`` are fixed by the geometry), so ``S = N_x N_y -
-    u_a t D**2`` is quadratic in them.  As ``S* = S`` for all real ``u``,
-    each ``S_m`` is its own conjugate reciprocal at degree six.
+    linear in the squared legs (the ``X_k``, ``Y_k`` depend on the geometry
+    alone), so ``S = N_x N_y - u_a t D**2`` is quadratic in them.  As ``S* =
+    S`` for all real ``u``, each ``S_m`` is its own conjugate reciprocal at
+    degree six.
 
     Examples
     --------
@@ -273,16 +274,16 @@ def sextic_pieces(geometry: Geometry) -> tuple[GaussPoly, ...]:
     Y = (tP_b - tP_c, tP_c, -tP_b)
     pieces = []
     for exps in LEG_MONOMIALS:
-        k = [v for v, e in enumerate(exps) for _ in range(e)]
-        if not k:
+        legs = [v for v, e in enumerate(exps) for _ in range(e)]  # (1, 0, 1) -> [0, 2]: u_a u_c
+        if not legs:
             pieces.append(x0 * y0)
-        elif len(k) == 1:
-            piece = X[k[0]] * y0 + x0 * Y[k[0]]
-            pieces.append(piece - tD2 if k[0] == 0 else piece)
-        elif k[0] == k[1]:
-            pieces.append(X[k[0]] * Y[k[0]])
+        elif len(legs) == 1:
+            (j,) = legs
+            piece = X[j] * y0 + x0 * Y[j]
+            pieces.append(piece - tD2 if j == 0 else piece)  # -u_a t D**2
         else:
-            pieces.append(X[k[0]] * Y[k[1]] + X[k[1]] * Y[k[0]])
+            j, k = legs
+            pieces.append(X[j] * Y[j] if j == k else X[j] * Y[k] + X[k] * Y[j])
     return tuple(pieces)
 
 
