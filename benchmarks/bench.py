@@ -263,7 +263,9 @@ def markdown(result: dict) -> str:
     a, b = cli.values()
     out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
     out += ["## Batch: exact counts of 1e6 leg triples on 2 threads (target >= 1e6 triples/s)", "",
-            "Triples per second, `min / median` over interleaved rounds (`benchmarks/bench_batch.py`): "
+            "Triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
+            f"the tables above) and of the median one, over {bench_batch.ROUNDS} interleaved rounds "
+            "(`benchmarks/bench_batch.py`): "
             "`count_batch` is the kernel plus the exact re-solve of every row it flags; the peer is "
             "`numpy.linalg.eigvals` on the stacked companion matrices of the sextic (uncertified, "
             "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), and `numpy wrong` counts its rows whose count "
@@ -285,7 +287,7 @@ def main() -> None:
     result["basis"] = basis_table(singular, args.only or list(CASES), args.rounds, args.target)
     result["solve"] = solve_table(args.rounds, args.target)
     result["cli"] = cli_table(args.rounds)
-    result["batch"] = bench_batch.table(rounds=5)
+    result["batch"] = bench_batch.table()
     text = markdown(result)
     print(text)
     (HERE / "results.md").write_text(text)

@@ -38,6 +38,8 @@ from rpr3.exact.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.numeric import batch
 
 GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY, "congruent": TRANSLATION_GEOMETRY}
+#: Interleaved rounds per route.
+ROUNDS = 7
 ROUTES = ("count_batch, out=", "count_batch, fresh", "solve_batch, out=", "kernel alone", "numpy eigvals")
 
 
@@ -64,8 +66,8 @@ def numpy_counts(legs: np.ndarray, geometry: Geometry) -> np.ndarray:
     return np.sum(np.abs(np.abs(roots) - 1.0) < 1e-6, axis=1)
 
 
-def measure(geometry: Geometry, n: int = 10**6, rounds: int = 5, workers: int = 2, seed: int = 0) -> dict:
-    """Triples per second of each route (min, median over ``rounds`` interleaved rounds) and the checks."""
+def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: int = 2, seed: int = 0) -> dict:
+    """Triples per second of each route (best and median of ``rounds`` interleaved rounds) and the checks."""
     legs = random_pose_legs(geometry, n, np.random.default_rng(seed))
     peer_rows = legs[: n // 10]
     buffer = np.empty(n, dtype=np.int64)
@@ -84,16 +86,20 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = 5, workers: int = 
     for r in range(rounds):
         for k in range(len(names)):
             name = names[(k + r) % len(names)]
-            run, rows = runs[name]
+            run = runs[name][0]
             start = time.perf_counter()
             run()
-            samples[name].append(rows / (time.perf_counter() - start))
+            samples[name].append(time.perf_counter() - start)
     exact = batch.count_batch(legs, geometry, workers=workers)
     kernel, flagged = batch.count_batch_resolved(legs, geometry, workers=workers, exact=False)
     assert np.array_equal(buffer, exact) and np.array_equal(solution.count, exact)
     assert np.array_equal(kernel[~flagged], exact[~flagged])
     return {
-        "rates": {k: {"min": min(v), "median": statistics.median(v), "n": len(v)} for k, v in samples.items()},
+        # The rates of the fastest round (the minimum time, as in the other tables of the bench) and of the median one.
+        "rates": {
+            k: {"best": runs[k][1] / min(v), "median": runs[k][1] / statistics.median(v), "n": len(v)}
+            for k, v in samples.items()
+        },
         "n": n,
         "resolved": int(flagged.sum()),
         "peer_disagrees": int(np.sum(numpy_counts(peer_rows, geometry) != exact[: len(peer_rows)])),
@@ -101,20 +107,20 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = 5, workers: int = 
     }
 
 
-def table(rounds: int = 5, n: int = 10**6) -> dict[str, dict]:
+def table(rounds: int = ROUNDS, n: int = 10**6) -> dict[str, dict]:
     """:func:`measure` for each of :data:`GEOMETRIES`."""
     return {name: measure(geometry, n=n, rounds=rounds) for name, geometry in GEOMETRIES.items()}
 
 
 def markdown(result: dict[str, dict]) -> list[str]:
-    """The table as Markdown lines (rates in triples/s, ``min / median``; ratios of medians to the peer)."""
+    """The table as Markdown lines (rates in triples/s, ``best / median``; ratios of medians to the peer)."""
     out = [
         "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong |",
         "|---" * (len(ROUTES) + 4) + "|",
     ]
     for name, r in result.items():
         rates = r["rates"]
-        cells = [f"{rates[k]['min']:,.0f} / {rates[k]['median']:,.0f}" for k in ROUTES]
+        cells = [f"{rates[k]['best']:,.0f} / {rates[k]['median']:,.0f}" for k in ROUTES]
         speedup = rates["count_batch, out="]["median"] / rates["numpy eigvals"]["median"]
         out.append(
             f"| {name} | {r['resolved']} of {r['n']:,} | " + " | ".join(cells)
@@ -124,7 +130,7 @@ def markdown(result: dict[str, dict]) -> list[str]:
 
 
 def main() -> None:
-    print("N = 1e6 random poses, 2 threads, 5 interleaved rounds; triples/s, min / median")
+    print(f"N = 1e6 random poses, 2 threads, {ROUNDS} interleaved rounds; triples/s, best / median round")
     print("\n".join(markdown(table())))
 
 

@@ -79,7 +79,8 @@ def derivatives(c, th):
 def _hermite_start(lo, hi, f0, f1, d0, d1):
     """Zero of the cubic Hermite interpolant of ``F`` on ``[lo, hi]`` (two Newton steps from the secant point).
 
-    Its error is ``O(B4 h**4)``: Halley then needs one or two steps, not three.
+    Its error is ``O(B4 h**4)``.  The start for a zero of ``F'`` (interpolating
+    ``F'`` and ``F''``), where a quintic would need ``F''''``.
     """
     h = hi - lo
     m0, m1 = d0 * h, d1 * h
@@ -100,7 +101,10 @@ def _hermite5_start(lo, hi, f0, f1, d0, d1, e0, e1):
     """Zero of the quintic Hermite interpolant of ``F`` (values, ``F'`` and ``F''`` at both ends of ``[lo, hi]``).
 
     Its error, ``<= B6 h**6 / 46080``, is ~1e-7 on a grid cell: one Halley
-    step then finishes the root.  Newton steps from the cubic one's zero.
+    step then finishes the root.  Three Newton steps from the secant point:
+    4-6 % off the solving kernel's time (measured, one thread) against two
+    from the zero of the cubic interpolant, itself two Newton steps from the
+    secant point, for about 1 % more second Halley steps.
     """
     h = hi - lo
     m0, m1, q0, q1 = d0 * h, d1 * h, 0.5 * e0 * h * h, 0.5 * e1 * h * h
@@ -109,8 +113,8 @@ def _hermite5_start(lo, hi, f0, f1, d0, d1, e0, e1):
     a3 = 10.0 * r0 - 4.0 * r1 + 0.5 * r2
     a4 = -15.0 * r0 + 7.0 * r1 - r2
     a5 = 6.0 * r0 - 3.0 * r1 + 0.5 * r2
-    x = (_hermite_start(lo, hi, f0, f1, d0, d1) - lo) / h
-    for _ in range(2):
+    x = f0 / (f0 - f1)
+    for _ in range(3):
         H = f0 + x * (m0 + x * (q0 + x * (a3 + x * (a4 + x * a5))))
         dH = m0 + x * (2.0 * q0 + x * (3.0 * a3 + x * (4.0 * a4 + x * 5.0 * a5)))
         if dH == 0.0:
@@ -170,7 +174,8 @@ def bracketed_zero(c, lo, hi, flo, fhi, order, th):
                 # Halley's error after this step is about K step**3: stop once that is
                 # below rounding (K from F's own derivatives, so close roots, where K
                 # is large, get the steps they need).
-                if df != 0.0 and abs(step) ** 3 * (0.25 * (ddf / df) ** 2 + abs(dddf / df) / 6.0) <= 1e-18:
+                inv = 1.0 / df  # inf when df == 0: the test below then fails
+                if abs(step) ** 3 * (0.25 * (ddf * inv) ** 2 + abs(dddf * inv) / 6.0) <= 1e-18:
                     return nxt
                 if abs(step) <= 1e-9:
                     return nxt
@@ -193,6 +198,22 @@ def _put(c, lo, hi, flo, fhi, start, polish, roots, brackets, nr):
         roots[nr] = bracketed_zero(c, lo, hi, flo, fhi, 0, start) if polish else start
         brackets[nr, 0], brackets[nr, 1] = lo, hi
     return nr + 1
+
+
+@njit(_i64(_vec, _f64, _f64, _f64, _ends, _ends, _ends, types.boolean, _vec, _mat, _i64), **HELPER)
+def _split(c, lo, at, hi, g0, ge, g1, polish, roots, brackets, nr):
+    """Record the two roots of ``F`` in ``[lo, at]`` and ``[at, hi]``; ``g0, ge, g1``: ``F..F'''`` at the three points.
+
+    Polishing starts from each half's quintic Hermite zero: one Halley step
+    then usually suffices, against three or four from the midpoint.
+    """
+    if polish:
+        first = _hermite5_start(lo, at, g0[0], ge[0], g0[1], ge[1], g0[2], ge[2])
+        second = _hermite5_start(at, hi, ge[0], g1[0], ge[1], g1[1], ge[2], g1[2])
+    else:
+        first, second = 0.5 * (lo + at), 0.5 * (at + hi)
+    nr = _put(c, lo, at, g0[0], ge[0], first, polish, roots, brackets, nr)
+    return _put(c, at, hi, ge[0], g1[0], second, polish, roots, brackets, nr)
 
 
 @njit(_f64(_vec, _tabs, _i64, _i64), **HELPER)
@@ -256,7 +277,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
         pass  # no certificate: subdivide (and flag)
     elif cF:
         if monotone or one_extremum or sF > h2 * h / 6.0 * m3:
-            start = _hermite5_start(lo, hi, F0, F1, D0, D1, g0[2], g1[2])
+            start = _hermite5_start(lo, hi, F0, F1, D0, D1, g0[2], g1[2]) if polish else lo + F0 / (F0 - F1) * h
             return _put(c, lo, hi, F0, F1, start, polish, roots, brackets, nr), ns, False
     else:
         if monotone or sF > 0.5 * h2 * m2:
@@ -269,9 +290,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
             return nr, ns, False
         if one_extremum and hm < -gap:
             at = lo + xm * h  # F(at) has the sign opposite to the ends: two roots
-            fe = derivatives(c, at)[0]
-            nr = _put(c, lo, at, F0, fe, 0.5 * (lo + at), polish, roots, brackets, nr)
-            return _put(c, at, hi, fe, F1, 0.5 * (at + hi), polish, roots, brackets, nr), ns, False
+            return _split(c, lo, at, hi, g0, derivatives(c, at), g1, polish, roots, brackets, nr), ns, False
         if one_extremum:
             at = bracketed_zero(c, lo, hi, D0, D1, 1, _hermite_start(lo, hi, D0, D1, g0[2], g1[2]))
             ge = derivatives(c, at)
@@ -281,8 +300,7 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
             if (fe >= 0.0) != (F0 >= 0.0):
                 # F(at) has the sign opposite to both ends, wherever the extremum is:
                 # two roots, the most a single extremum allows.
-                nr = _put(c, lo, at, F0, fe, 0.5 * (lo + at), polish, roots, brackets, nr)
-                nr = _put(c, at, hi, fe, F1, 0.5 * (at + hi), polish, roots, brackets, nr)
+                nr = _split(c, lo, at, hi, g0, ge, g1, polish, roots, brackets, nr)
                 return nr, ns, not abs(fe) > 2.0 * tol
             # No root if F keeps the ends' sign at the true extremum x*, not only at at.
             slack = 2.0 * tol + _stationary_error(c, lo, hi, D0, at, ge[2], m2, tol)
@@ -337,7 +355,7 @@ def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, bra
             if polish:
                 start = _hermite5_start(lo, hi, F0, F1, D0, D1, _dot(c, tabs, col, 2), _dot(c, tabs, col + 1, 2))
             else:
-                start = _hermite_start(lo, hi, F0, F1, D0, D1)
+                start = lo + F0 / (F0 - F1) * (hi - lo)  # an estimate: counting needs only the bracket
             nr = _put(c, lo, hi, F0, F1, start, polish, roots, brackets, nr)
         elif cF or not monotone:
             g0 = (F0, D0, _dot(c, tabs, col, 2), _dot(c, tabs, col, 3))
