@@ -198,16 +198,34 @@ def _safe_cells(geometry: Geometry, points: np.ndarray) -> np.ndarray:
 def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     """The closed grid and ``[point, k, j]``: the ``k``-th derivative of basis function ``j`` there.
 
-    The basis is ``1, cos t, sin t, cos 2t, sin 2t, cos 3t, sin 3t``.
+    The basis is ``1, cos t, sin t, cos 2t, sin 2t, cos 3t, sin 3t``.  The
+    second half of the table is the first with the odd harmonics negated
+    (``cells`` must be even), and the last point's row is the first's: the
+    values at ``t + pi`` and ``t + 2 pi`` in exact arithmetic, off those at the
+    rounded grid point by an ulp of the angle, far inside the error bound the
+    kernel allows for evaluating ``F`` (:mod:`rpr3.numeric.kernel`).
+
+    Examples
+    --------
+    >>> points, tabs = grid_tables(GRID)
+    >>> bool(np.allclose(tabs[:, 0, 1], np.cos(points), rtol=0, atol=1e-14)), bool((tabs[GRID] == tabs[0]).all())
+    (True, True)
     """
     points = (np.arange(cells + 1) + _OFFSET) * (2 * math.pi / cells)
     m = np.array([0, 1, 1, 2, 2, 3, 3])
     phase = np.array([0, 0, 1, 0, 1, 0, 1]) * (math.pi / 2)  # sin x = cos(x - pi/2)
+    if cells % 2:
+        raise ValueError(f"the grid needs an even number of cells, got {cells}")
+    half = cells // 2
     tabs = np.empty((cells + 1, 4, 7))
     for k in range(4):
         # d^k/dt^k cos(m t - phase) = m**k cos(m t - phase + k pi/2)
-        tabs[:, k, :] = m**k * np.cos(points[:, None] * m - phase + k * math.pi / 2)
-    tabs[:, 1:, 0] = 0.0
+        tabs[:half, k, :] = m**k * np.cos(points[:half, None] * m - phase + k * math.pi / 2)
+    tabs[:half, 1:, 0] = 0.0
+    # Half a turn on, cos(m (t + pi) - phase) = (-1)**m cos(m t - phase): the kernel gets F at
+    # both points from one pair of sums, its even and odd harmonics.  The grid closes on itself.
+    tabs[half:cells] = tabs[:half] * (-1.0) ** m
+    tabs[cells] = tabs[0]
     return points, tabs
 
 

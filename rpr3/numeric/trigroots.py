@@ -339,9 +339,15 @@ def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, bra
     # Slack 2 tol: a bound that holds for the computed values holds for the exact F.
     room2, flat_d, room3 = 0.5 * h2 * B2 + 2 * tol, 0.5 * h2 * B3 + 2 * tol, h2 * h / 6.0 * B3 + 2 * tol
     nr, ns, flagged = 0, 0, False
-    for col in range(M + 1):
-        Fg[col] = _dot(c, tabs, col, 0)
-        flagged = flagged or not abs(Fg[col]) > tol
+    half = M // 2
+    for col in range(half):
+        # F = even + odd harmonics, and half a turn on even - odd (tabs is built so).
+        even = c[0] * tabs[col, 0, 0] + c[3] * tabs[col, 0, 3] + c[4] * tabs[col, 0, 4]
+        odd = c[1] * tabs[col, 0, 1] + c[2] * tabs[col, 0, 2] + c[5] * tabs[col, 0, 5] + c[6] * tabs[col, 0, 6]
+        Fg[col] = even + odd
+        Fg[col + half] = even - odd
+        flagged = flagged or not (abs(Fg[col]) > tol and abs(Fg[col + half]) > tol)
+    Fg[M] = Fg[0]  # the grid is closed
     for col in range(M):
         F0, F1 = Fg[col], Fg[col + 1]
         cF = (F0 >= 0.0) != (F1 >= 0.0)
