@@ -91,7 +91,7 @@ def test_each_kernel_function_is_compiled_once():
     found = {id(f): f for module in (kernel, trigroots) for f in vars(module).values()
              if isinstance(f, numba.core.registry.CPUDispatcher)}
     dispatchers = list(found.values())
-    assert len(dispatchers) == 23                  # every compiled function of the two modules
+    assert len(dispatchers) == 24                  # every compiled function of the two modules
     assert all(len(f.signatures) <= 1 for f in dispatchers), {f.__name__: f.signatures for f in dispatchers}
 
 

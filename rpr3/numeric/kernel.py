@@ -17,7 +17,7 @@ core (the interpreter lock); this kernel does neither.
 Compilation: every function is compiled once and cached on disk
 (``cache=True``: next to this file, or in numba's per-user cache folder when
 the installation is read-only, or in ``NUMBA_CACHE_DIR``).  The first call
-of a fresh installation compiles for 10-15 s (measured with an empty cache,
+of a fresh installation compiles for 12-16 s (measured with an empty cache,
 import included, on a shared 2-core machine; 0.2 s once cached).  Choices
 that keep it there: the kernel is serial and ``nogil`` (the threads of
 :func:`rpr3.numeric.batch.solve_batch` use the cores) rather than numba's
