@@ -332,7 +332,7 @@ def _coefficients(s, trig, first, second, c):
     return 27.0 * 24.0 * EPS * size / total + 64.0 * EPS
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", fastmath={"contract"})  # see trigroots.HELPER
 def solve_kernel(
     legs,
     trig,

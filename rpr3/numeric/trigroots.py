@@ -34,13 +34,18 @@ __all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK", "derivatives", "bracketed_zero
 #: Options of the helper functions, called from compiled code only: no Python or C wrapper to build,
 #: and no reference counting (``_nrt``): a helper neither allocates nor keeps an array, and
 #: otherwise each call increments and decrements the count of every array argument, atomic
-#: operations that took about a tenth of the kernel's time.
+#: operations that took about a tenth of the kernel's time.  ``contract``, the one fast-math
+#: flag allowed, lets the compiler fuse ``a * b + c`` into one instruction rounded once (where
+#: the processor has it): each such result is as accurate or more than the two roundings it
+#: replaces, so every error bound of the kernel still holds, and it took 4-6 % off the time
+#: (measured, one thread); it does not reorder or drop operations as the other flags would.
 HELPER: dict[str, Any] = {
     "cache": True,
     "error_model": "numpy",
     "no_cpython_wrapper": True,
     "no_cfunc_wrapper": True,
     "_nrt": False,
+    "fastmath": {"contract"},
 }
 # Explicit signatures for the helpers called with literal integers: without one, numba
 # compiles a specialisation per literal (``_dot`` four times, ``_local`` four times).
