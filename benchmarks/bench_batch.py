@@ -95,9 +95,15 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
     assert np.array_equal(buffer, exact) and np.array_equal(solution.count, exact)
     assert np.array_equal(kernel[~flagged], exact[~flagged])
     return {
-        # The rates of the fastest round (the minimum time, as in the other tables of the bench) and of the median one.
+        # The rates of the fastest round (the minimum time, as in the other tables of the bench) and of
+        # the median one, shown in the table; the slowest round's is kept in results.json.
         "rates": {
-            k: {"best": runs[k][1] / min(v), "median": runs[k][1] / statistics.median(v), "n": len(v)}
+            k: {
+                "best": runs[k][1] / min(v),
+                "median": runs[k][1] / statistics.median(v),
+                "slowest": runs[k][1] / max(v),
+                "n": len(v),
+            }
             for k, v in samples.items()
         },
         "n": n,
