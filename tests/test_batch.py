@@ -266,6 +266,26 @@ def test_no_zero_of_d_in_a_safe_cell(case) -> None:
             assert not safe[cell]
 
 
+def test_grid_tables_hold_the_basis_at_the_rounded_grid_points() -> None:
+    """The half-turn tables against the basis evaluated in 40 digits at each float grid point.
+
+    Each entry is within 16 eps of its magnitude ``m**k``: with unit amplitude
+    that is far inside the 64 eps the kernel allows for evaluating ``F``.
+    """
+    import mpmath
+
+    mpmath.mp.dps = 40
+    points, tabs = grid_tables(GRID)
+    eps = float(np.finfo(float).eps)
+    for i, t in enumerate(points):
+        for k in range(4):
+            for j, (m, phase) in enumerate(zip([0, 1, 1, 2, 2, 3, 3], [0, 0, 1, 0, 1, 0, 1], strict=True)):
+                exact = 0.0 if m == 0 and k > 0 else m**k * mpmath.cos(m * mpmath.mpf(t) + (k - phase) * mpmath.pi / 2)
+                assert abs(tabs[i, k, j] - float(exact)) <= 16 * eps * max(m, 1) ** k, (i, k, j)
+    with pytest.raises(ValueError, match="even number of cells"):
+        grid_tables(33)
+
+
 @njit(cache=False)
 def _kernel_atan2(y: np.ndarray, x: np.ndarray, out: np.ndarray) -> None:
     kernel._atan2_many(y, x, out, y.shape[0])

@@ -213,11 +213,11 @@ def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     >>> bool(np.allclose(tabs[:, 0, 1], np.cos(points), rtol=0, atol=1e-14)), bool((tabs[GRID] == tabs[0]).all())
     (True, True)
     """
+    if cells % 2:
+        raise ValueError(f"the grid needs an even number of cells, got {cells}")
     points = (np.arange(cells + 1) + _OFFSET) * (2 * math.pi / cells)
     m = np.array([0, 1, 1, 2, 2, 3, 3])
     phase = np.array([0, 0, 1, 0, 1, 0, 1]) * (math.pi / 2)  # sin x = cos(x - pi/2)
-    if cells % 2:
-        raise ValueError(f"the grid needs an even number of cells, got {cells}")
     half = cells // 2
     tabs = np.empty((cells + 1, 4, 7))
     for k in range(4):
