@@ -6,8 +6,8 @@
 #               pytest over tests/ and rpr3/, and the browser test over a book
 #               built from the outputs stored in the notebooks (not re-run)
 #   make bench  run benchmarks/bench.py (writes benchmarks/results.md, .json)
-#   make lint   ruff check and mypy (installed into .venv on first use; not
-#               part of `make test`)
+#   make lint   ruff check, mypy and import-linter (the layers of rpr3;
+#               installed into .venv on first use; not part of `make test`)
 #   make clean  remove _build
 #
 # Every target creates .venv first (Python 3.11, 3.12 or 3.13) and installs
@@ -79,7 +79,8 @@ STORED_CONFIG := _build/_config.stored.yml
 
 book-stored: $(STAMP)
 	@mkdir -p _build
-	sed "s/^  execute_notebooks: force$$/  execute_notebooks: 'off'/" _config.yml > $(STORED_CONFIG)
+	sed -e "s/^  execute_notebooks: force$$/  execute_notebooks: 'off'/" \
+	    -e "s|^    buildinfo: book/_ext$$|    buildinfo: ../book/_ext|" _config.yml > $(STORED_CONFIG)
 	@grep -q "^  execute_notebooks: 'off'$$" $(STORED_CONFIG) || \
 	  { echo "error: no 'execute_notebooks: force' line in _config.yml" >&2; exit 1; }
 	$(VENV)/bin/jupyter-book build . --config $(STORED_CONFIG) $(JB_FLAGS)
@@ -107,16 +108,17 @@ bench: $(STAMP)
 # requirements.txt, so `make test` does not need them). Configuration is in
 # pyproject.toml; mypy checks rpr3/ (its `files` setting).
 lint: $(STAMP)
-	@$(PY) -c 'import ruff, mypy' 2>/dev/null || \
-	  $(PY) -m pip install --disable-pip-version-check -q ruff mypy
+	@$(PY) -c 'import ruff, mypy, importlinter' 2>/dev/null || \
+	  $(PY) -m pip install --disable-pip-version-check -q ruff mypy import-linter
 	@rc=0; \
 	$(PY) -m ruff check . || rc=1; \
 	$(PY) -m mypy || rc=1; \
+	$(VENV)/bin/lint-imports || rc=1; \
 	exit $$rc
 
 # Re-execute every chapter in place (stored outputs = a fresh run; no timing metadata).
 notebooks: $(STAMP)
-	$(PY) -m rpr3.display.notebooks book/*.ipynb
+	$(PY) book/_ext/notebooks.py book/*.ipynb
 
 clean:
 	rm -rf _build

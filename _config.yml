@@ -85,6 +85,9 @@ sphinx:
   # instead under `config: extensions:` below, which replaces Jupyter Book's
   # list. Add new extensions there.
   recursive_update: false
+  # Puts book/_ext on sys.path for the `buildinfo` extension listed below.
+  local_extensions:
+    buildinfo: book/_ext
   config:
     extensions:
       # Jupyter Book's defaults, minus sphinx_thebe and sphinx.ext.intersphinx
@@ -108,8 +111,9 @@ sphinx:
       # name has dashes); it copies MathJax to _build/html/_static/mathjax at
       # the end of the build and points mathjax_path there.
       - sphinx-mathjax-offline
-      # Build facts and data downloads for book/reproducibility.md.
-      - rpr3.display.buildinfo
+      # Build facts and data downloads for book/reproducibility.md (book/_ext,
+      # build tooling that does not ship in the package).
+      - buildinfo
     numfig: true
     nitpicky: true
     # myst-nb would otherwise inject require.js and the widget manager from a CDN.

@@ -38,10 +38,10 @@ import routes
 import sympy
 import sympy.external.gmpy
 
+from rpr3.algebra.shape import shape_basis_of
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, TEN_DIGIT_LEGS
 from rpr3.core.geometry import GSR_GEOMETRY, PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, parse_legs
 from rpr3.core.ideal import VARIABLES, position_ideal
-from rpr3.exact.shape import shape_basis_of
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent

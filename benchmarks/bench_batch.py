@@ -32,9 +32,9 @@ from collections.abc import Callable
 
 import numpy as np
 
+from rpr3.algebra.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
-from rpr3.exact.sextic import LEG_MONOMIALS, sextic_tensor
 from rpr3.numeric import batch
 
 GEOMETRIES = {"paper": PAPER_GEOMETRY, "six-mode": SIX_MODE_GEOMETRY, "congruent": TRANSLATION_GEOMETRY}

@@ -4,8 +4,8 @@ Every route starts from the ideal in its own native representation (built
 once, outside the timing) and ends with the reduced lex basis in that
 representation:
 
-- ``rpr3``: :func:`rpr3.exact.shape.shape_basis_of` from the legs (``Fraction``)
-  and the geometry, a :class:`~rpr3.exact.shape.ShapeBasis` of ``GaussPoly``;
+- ``rpr3``: :func:`rpr3.algebra.shape.shape_basis_of` from the legs (``Fraction``)
+  and the geometry, a :class:`~rpr3.algebra.shape.ShapeBasis` of ``GaussPoly``;
 - ``rpr3 -> sympy``: :meth:`ShapeBasis.groebner`, the conversion alone;
 - ``sympy``: ``sympy.groebner(f1..f8, order='lex', domain=QQ_I)``;
 - ``flint``: python-flint's ``fmpz_mpoly_vec.buchberger_naive()`` then
@@ -71,7 +71,7 @@ def from_adjoined_i(polys: Iterable[dict[tuple[int, ...], Fraction]]) -> Normal:
 
 # -- rpr3 ----------------------------------------------------------------------
 def rpr3_normal(basis: Any) -> Normal:
-    """:func:`normal_form` of a :class:`~rpr3.exact.shape.ShapeBasis`."""
+    """:func:`normal_form` of a :class:`~rpr3.algebra.shape.ShapeBasis`."""
     def fr(x: Any) -> Fraction:
         return Fraction(int(x.p), int(x.q))
 

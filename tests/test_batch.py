@@ -11,6 +11,9 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numba import njit
 
+from rpr3.algebra.sextic import exact_sextic_parts
+from rpr3.certify.counting import count_real_postures, exact_count
+from rpr3.certify.postures import solve
 from rpr3.core.designs import (
     NON_SEPARATING_GEOMETRY,
     NON_SEPARATING_LEGS,
@@ -22,9 +25,6 @@ from rpr3.core.designs import (
     TRANSLATION_LEGS,
 )
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
-from rpr3.exact.counting import count_real_postures, exact_count
-from rpr3.exact.postures import solve
-from rpr3.exact.sextic import exact_sextic_parts
 from rpr3.numeric import kernel
 from rpr3.numeric.batch import (
     CONTINUUM,
@@ -234,7 +234,7 @@ def test_out_buffers_are_reused_and_checked() -> None:
 
 
 def zeros_of_d_on_the_circle(geometry) -> list[float]:
-    """The angles ``theta`` (``t = exp(i theta)``) where the exact ``D(t)`` of rpr3.exact.sextic vanishes on the circle."""
+    """The angles ``theta`` (``t = exp(i theta)``) where the exact ``D(t)`` of rpr3.algebra.sextic vanishes on the circle."""
     d = exact_sextic_parts((fmpq(1), fmpq(1), fmpq(1)), geometry).d            # D does not depend on the legs
     roots = np.roots([complex(float(a), float(b)) for a, b in d.coeffs()][::-1])
     return [float(np.angle(t)) for t in roots if abs(abs(t) - 1) < 1e-9]

@@ -10,12 +10,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from reference_solver import REFERENCE_CASES, reference_count
 
+from rpr3.algebra.sextic import legs_to_fmpq, sextic_parts
+from rpr3.certify.cayleytensor import cayley_sextic, separated_circle_count
+from rpr3.certify.counting import exact_count
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.core.numbers import QI
-from rpr3.exact.cayleytensor import cayley_sextic, separated_circle_count
-from rpr3.exact.counting import exact_count
-from rpr3.exact.sextic import legs_to_fmpq, sextic_parts
 
 
 def _fmpq_legs(legs) -> tuple[fmpq, fmpq, fmpq]:

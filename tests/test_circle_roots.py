@@ -11,8 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy import QQ_I, I, Poly, Rational
 
-from rpr3.exact.circle import cayley_real_form, circle_roots, count_circle_roots, sturm_count
-from rpr3.exact.selfinversive import self_inversive_factor
+from rpr3.algebra.selfinversive import self_inversive_factor
+from rpr3.certify.circle import cayley_real_form, circle_roots, count_circle_roots, sturm_count
 
 z = sympy.Symbol("z")
 

@@ -239,7 +239,7 @@ def test_closed_stdout_is_one_error_line():
 
 
 def test_basis_does_not_solve(capsys, monkeypatch):
-    import rpr3.exact.postures as postures
+    import rpr3.certify.postures as postures
     monkeypatch.setattr(postures, "solve", lambda *a, **k: pytest.fail("basis ran the posture solve"))
     code, out, _ = run(capsys, "basis", "--legs", "2", "7/2", "5/2", "--json")
     assert code == 0 and json.loads(out)["status"] == "finite"

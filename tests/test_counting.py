@@ -8,6 +8,9 @@ import sympy
 from geometry_strategies import geometry_and_legs
 from hypothesis import given, settings
 
+from rpr3.algebra.groebner import reduced_basis
+from rpr3.certify.counting import conjugation_symmetry, count_real_postures, is_shape_basis
+from rpr3.certify.postures import solve
 from rpr3.core.designs import (
     GENERAL_GEOMETRY,
     GENERAL_LEGS,
@@ -22,9 +25,6 @@ from rpr3.core.designs import (
 )
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.ideal import position_ideal
-from rpr3.exact.counting import conjugation_symmetry, count_real_postures, is_shape_basis
-from rpr3.exact.groebner import reduced_basis
-from rpr3.exact.postures import solve
 
 
 @settings(max_examples=20, deadline=None)

@@ -1,4 +1,4 @@
-"""Cusps (rpr3.exact.cusps) against an independent elimination and exact posture counts.
+"""Cusps (rpr3.singular.cusps) against an independent elimination and exact posture counts.
 
 The independent check builds the classical tan-half-angle polynomial of
 ``tests/reference_solver.py`` (orientation ``w = tan(alpha/2)``, Cramer's rule
@@ -15,11 +15,11 @@ import mpmath
 import pytest
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
+from rpr3.certify.counting import exact_count
 from rpr3.core.designs import GENERAL_GEOMETRY, SIX_MODE_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.exact.counting import exact_count
-from rpr3.exact.cusps import cusp_polynomial, cusps
-from rpr3.exact.discriminant import singular_curve
+from rpr3.singular.curve import singular_curve
+from rpr3.singular.cusps import cusp_polynomial, cusps
 
 CT = fmpq_mpoly_ctx.get(("w", "ub", "uc"), "lex")
 SIX_BASE = ((0, 0), (16, 0), (0, 10))

@@ -1,9 +1,9 @@
 import pytest
 from sympy import I, Rational
 
+from rpr3.algebra.groebner import eliminate, elimination_basis
 from rpr3.core.geometry import PAPER_EXAMPLES, Geometry
 from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES, position_ideal
-from rpr3.exact.groebner import eliminate, elimination_basis
 from rpr3.paper.transcription import compare_basis, max_residual
 
 #: Coefficients where the paper's appendices differ from the recomputed basis.

@@ -8,10 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy import Rational
 
+from rpr3.certify.postures import solve
+from rpr3.core.decimals import DEGREE_DIGITS, format_complex
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.numbers import gaussian
-from rpr3.display.formatting import DEGREE_DIGITS, format_complex
-from rpr3.exact.postures import solve
 from rpr3.paper.conclusions import check_conclusions
 from rpr3.paper.errata import check_paper, errata_to_json, load_errata, write_errata
 from rpr3.paper.errata_records import CATEGORIES, Erratum

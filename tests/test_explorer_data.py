@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from rpr3.algebra.sextic import LEG_MONOMIALS, sextic_parts
 from rpr3.display.explorer import EXPLORER_DESIGNS, explorer_data, explorer_script
-from rpr3.exact.sextic import LEG_MONOMIALS, sextic_parts
 
 DATA = Path(__file__).resolve().parents[1] / "book" / "_static" / "explorer-data.js"
 

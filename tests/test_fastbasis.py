@@ -7,6 +7,10 @@ from geometry_strategies import geometry_and_legs
 from hypothesis import given, settings
 from sympy import QQ_I, groebner
 
+from rpr3.algebra.gausspoly import GaussPoly
+from rpr3.algebra.groebner import METHODS, eliminate, reduced_basis
+from rpr3.algebra.shape import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
+from rpr3.certify.postures import solve
 from rpr3.core.designs import (
     GENERAL_GEOMETRY,
     GENERAL_LEGS,
@@ -22,10 +26,6 @@ from rpr3.core.designs import (
 )
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from rpr3.core.ideal import VARIABLES, position_ideal
-from rpr3.exact.gausspoly import GaussPoly
-from rpr3.exact.groebner import METHODS, eliminate, reduced_basis
-from rpr3.exact.postures import solve
-from rpr3.exact.shape import NotInShapePosition, ShapeBasis, shape_basis, split_spurious
 
 CASES = {
     "paper example 1": (PAPER_GEOMETRY, PAPER_EXAMPLES["example1"]),

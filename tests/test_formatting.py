@@ -6,22 +6,17 @@ import mpmath
 import pytest
 import sympy
 
-from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES
-from rpr3.display.formatting import (
+from rpr3.core.decimals import (
     COMPLEX_DIGITS,
     DEGREE_DIGITS,
-    VARIABLE_LATEX,
     format_complex,
     format_degrees,
     format_fixed,
-    latex,
-    latex_aligned,
-    latex_terms,
-    markdown_table,
-    myst_markup,
     round_decimal,
     to_decimal,
 )
+from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES
+from rpr3.display.formatting import VARIABLE_LATEX, latex, latex_aligned, latex_terms, markdown_table, myst_markup
 
 
 def test_the_papers_precision():

@@ -1,6 +1,8 @@
 """The gallery's claims, checked exactly."""
 from __future__ import annotations
 
+from rpr3.algebra.groebner import eliminate
+from rpr3.certify.counting import count_real_postures
 from rpr3.core.designs import (
     GENERAL_GEOMETRY,
     GENERAL_LEGS,
@@ -14,8 +16,6 @@ from rpr3.core.designs import (
     TRANSLATION_LEGS,
 )
 from rpr3.core.ideal import VARIABLES, position_ideal
-from rpr3.exact.counting import count_real_postures
-from rpr3.exact.groebner import eliminate
 
 
 def test_claims() -> None:

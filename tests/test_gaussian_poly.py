@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy import QQ_I, I, Poly, Rational
 
-from rpr3.exact.gausspoly import GaussPoly, gaussian_parts
+from rpr3.algebra.gausspoly import GaussPoly, gaussian_parts
 
 t = sympy.Symbol("t")
 rational = st.fractions(min_value=-50, max_value=50, max_denominator=9)

@@ -7,9 +7,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 from sympy import I, Rational, conjugate, simplify
 
+from rpr3.algebra.inversion import are_harmonic_conjugates, harmonic_ratios, inversion_relation, invert, invert_unit
 from rpr3.core.numbers import QI
 from rpr3.errors import InputError
-from rpr3.exact.inversion import are_harmonic_conjugates, harmonic_ratios, inversion_relation, invert, invert_unit
 
 finite = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
 gauss = st.builds(lambda p, q: p + q * I, st.fractions(max_denominator=1000).map(lambda f: Rational(f.numerator, f.denominator)),

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from rpr3.certify.counting import exact_count
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.exact.counting import exact_count
 from rpr3.numeric.batch import CONTINUUM, count_batch_resolved
 from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts
 from rpr3.plot.maps import assembly_mode_map

@@ -4,9 +4,9 @@ import re
 import pytest
 from sympy import I, Rational
 
+from rpr3.algebra.groebner import eliminate
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.ideal import VARIABLE_NAMES, position_ideal
-from rpr3.exact.groebner import eliminate
 from rpr3.paper.transcription import (
     compare_basis,
     compare_polynomials,

@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy import QQ_I, I, Poly, Rational, Symbol, conjugate, expand
 
-from rpr3.exact.selfinversive import (
+from rpr3.algebra.selfinversive import (
     classify_roots,
     conjugate_reciprocal,
     is_self_inversive,

@@ -6,9 +6,9 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from sympy import I, Rational, expand
 
+from rpr3.certify.postures import is_real_point, pose_legs, solve
 from rpr3.core.geometry import PAPER_EXAMPLES, Geometry
 from rpr3.core.numbers import InputError, gaussian_to_complex
-from rpr3.exact.postures import is_real_point, pose_legs, solve
 from rpr3.paper.transcription import max_residual, parse_printed_complex
 
 #: Where the paper's sets S differ from the recomputation beyond its rounding

@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import sympy
 
+from rpr3.algebra.groebner import reduced_basis
+from rpr3.certify.quotient import point_count, real_point_count, standard_monomials
 from rpr3.core.designs import NON_SEPARATING_GEOMETRY, NON_SEPARATING_LEGS, SINGULAR_GEOMETRY, SINGULAR_LEGS
 from rpr3.core.geometry import PAPER_EXAMPLES
 from rpr3.core.ideal import position_ideal
-from rpr3.exact.groebner import reduced_basis
-from rpr3.exact.quotient import point_count, real_point_count, standard_monomials
 
 
 def test_standard_monomials_and_point_count_of_a_non_radical_ideal() -> None:

@@ -1,4 +1,4 @@
-"""Certified roots of self-inversive polynomials (rpr3.exact.roots) against polynomials built from their roots."""
+"""Certified roots of self-inversive polynomials (rpr3.certify.roots) against polynomials built from their roots."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ from flint import acb, arb, ctx, fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rpr3.exact.gausspoly import GaussPoly
-from rpr3.exact.roots import certified_roots, circle_root_count
+from rpr3.algebra.gausspoly import GaussPoly
+from rpr3.certify.roots import certified_roots, circle_root_count
 
 T = GaussPoly.gen()
 

@@ -94,11 +94,11 @@ def test_schema_rejects_a_wrong_type():
 
 
 def test_results_have_short_reprs():
+    from rpr3.algebra.shape import shape_basis
+    from rpr3.certify.counting import count_real_postures
+    from rpr3.certify.postures import solve
+    from rpr3.certify.separating import separating_shape
     from rpr3.core.ideal import position_ideal
-    from rpr3.exact.counting import count_real_postures
-    from rpr3.exact.postures import solve
-    from rpr3.exact.separating import separating_shape
-    from rpr3.exact.shape import shape_basis
     from rpr3.numeric.batch import solve_batch
 
     legs = (2, "7/2", "5/2")

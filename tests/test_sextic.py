@@ -8,14 +8,10 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from sympy import QQ_I, Poly
 
-from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS
-from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
-from rpr3.core.ideal import VARIABLES, position_ideal
-from rpr3.core.numbers import QI
-from rpr3.exact.gausspoly import GaussPoly, gaussian_parts
-from rpr3.exact.groebner import reduced_basis
-from rpr3.exact.selfinversive import self_inversive_factor
-from rpr3.exact.sextic import (
+from rpr3.algebra.gausspoly import GaussPoly, gaussian_parts
+from rpr3.algebra.groebner import reduced_basis
+from rpr3.algebra.selfinversive import self_inversive_factor
+from rpr3.algebra.sextic import (
     LEG_MONOMIALS,
     congruence_rotation,
     leading_coefficient,
@@ -23,6 +19,10 @@ from rpr3.exact.sextic import (
     sextic_tensor,
     unimodular_factor,
 )
+from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS
+from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
+from rpr3.core.ideal import VARIABLES, position_ideal
+from rpr3.core.numbers import QI
 
 T = VARIABLES[-1]
 

@@ -14,12 +14,12 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from sympy import QQ_I, groebner
 
+from rpr3.algebra.gausspoly import GaussPoly
+from rpr3.algebra.shape import NotInShapePosition, _over_d, shape_basis_of
 from rpr3.core.geometry import Geometry
 from rpr3.core.ideal import VARIABLES, position_ideal
 from rpr3.core.numbers import QI
 from rpr3.errors import InputError
-from rpr3.exact.gausspoly import GaussPoly
-from rpr3.exact.shape import NotInShapePosition, _over_d, shape_basis_of
 
 _coord = st.fractions(min_value=-8, max_value=8, max_denominator=12)
 _leg = st.fractions(min_value=Fraction(1, 4), max_value=12, max_denominator=10**30)

@@ -1,9 +1,9 @@
-"""The singular curve against exact posture counts (rpr3.exact.counting)."""
+"""The singular curve against exact posture counts (rpr3.certify.counting)."""
 from fractions import Fraction
 
+from rpr3.certify.counting import exact_count
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.exact.counting import exact_count
-from rpr3.exact.discriminant import singular_curve
+from rpr3.singular.curve import singular_curve
 
 
 def test_count_changes_by_two_across_the_curve_only():

@@ -11,9 +11,9 @@ from __future__ import annotations
 import pytest
 from reference_solver import REFERENCE_CASES, reference_count, reference_postures
 
+from rpr3.certify.postures import solve
 from rpr3.core.geometry import Geometry
 from rpr3.core.numbers import QI
-from rpr3.exact.postures import solve
 
 
 def _geometry(case) -> Geometry:

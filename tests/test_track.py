@@ -1,12 +1,12 @@
-"""Postures carried around a loop of legs (rpr3.exact.track) and the cusps/track command lines."""
+"""Postures carried around a loop of legs (rpr3.singular.track) and the cusps/track command lines."""
 
 import json
 import subprocess
 import sys
 
+from rpr3.certify.counting import exact_count
 from rpr3.core.designs import GENERAL_GEOMETRY
-from rpr3.exact.counting import exact_count
-from rpr3.exact.track import track_loop
+from rpr3.singular.track import track_loop
 
 LOOP = {"sa": 3, "center": ("7.0752", "8.0376"), "radius": "0.2", "geometry": GENERAL_GEOMETRY, "samples": 48}
 

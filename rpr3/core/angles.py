@@ -10,9 +10,12 @@ from __future__ import annotations
 
 import cmath
 import math
-from typing import SupportsFloat
+from typing import TYPE_CHECKING, SupportsFloat
 
-__all__ = ["degrees_of", "normalize_degrees", "angle_gap"]
+if TYPE_CHECKING:  # pragma: no cover
+    from flint import acb
+
+__all__ = ["degrees_of", "normalize_degrees", "angle_gap", "circle_alpha"]
 
 
 def normalize_degrees(angle: float) -> float:
@@ -39,3 +42,15 @@ def angle_gap(a: SupportsFloat | str, b: SupportsFloat | str) -> float:
     (0.0, -20.0, 180.0)
     """
     return normalize_degrees(float(a) - float(b))
+
+
+def circle_alpha(t: acb) -> float:
+    """The orientation ``alpha = -arg(t)`` of a root ball ``t = cisbar(alpha)``, in degrees in ``(-180, 180]``.
+
+    Examples
+    --------
+    >>> from flint import acb
+    >>> circle_alpha(acb(0, -1))
+    90.0
+    """
+    return normalize_degrees(-math.degrees(float(t.arg().mid())))

@@ -2,10 +2,12 @@
 
 The package holds Gaussian rationals as :class:`~rpr3.core.numbers.QI`
 (``Fraction`` parts), univariate polynomials over Q(i) as
-:class:`~rpr3.exact.gausspoly.GaussPoly` (two ``flint.fmpq_poly``), and hands
+:class:`~rpr3.algebra.gausspoly.GaussPoly` (two ``flint.fmpq_poly``), and hands
 sympy (``QQ_I``, ``Rational``), python-flint (``fmpq``, ``acb``) and mpmath
 values to the libraries that need them.  Every conversion between these lives
-here, and sympy and mpmath are imported only inside the functions that
+here, except reading and writing sympy numbers, which belongs to the grammar
+of :class:`~rpr3.core.numbers.QI` itself (``qi_from_sympy``, ``qi_to_sympy``
+and the ``_sympy_`` protocol, in :mod:`rpr3.core.numbers`); sympy and mpmath are imported only inside the functions that
 produce or read their objects, so that importing this module stays cheap.
 
 Examples
@@ -26,10 +28,10 @@ from typing import TYPE_CHECKING, Any
 from flint import acb, arb, fmpq
 
 from ..errors import InputError
-from .numbers import QI
+from .numbers import QI, qi_from_sympy
 
 if TYPE_CHECKING:  # pragma: no cover
-    import sympy
+    pass
 
 __all__ = [
     "fraction_to_fmpq",
@@ -37,8 +39,6 @@ __all__ = [
     "qi_to_fmpq",
     "qi_from_fmpq",
     "qi_to_acb",
-    "qi_to_sympy",
-    "qi_from_sympy",
     "qi_to_mpc",
     "fmpq_pair_to_qq_i",
     "qq_i_to_fmpq_pair",
@@ -71,42 +71,6 @@ def qi_to_acb(z: QI | tuple[fmpq, fmpq]) -> acb:
     """A ball containing ``z`` at the current ``flint.ctx.prec``."""
     re, im = qi_to_fmpq(z) if isinstance(z, QI) else z
     return acb(arb(re), arb(im))
-
-
-def qi_to_sympy(z: QI) -> sympy.Expr:
-    """``z`` as the sympy number ``Rational(re) + Rational(im)*I``."""
-    from sympy import I, Rational
-
-    return Rational(z.re.numerator, z.re.denominator) + Rational(z.im.numerator, z.im.denominator) * I
-
-
-def qi_from_sympy(value: Any) -> QI:
-    """A sympy number ``p + q*I`` with rational ``p, q`` as :class:`QI`.
-
-    Raises
-    ------
-    InputError
-        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, a
-        string: strings are read by :func:`rpr3.core.numbers.gaussian`).
-
-    Examples
-    --------
-    >>> import sympy
-    >>> qi_from_sympy(sympy.Rational(1, 2) - 3 * sympy.I)
-    QI('1/2 - 3*I')
-    """
-    import sympy
-
-    try:  # strict: a string is refused here, never parsed
-        expr = value if isinstance(value, sympy.Basic) else sympy.sympify(value, strict=True)
-    except sympy.SympifyError:
-        raise InputError(f"not a Gaussian rational: {type(value).__name__}") from None
-    if not isinstance(expr, sympy.Expr) or expr.free_symbols:
-        raise InputError(f"not a Gaussian rational: {value}")
-    re_part, im_part = expr.as_real_imag()
-    if not (re_part.is_Rational and im_part.is_Rational):
-        raise InputError(f"not a Gaussian rational: {value}")
-    return QI(Fraction(int(re_part.p), int(re_part.q)), Fraction(int(im_part.p), int(im_part.q)))
 
 
 def qi_to_mpc(z: QI) -> Any:

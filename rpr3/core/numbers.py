@@ -19,7 +19,10 @@ import re
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Rational as _RationalABC
-from typing import SupportsComplex, SupportsFloat, SupportsIndex, Union, cast
+from typing import TYPE_CHECKING, Any, SupportsComplex, SupportsFloat, SupportsIndex, Union, cast
+
+if TYPE_CHECKING:  # pragma: no cover
+    import sympy
 
 from ..errors import InputError
 
@@ -29,6 +32,8 @@ __all__ = [
     "gaussian",
     "positive_rational",
     "gaussian_to_complex",
+    "qi_to_sympy",
+    "qi_from_sympy",
 ]
 
 #: Longest number string accepted; longer input is refused, not truncated.
@@ -180,8 +185,6 @@ class QI:
         return (QI, (self.re, self.im))
 
     def _sympy_(self):
-        from .convert import qi_to_sympy
-
         return qi_to_sympy(self)
 
 
@@ -310,8 +313,6 @@ def gaussian(value: object) -> QI:
     if module == "numpy":
         return _numpy_scalar(value)
     if module == "sympy":
-        from .convert import qi_from_sympy
-
         return qi_from_sympy(value)
     if isinstance(value, _RationalABC):
         return QI(Fraction(int(value.numerator), int(value.denominator)))
@@ -376,3 +377,39 @@ def gaussian_to_complex(z: object) -> complex:
     """
     q = gaussian(z)
     return complex(float(q.re), float(q.im))
+
+
+def qi_to_sympy(z: QI) -> sympy.Expr:
+    """``z`` as the sympy number ``Rational(re) + Rational(im)*I``."""
+    from sympy import I, Rational
+
+    return Rational(z.re.numerator, z.re.denominator) + Rational(z.im.numerator, z.im.denominator) * I
+
+
+def qi_from_sympy(value: Any) -> QI:
+    """A sympy number ``p + q*I`` with rational ``p, q`` as :class:`QI`.
+
+    Raises
+    ------
+    InputError
+        If ``value`` is not a Gaussian rational (a symbol, ``sqrt(2)``, a
+        string: strings are read by :func:`rpr3.core.numbers.gaussian`).
+
+    Examples
+    --------
+    >>> import sympy
+    >>> qi_from_sympy(sympy.Rational(1, 2) - 3 * sympy.I)
+    QI('1/2 - 3*I')
+    """
+    import sympy
+
+    try:  # strict: a string is refused here, never parsed
+        expr = value if isinstance(value, sympy.Basic) else sympy.sympify(value, strict=True)
+    except sympy.SympifyError:
+        raise InputError(f"not a Gaussian rational: {type(value).__name__}") from None
+    if not isinstance(expr, sympy.Expr) or expr.free_symbols:
+        raise InputError(f"not a Gaussian rational: {value}")
+    re_part, im_part = expr.as_real_imag()
+    if not (re_part.is_Rational and im_part.is_Rational):
+        raise InputError(f"not a Gaussian rational: {value}")
+    return QI(Fraction(int(re_part.p), int(re_part.q)), Fraction(int(im_part.p), int(im_part.q)))

@@ -3,8 +3,8 @@
 The explorer (``book/explorer.md``, script ``book/_static/explorer.js``) runs
 in the reader's browser with no server: for legs set by sliders it evaluates
 the coefficients of the eliminant ``S(t)``, ``t = cisbar_alpha``, from
-:func:`~rpr3.exact.sextic.sextic_tensor` (a polynomial in ``t`` and the
-squared legs, monomials :data:`~rpr3.exact.sextic.LEG_MONOMIALS`), finds its
+:func:`~rpr3.algebra.sextic.sextic_tensor` (a polynomial in ``t`` and the
+squared legs, monomials :data:`~rpr3.algebra.sextic.LEG_MONOMIALS`), finds its
 roots, keeps those on the unit circle and recovers each posture by the
 linear back-substitution for ``O_a``. This module writes what the script
 needs, for every design it offers, as a small JavaScript file (a JSON object
@@ -25,9 +25,9 @@ import json
 from pathlib import Path
 from typing import Any
 
+from ..algebra.sextic import LEG_MONOMIALS, sextic_tensor
 from ..core.designs import SIX_MODE_GEOMETRY, SIX_MODE_LEGS
 from ..core.geometry import PAPER_GEOMETRY, Geometry
-from ..exact.sextic import LEG_MONOMIALS, sextic_tensor
 
 __all__ = ["EXPLORER_DESIGNS", "explorer_data", "explorer_script", "write_explorer_script"]
 

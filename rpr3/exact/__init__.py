@@ -1,4 +1,4 @@
-"""Exact and certified computation.
+"""Deprecated: ``rpr3.exact`` was split into :mod:`rpr3.algebra`, :mod:`rpr3.certify` and :mod:`rpr3.singular`.
 
-Groebner bases, the self-inversive eliminant, certified roots, exact counts and the certified solve.
+Its modules still import, for one release, and warn (see :mod:`rpr3._moved`).
 """

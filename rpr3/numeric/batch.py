@@ -1,7 +1,7 @@
 """Numeric forward kinematics for many leg triples of one geometry, at speed.
 
 Only *real* postures are wanted, and they are the roots on the unit circle
-of the sextic ``S`` of :mod:`rpr3.exact.sextic`.  On ``t = cisbar_alpha =
+of the sextic ``S`` of :mod:`rpr3.algebra.sextic`.  On ``t = cisbar_alpha =
 exp(i theta)`` the self-inversive ``S`` (``S* = S``) makes
 ``F(theta) = t**-3 S(t)`` a real trigonometric polynomial of degree three,
 
@@ -42,7 +42,7 @@ double root).  All other bound tests carry a slack of ``2 tol``, so an
 unflagged count is the number of roots of the exact ``F``.
 
 A root ``t`` of ``S`` on the circle is exactly one real posture when ``D(t)
-!= 0`` (:mod:`rpr3.exact.sextic`).  **Counting** (:func:`count_batch`, maps)
+!= 0`` (:mod:`rpr3.algebra.sextic`).  **Counting** (:func:`count_batch`, maps)
 therefore isolates the roots without polishing them and proves ``D != 0`` at
 each: at once on the grid cells where ``D`` has no zero for any legs
 (``_safe_cells``; all of them for the paper's geometry), else from the
@@ -52,12 +52,12 @@ computes its posture; it flags a triple also when two roots closer than
 ``2e-6`` merged into one, a root of ``F`` has no posture, or the two linear
 equations for the posture are (nearly) dependent.
 For a design whose platform is directly congruent to its base
-(:func:`rpr3.exact.sextic.congruence_rotation`), ``S`` has the double root
+(:func:`rpr3.algebra.sextic.congruence_rotation`), ``S`` has the double root
 ``t0`` whatever the legs, and no posture there unless the three legs are
 equal (then a circle of them).  The kernel works on ``t0 S / (t - t0)**2``
 instead (degree two in ``theta``), and triples of equal legs are flagged.
 **Flagged rows are re-solved exactly** by
-:func:`rpr3.exact.counting.exact_count` on the rational value of the legs'
+:func:`rpr3.certify.counting.exact_count` on the rational value of the legs'
 decimals (``repr``), so every count returned is exact, and a continuum of
 postures is reported as :data:`CONTINUUM` (``-1``) and in ``continuum``.
 
@@ -84,10 +84,10 @@ from itertools import pairwise
 
 import numpy as np
 
+from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
+from ..certify.counting import exact_count
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
-from ..exact.counting import exact_count
-from ..exact.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from .kernel import solve_kernel
 
 __all__ = [
@@ -251,10 +251,10 @@ class BatchSolution:
         ``max_k | |O_k - K| - s_k | / s_k``, at most ``1e-10``, shape ``(N, 6)``.
     resolved : ndarray
         Booleans, shape ``(N,)``: triples the kernel flagged (see above), whose
-        ``count`` was re-solved by :func:`rpr3.exact.counting.exact_count`.
+        ``count`` was re-solved by :func:`rpr3.certify.counting.exact_count`.
         Their posture columns are still the kernel's floating-point ones and
         may hold fewer or more postures than ``count`` (at a double root, say);
-        solve such a triple with :func:`~rpr3.exact.postures.solve` if its postures matter.
+        solve such a triple with :func:`~rpr3.certify.postures.solve` if its postures matter.
     continuum : ndarray
         Booleans, shape ``(N,)``: ``count == CONTINUUM``.
     """
@@ -305,7 +305,7 @@ def _buffer(out: np.ndarray | None, shape: tuple[int, ...], dtype: type, name: s
 def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, geometry: Geometry) -> None:
     """Overwrite ``count`` on the ``flagged`` rows by the exact count (in place).
 
-    Each flagged row is re-solved by :func:`rpr3.exact.counting.exact_count`
+    Each flagged row is re-solved by :func:`rpr3.certify.counting.exact_count`
     on its legs read as the rationals their decimals (``repr``) spell;
     infinitely many postures become :data:`CONTINUUM`.
 

@@ -404,7 +404,7 @@ def solve_kernel(
                 flag = flag or dropped or failed
             else:
                 # Counting only: a root t on the circle with D(t) != 0 is exactly one
-                # real posture (see rpr3.exact.sextic), so only D is checked.
+                # real posture (see rpr3.algebra.sextic), so only D is checked.
                 m = nr
                 flag = flag or not _separated(c, tol, roots, brackets, nr, p, d, safe, points)
             if m > alpha.shape[1]:

@@ -36,7 +36,7 @@ class ModeCounts:
         where there are infinitely many postures.
     resolved : int
         How many samples the fast kernel flagged and
-        :func:`rpr3.exact.counting.exact_count` re-solved.
+        :func:`rpr3.certify.counting.exact_count` re-solved.
     continuum : ndarray
         Booleans, the shape of ``counts``: the samples with infinitely many postures.
     """

@@ -9,7 +9,7 @@ design is exact).  Per design the sweep records, at a fixed ``s_a``:
   (exact counts; flagged rows re-solved exactly);
 * ``max_modes``: the largest count on that grid;
 * ``cusps`` (only with ``with_cusps=True``, ~10 s a design): the number of
-  cusps, :func:`rpr3.exact.cusps.cusps`, or -1 when a candidate stayed
+  cusps, :func:`rpr3.singular.cusps.cusps`, or -1 when a candidate stayed
   undecided.
 
 :func:`run_sweep` starts a ``dask.distributed.LocalCluster`` with ``workers``
@@ -131,7 +131,7 @@ def design_feature(
     }
     if with_cusps:
         from ..errors import CertificationError
-        from ..exact.cusps import cusps
+        from ..singular.cusps import cusps
 
         try:
             row["cusps"] = len(cusps(Fraction(str(sa)), geometry))

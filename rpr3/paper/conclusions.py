@@ -9,14 +9,14 @@ from typing import Any
 import sympy
 from sympy import QQ_I, Poly
 
+from ..algebra.groebner import elimination_basis
+from ..algebra.inversion import are_harmonic_conjugates, invert_unit
+from ..algebra.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
+from ..algebra.sextic import unimodular_factor
+from ..certify.postures import is_real_point, solve
+from ..core.decimals import format_complex
 from ..core.designs import GENERAL_GEOMETRY, GENERAL_LEGS, SIX_MODE_GEOMETRY, SIX_MODE_LEGS
 from ..core.ideal import VARIABLES, leading_variable
-from ..display.formatting import format_complex
-from ..exact.groebner import elimination_basis
-from ..exact.inversion import are_harmonic_conjugates, invert_unit
-from ..exact.postures import is_real_point, solve
-from ..exact.selfinversive import classify_roots, is_self_inversive, is_self_reciprocal
-from ..exact.sextic import unimodular_factor
 from .examples import APPENDIX, EXAMPLES, S_EQ, SECTION, recompute
 from .transcription import parse_printed_polynomial
 

@@ -5,7 +5,7 @@ The printed values are read by :mod:`rpr3.paper.transcription` from their transc
 ``rpr3/data/errata.json`` (:data:`ERRATA`, read by :func:`load_errata`).
 
 :func:`check_paper` solves the paper's two examples with
-:func:`rpr3.exact.postures.solve` (it never solves anything itself) and compares
+:func:`rpr3.certify.postures.solve` (it never solves anything itself) and compares
 every printed number with the recomputed value, one category after the other
 (:data:`.CATEGORIES`):
 
@@ -90,7 +90,7 @@ def check_paper(values: Mapping[str, Any], solutions: Mapping[str, Any] | None =
     ----------
     values : the transcription, as :func:`rpr3.paper.transcription.load_paper_values` reads it
     solutions : optional ``{"example1": Solution, "example2": Solution}``
-        From :func:`rpr3.exact.postures.solve` on the paper's legs; solved here if
+        From :func:`rpr3.certify.postures.solve` on the paper's legs; solved here if
         not given.
 
     Returns

@@ -12,7 +12,7 @@ from decimal import Decimal
 from typing import Any
 
 from ..core.angles import degrees_of
-from ..display.formatting import DEGREE_DIGITS, format_degrees
+from ..core.decimals import DEGREE_DIGITS, format_degrees
 from .errata_records import Check
 from .errata_rules import classify_decimal, classify_drawn_angle, part_note
 from .errata_variety import real_points

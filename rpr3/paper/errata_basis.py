@@ -11,11 +11,11 @@ from typing import Any
 
 import sympy
 
-from ..core.convert import qi_to_sympy, rational_to_fraction
+from ..algebra.selfinversive import classify_roots
+from ..core.convert import rational_to_fraction
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.ideal import VARIABLE_NAMES, leading_variable
-from ..core.numbers import gaussian
-from ..exact.selfinversive import classify_roots
+from ..core.numbers import gaussian, qi_to_sympy
 from .errata_records import Check
 from .errata_rules import classify_coefficient
 from .examples import APPENDIX, EXAMPLES, SECTION

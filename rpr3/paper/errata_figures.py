@@ -2,7 +2,7 @@
 
 Each leg's drawn direction (:func:`rpr3.paper.tikz.direction_of`), and each
 platform edge angle, is compared with the recomputed angle rounded to
-:data:`~rpr3.display.formatting.DEGREE_DIGITS` decimals (a ``"rounding slip"``
+:data:`~rpr3.core.decimals.DEGREE_DIGITS` decimals (a ``"rounding slip"``
 if it is one, as a decimal).  Otherwise it is a ``"drawing slip"``: a stroke
 that does not run along its leg's drawn direction (plus its offset of 0 or
 +-90 degrees) exactly; a leg direction or edge angle wrong by more than a
@@ -22,12 +22,12 @@ from typing import Any
 import sympy
 from sympy import I
 
+from ..algebra.inversion import invert_unit
 from ..core.angles import angle_gap, degrees_of
 from ..core.convert import rational_to_fraction
+from ..core.decimals import COMPLEX_DIGITS, DEGREE_DIGITS, format_complex, format_degrees, format_fixed
 from ..core.geometry import PAPER_GEOMETRY
 from ..core.numbers import gaussian, gaussian_to_complex
-from ..display.formatting import COMPLEX_DIGITS, DEGREE_DIGITS, format_complex, format_degrees, format_fixed
-from ..exact.inversion import invert_unit
 from .errata_records import Check
 from .errata_rules import classify_decimal, part_note, worst_kind
 from .examples import EXAMPLES, FIGURE, LEGS

@@ -98,7 +98,7 @@ class PaperCheck:
     checks : list of Check
         In the order of :data:`.CATEGORIES`, then of the paper.
     solutions : dict
-        ``{"example1": Solution, "example2": Solution}`` from :func:`rpr3.exact.postures.solve`.
+        ``{"example1": Solution, "example2": Solution}`` from :func:`rpr3.certify.postures.solve`.
     """
 
     checks: list[Check]

@@ -14,11 +14,11 @@ Exact coefficients (fractions, per real and imaginary part,
   one in one digit (a changed digit, or two neighbours exchanged).
 
 Decimals, printed at the paper's precision
-(:data:`rpr3.display.formatting.COMPLEX_DIGITS` decimals for a part of a complex
-number, :data:`rpr3.display.formatting.DEGREE_DIGITS` for an angle in degrees;
+(:data:`rpr3.core.decimals.COMPLEX_DIGITS` decimals for a part of a complex
+number, :data:`rpr3.core.decimals.DEGREE_DIGITS` for an angle in degrees;
 :func:`classify_decimal`, :func:`classify_complex`, :func:`classify_pair`).  A
 value agrees when it equals, as a number, the recomputed value rounded to
-that precision by :func:`rpr3.display.formatting.round_decimal` (so ``0.63`` for
+that precision by :func:`rpr3.core.decimals.round_decimal` (so ``0.63`` for
 ``0.630`` and ``0.01-i`` for ``0.010-1.000i`` agree: trailing zeros dropped
 are not errata).  Otherwise:
 
@@ -48,8 +48,8 @@ import mpmath
 
 from ..core.angles import angle_gap
 from ..core.convert import rational_to_fraction
+from ..core.decimals import COMPLEX_DIGITS, DEGREE_DIGITS, format_fixed, round_decimal, to_decimal
 from ..core.numbers import gaussian
-from ..display.formatting import COMPLEX_DIGITS, DEGREE_DIGITS, format_fixed, round_decimal, to_decimal
 from .transcription import split_printed_complex
 
 __all__ = [

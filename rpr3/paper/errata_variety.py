@@ -11,8 +11,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from ..core.angles import degrees_of
+from ..core.decimals import format_complex
 from ..core.ideal import VARIABLE_NAMES
-from ..display.formatting import format_complex
 from .errata_records import Check
 from .errata_rules import classify_complex, classify_pair, complex_notes
 from .examples import EXAMPLES, SECTION, V_I7_EQ, V_I_EQ

@@ -11,8 +11,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from ..certify.postures import solve
 from ..core.geometry import PAPER_GEOMETRY
-from ..exact.postures import solve
 
 __all__ = ["EXAMPLES", "SECTION", "APPENDIX", "V_I_EQ", "S_EQ", "V_I7_EQ", "FIGURE", "ANGLE_NAMES", "LEGS", "recompute"]
 
@@ -44,7 +44,7 @@ LEGS = "abc"
 
 
 def recompute(values: Mapping[str, Any]) -> dict[str, Any]:
-    """The paper's two examples, solved by :func:`rpr3.exact.postures.solve` with the transcribed legs.
+    """The paper's two examples, solved by :func:`rpr3.certify.postures.solve` with the transcribed legs.
 
     Examples
     --------

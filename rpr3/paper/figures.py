@@ -19,7 +19,7 @@ Examples
 --------
 >>> sorted(PAPER_FIGURES)[:2]
 ['fig1-power-of-a-point.svg', 'fig2-eliminant-roots.svg']
->>> from rpr3.display.formatting import format_degrees
+>>> from rpr3.core.decimals import format_degrees
 >>> [format_degrees(a) for a in postures_in_paper_order("example1")[1].angles]
 ['95.33', '163.30', '-63.17', '-19.18']
 """
@@ -32,10 +32,10 @@ from collections.abc import Callable, Sequence
 
 from matplotlib.figure import Figure
 
+from ..certify.postures import Posture, Solution, solve
+from ..core.decimals import format_degrees
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.numbers import gaussian_to_complex
-from ..display.formatting import format_degrees
-from ..exact.postures import Posture, Solution, solve
 from ..plot.circle import power_of_a_point_figure, unit_circle_roots_figure
 from ..plot.postures import postures_figure
 from ..plot.style import save_svg
@@ -70,7 +70,7 @@ EXAMPLE_NAMES: dict[str, str] = {"example1": "Example 1", "example2": "Example 2
 
 @functools.cache
 def example_solution(example: str) -> Solution:
-    """:func:`rpr3.exact.postures.solve` for one of the paper's examples, computed once per process.
+    """:func:`rpr3.certify.postures.solve` for one of the paper's examples, computed once per process.
 
     Parameters
     ----------
@@ -145,7 +145,7 @@ def figure_eliminant_roots() -> Figure:
     """Fig. 2: the roots of both eliminants, ``V(I_7)`` of each example, and the unit circle.
 
     Example 1 (roots of ``g8``) in black circles, example 2 (roots of
-    ``h8``) in grey squares, from :attr:`rpr3.exact.postures.Solution.roots`.
+    ``h8``) in grey squares, from :attr:`rpr3.certify.postures.Solution.roots`.
 
     Examples
     --------

@@ -16,9 +16,9 @@ from decimal import Decimal
 from typing import Any
 
 from ..core.convert import rational_to_fraction
+from ..core.decimals import DEGREE_DIGITS
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian, gaussian_to_complex
-from ..display.formatting import DEGREE_DIGITS
 from .examples import LEGS
 from .matching import posture_distance
 

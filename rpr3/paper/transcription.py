@@ -28,12 +28,13 @@ import mpmath
 import sympy
 from sympy import I, Poly
 
-from ..core.convert import qi_from_sympy, qi_to_mpc
+from ..core.convert import qi_to_mpc
 from ..core.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable
+from ..core.numbers import qi_from_sympy
 from ..errors import InputError
 
 if TYPE_CHECKING:
-    from ..exact.groebner import Elimination
+    from ..algebra.groebner import Elimination
 
 __all__ = [
     "PAPER_VALUES",
@@ -227,7 +228,7 @@ def max_residual(poly: Poly, points: Sequence[Sequence[Any]]) -> float:
     """Largest ``|poly(point)|`` over ``points`` (coordinates in lex order).
 
     Evaluated in mpmath, so points from
-    :attr:`rpr3.exact.groebner.Elimination.variety_mp` keep their 60 digits.
+    :attr:`rpr3.algebra.groebner.Elimination.variety_mp` keep their 60 digits.
     """
     worst = mpmath.mpf(0)
     with mpmath.workdps(60):
@@ -283,7 +284,7 @@ def compare_basis(printed: Mapping[str, str], elimination: Elimination) -> list[
 
     Examples
     --------
-    >>> from rpr3.exact.groebner import eliminate
+    >>> from rpr3.algebra.groebner import eliminate
     >>> from rpr3.core.ideal import position_ideal
     >>> e = eliminate(position_ideal([2, "7/2", "5/2"]))
     >>> ours = {f"g{k}": str(g) for k, g in enumerate(e.basis.exprs, 1)}

@@ -20,7 +20,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from ..exact.inversion import invert_unit
+from ..algebra.inversion import invert_unit
 from .labels import point_label
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 

@@ -1,9 +1,9 @@
 """Figures of the singular curve, its cusps and a loop of legs around one.
 
 :func:`singular_map` draws the assembly-mode map of ``rpr3.plot.maps``
-with the singular curve of :mod:`rpr3.exact.discriminant` on top (the colour
-boundaries must lie on it), the cusps of :mod:`rpr3.exact.cusps` and,
-optionally, a loop of :mod:`rpr3.exact.track`.  :func:`loop_roots_figure`
+with the singular curve of :mod:`rpr3.singular.curve` on top (the colour
+boundaries must lie on it), the cusps of :mod:`rpr3.singular.cusps` and,
+optionally, a loop of :mod:`rpr3.singular.track`.  :func:`loop_roots_figure`
 draws the orientations of the real postures along the loop, the carried ones
 joined.  Save them with ``rpr3.plot.style.save_svg``.
 """
@@ -17,9 +17,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core.geometry import Geometry
-from ..exact.cusps import Cusp
-from ..exact.discriminant import singular_curve
-from ..exact.track import Track
+from ..singular.curve import singular_curve
+from ..singular.cusps import Cusp
+from ..singular.track import Track
 from .maps import assembly_mode_map
 
 __all__ = ["singular_map", "loop_roots_figure"]
@@ -89,7 +89,7 @@ def loop_roots_figure(loop: Track) -> Figure:
 
     Examples
     --------
-    >>> from rpr3.exact.track import Track
+    >>> from rpr3.singular.track import Track
     >>> fig = loop_roots_figure(Track(3.0, [(1, 1), (1, 2)], [[10.0], [12.0]], [[0, 0, 0]]))
     >>> len(fig.axes)
     2

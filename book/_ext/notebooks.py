@@ -2,7 +2,7 @@
 
 Strict nbval compares the stored outputs with a new run, and ``make test``
 builds the book from them: after a change to :mod:`rpr3` that shows in a
-chapter, run ``make notebooks`` (``python -m rpr3.display.notebooks
+chapter, run ``make notebooks`` (``python book/_ext/notebooks.py
 book/*.ipynb``).  Cells run in ``book/`` as in the build, and no timing
 metadata is written and stream outputs are merged, so an unchanged chapter
 gives unchanged bytes.
@@ -46,7 +46,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Execute the notebooks named on the command line and write them back."""
     import nbformat
 
-    parser = argparse.ArgumentParser(prog="python -m rpr3.display.notebooks", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python book/_ext/notebooks.py", description=__doc__.splitlines()[0])
     parser.add_argument("notebooks", nargs="+", help="the .ipynb files to re-execute")
     args = parser.parse_args(argv)
     for path in args.notebooks:

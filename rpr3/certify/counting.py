@@ -1,0 +1,283 @@
+"""The exact number of real assembly modes, and why the eliminant is self-inversive.
+
+**Symmetry.**  Let ``sigma`` swap every variable with the conjugate of its
+barred partner, ``(cis_k, cisbar_k) -> (conj(cisbar_k), conj(cis_k))``.  With
+real legs, ``f1(sigma p) = conj(f3(p))``, ``f2 <-> f4`` likewise, and each
+``f5..f8`` goes to its own conjugate (:func:`conjugation_symmetry`), so
+``sigma`` maps ``V(I)`` onto itself, multiplicities included.  On the last
+coordinate ``sigma`` is ``t -> conj(cis_alpha) = 1/conj(t)``: the roots of
+the eliminant ``E(t)`` are closed under inversion in the unit circle, which
+is ``E* = u E`` for a unimodular ``u``.  (As polynomials: applying ``sigma``
+to ``E(cisbar_alpha)`` gives ``conj(E)(cis_alpha)`` in ``I``, and
+``cis_alpha = 1/t`` modulo ``f8``, so ``E*`` lies in ``I``, has the degree
+of ``E`` and is a multiple of it.)  ``u`` is ``1`` only in special
+geometries, such as the paper's, where ``E`` is then real as well;
+:func:`rpr3.algebra.sextic.unimodular_factor` gives it in closed form.
+
+**Real postures.**  A point of ``V(I)`` is a real posture exactly when
+``sigma`` fixes it.  If ``cisbar_alpha`` separates the solutions (the
+reduced basis is in shape form) the single point over a root ``t`` on the
+unit circle is sent by ``sigma`` to a point over ``1/conj(t) = t``, i.e. to
+itself: it is real.  Off-circle roots pair up as ``t, 1/conj(t)`` and give
+pairs of non-real points.  So the real assembly modes are the *distinct*
+roots of ``E`` on the circle, counted exactly by
+:func:`rpr3.certify.circle.count_circle_roots`, and a multiple root is a
+singular posture.  When ``cisbar_alpha`` does not separate (two postures
+with one orientation), a circle root can carry two real postures or a pair
+of non-real ones; :func:`count_real_postures` detects this and counts on the
+quotient algebra instead (:mod:`rpr3.certify.quotient`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import sympy
+from sympy import QQ_I, Poly
+
+from ..algebra.groebner import elimination_basis, reduced_basis
+from ..algebra.selfinversive import self_inversive_factor
+from ..algebra.shape import NotInShapePosition, shape_basis
+from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
+from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
+from .circle import CircleRoot, circle_roots, count_circle_roots
+from .quotient import real_point_count
+
+__all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "exact_count", "is_shape_basis"]
+
+
+def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
+    """The permutation ``pi`` with ``sigma(f_j) = f_pi(j)`` (0-based).
+
+    ``sigma(f)`` swaps ``cis_k`` with ``cisbar_k`` and conjugates the
+    coefficients, so that ``sigma(f)(p) = conj(f(sigma p))``.
+
+    Raises
+    ------
+    ValueError
+        If ``sigma`` does not permute the generators.
+
+    Examples
+    --------
+    >>> conjugation_symmetry(position_ideal([2, "7/2", "5/2"]))
+    (2, 3, 0, 1, 4, 5, 6, 7)
+    """
+    n = len(VARIABLES) // 2
+    gens = list(ideal.generators)
+    perm = []
+    for g in gens:
+        image = Poly.from_dict(
+            {m[n:] + m[:n]: QQ_I.convert(sympy.conjugate(c)) for m, c in g.terms()}, *VARIABLES, domain=QQ_I
+        )
+        matches = [k for k, h in enumerate(gens) if h == image]
+        if not matches:
+            raise ValueError("the conjugation symmetry does not permute the generators")
+        perm.append(matches[0])
+    return tuple(perm)
+
+
+def is_shape_basis(basis: sympy.GroebnerBasis) -> bool:
+    """Whether the reduced lex basis is ``x - h_x(t)`` for all but the last variable, and ``E(t)``.
+
+    Examples
+    --------
+    >>> is_shape_basis(reduced_basis(position_ideal([2, "7/2", "5/2"])))
+    True
+    """
+    n = len(VARIABLES)
+    leads = sorted(p.LM(order="lex").exponents for p in basis.polys)
+    expected = sorted([tuple(int(k == i) for k in range(n)) for i in range(n - 1)])
+    return len(leads) == n and leads[1:] == expected and sum(leads[0][:-1]) == 0 and leads[0][-1] > 0
+
+
+def _alpha(argument: float) -> float:
+    """``alpha = -arg(cisbar_alpha)`` in ``(-180, 180]``."""
+    return 180.0 if argument == 180.0 else (-argument or 0.0)
+
+
+@dataclass(frozen=True)
+class ModeCount:
+    """The exact count of real assembly modes for one geometry and legs.
+
+    Attributes
+    ----------
+    status : str
+        ``"finite"``, ``"positive-dimensional"`` or ``"inconsistent"``.
+    count : int or None
+        The number of real postures; ``None`` when there are infinitely many
+        complex solutions (or, never seen, no separating form was found).
+    circle_roots : tuple of CircleRoot
+        Distinct roots of the eliminant (in ``cisbar_alpha``) on the unit circle.
+    separating : bool
+        Whether ``cisbar_alpha`` separates the solutions, so that ``count``
+        equals ``len(circle_roots)`` and multiplicities mark singular postures.
+    method : str
+        ``"unit circle"`` (Cayley map and Sturm) or ``"quotient algebra"``.
+    eliminant : sympy.Poly or None
+    self_inversive_factor : sympy.Expr or None
+        ``u`` with ``E* = u E``.
+    """
+
+    status: str
+    count: int | None
+    circle_roots: tuple[CircleRoot, ...]
+    separating: bool
+    method: str
+    eliminant: Poly | None
+    self_inversive_factor: sympy.Expr | None
+
+    @property
+    def alphas(self) -> list[float]:
+        """The platform orientations of the circle roots in degrees, ``alpha = -arg(cisbar_alpha)``."""
+        return [_alpha(r.argument) for r in self.circle_roots]
+
+    @property
+    def multiplicities(self) -> list[int]:
+        return [r.multiplicity for r in self.circle_roots]
+
+    @property
+    def singular(self) -> int | None:
+        """How many real postures are singular (double roots), when ``separating``."""
+        return sum(m > 1 for m in self.multiplicities) if self.separating else None
+
+    def describe(self) -> str:
+        """One sentence: the count and what it rests on."""
+        if self.status == "positive-dimensional":
+            return "infinitely many complex solutions: the position ideal is positive-dimensional"
+        if self.status == "inconsistent":
+            return "0 real assembly modes: the position equations have no complex solution"
+        k = len(self.circle_roots)
+        if self.separating:
+            extra = f"; {self.singular} of them singular (multiple root)" if self.singular else ""
+            return (
+                f"{self.count} real assembly mode{'s' if self.count != 1 else ''}: the distinct roots of the "
+                f"eliminant on the unit circle, cisbar_alpha separating the solutions{extra}"
+            )
+        if self.count is None:
+            return (
+                f"cisbar_alpha does not separate the solutions and no separating real form was found; "
+                f"the eliminant has {k} distinct roots on the unit circle"
+            )
+        return (
+            f"{self.count} real assembly mode{'s' if self.count != 1 else ''}, counted on the quotient algebra: "
+            f"cisbar_alpha does not separate the solutions, so the {k} distinct roots of the eliminant "
+            f"on the unit circle {'happen to match' if k == self.count else 'do not count them'}"
+        )
+
+    def to_dict(self) -> dict[str, object]:
+        """The JSON form printed by ``python -m rpr3 count --json`` (schema ``rpr3/schemas/count.json``).
+
+        ``singular`` is a bool per circle root and ``singular_count`` their
+        number, as in ``solve``; both are ``None`` when ``cisbar_alpha`` does
+        not separate the solutions (a multiple root may then be two postures).
+
+        Examples
+        --------
+        >>> from rpr3.core.designs import SINGULAR_GEOMETRY
+        >>> d = count_real_postures([4, 7, 6], SINGULAR_GEOMETRY).to_dict()
+        >>> d["count"], d["singular_count"], [r["singular"] for r in d["circle_roots"]]
+        (3, 1, [False, True, False])
+        """
+        e, u = self.eliminant, self.self_inversive_factor
+        return {
+            "status": self.status,
+            "count": self.count,
+            "message": self.describe(),
+            "method": self.method,
+            "separating": self.separating,
+            "circle_roots": [
+                {
+                    "alpha": a,
+                    "multiplicity": r.multiplicity,
+                    "singular": r.multiplicity > 1 if self.separating else None,
+                }
+                for a, r in zip(self.alphas, self.circle_roots)
+            ],
+            "singular_count": self.singular,
+            "circle_roots_equal_postures": self.count == len(self.circle_roots),
+            "eliminant": None
+            if e is None
+            else {"variable": str(VARIABLES[-1]), "coefficients": [str(c) for c in e.all_coeffs()]},
+            "self_inversive": u is not None,
+            "self_inversive_factor": None if u is None else str(u),
+        }
+
+    def __repr__(self) -> str:
+        return f"ModeCount(status={self.status!r}, count={self.count}, method={self.method!r})"
+
+
+def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> ModeCount:
+    """The exact number of real assembly modes, with no floating point.
+
+    Parameters
+    ----------
+    legs : three positive rationals ``(s_a, s_b, s_c)``
+    geometry : Geometry, default the paper's
+
+    Examples
+    --------
+    >>> c = count_real_postures([2, "7/2", "5/2"])
+    >>> c.count, c.separating, c.multiplicities, c.self_inversive_factor
+    (2, True, [1, 1], 1)
+    >>> from rpr3.core.geometry import Geometry
+    >>> singular = Geometry(-3, "-3-4*I", "-4*I", 1, "6/5+8/5*I", "2*I")
+    >>> c = count_real_postures([4, 7, 6], singular)
+    >>> c.count, c.multiplicities, c.singular
+    (3, [1, 2, 1], 1)
+    """
+    legs = parse_legs(legs)
+    ideal = position_ideal(legs, geometry)
+    try:
+        shape = shape_basis(ideal)
+        if not shape.is_consistent:
+            return ModeCount("inconsistent", 0, (), True, "unit circle", None, None)
+        eliminant = Poly(list(reversed(shape.eliminant.to_qq_i())), VARIABLES[-1], domain=QQ_I)
+        separating = True
+    except NotInShapePosition:
+        basis = reduced_basis(ideal, method="sympy")
+        if basis.exprs == [1]:
+            return ModeCount("inconsistent", 0, (), True, "unit circle", None, None)
+        if not basis.is_zero_dimensional:
+            return ModeCount("positive-dimensional", None, (), False, "none", None, None)
+        (last,) = elimination_basis(basis, len(VARIABLES) - 1)
+        eliminant = Poly(last.as_expr(), VARIABLES[-1], domain=QQ_I)
+        separating = is_shape_basis(basis)
+    roots = tuple(sorted(circle_roots(eliminant), key=lambda r: _alpha(r.argument)))
+    u = self_inversive_factor(eliminant)
+    if separating:
+        count: int | None = count_circle_roots(eliminant)
+        method = "unit circle"
+    else:
+        count, method = real_point_count(basis), "quotient algebra"
+    return ModeCount("finite", count, roots, separating, method, eliminant, u)
+
+
+def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
+    """The exact number of real postures, ``None`` for infinitely many (see :func:`count_real_postures`).
+
+    The fast route, for the batch solver's re-solves, on python-flint with
+    no sympy: the Cayley form of the sextic straight from the legs
+    (:func:`rpr3.certify.cayleytensor.separated_circle_count`); where ``S`` and
+    ``D`` share a root on the circle, the closed-form eliminant; only when
+    ``cisbar_alpha`` does not separate the solutions does it hand over to
+    :func:`count_real_postures`.
+
+    Examples
+    --------
+    >>> exact_count([2, "7/2", "5/2"])
+    2
+    """
+    from ..algebra.sextic import legs_to_fmpq
+    from .cayleytensor import separated_circle_count
+    from .roots import circle_root_count
+    from .separating import circle_eliminant
+
+    parsed = parse_legs(legs)
+    count = separated_circle_count(legs_to_fmpq(parsed), geometry)
+    if count is not None:
+        return count
+    eliminant = circle_eliminant(parsed, geometry)
+    if eliminant is None:
+        return count_real_postures(parsed, geometry).count
+    return circle_root_count(eliminant) if eliminant.degree() > 0 else 0

@@ -1,0 +1,1 @@
+"""Singularities: the singular curve, cusps, and postures carried along loops of legs."""

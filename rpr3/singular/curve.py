@@ -1,0 +1,243 @@
+"""The singular locus in joint space: the discriminant of the eliminant.
+
+A real posture is singular when two roots of the eliminant ``S(t)`` of
+:mod:`rpr3.algebra.sextic` meet on the unit circle.  We work with its real
+Cayley form (as in :mod:`rpr3.certify.circle`),
+
+    R(tau) = (tau + i)**6 S((tau - i) / (tau + i)),
+
+real because ``S* = S``; its real roots are the circle roots of ``S`` other
+than ``t = 1``.  Both ``S`` and ``R`` are quadratic in the squared legs
+``u = (u_a, u_b, u_c) = (s_a**2, s_b**2, s_c**2)``, and ``disc_tau(R)`` is a
+constant multiple of ``disc_t(S)`` (a Moebius change of variable multiplies
+the discriminant of a degree-``n`` polynomial by a constant when the degree is
+kept formally ``n``), so it is a polynomial over Q in ``u`` alone.  It is
+computed and factored over Q with python-flint multivariate polynomials,
+then cleaned of spurious factors:
+
+* **Leg-free factors of** ``R``.  For a platform similar to the base (the
+  paper's geometry) ``R`` splits off a quadratic in ``tau`` whose
+  coefficients do not depend on the legs: its roots are not postures (the
+  reduced basis has a quartic eliminant there), so it is divided out before
+  the discriminant is taken (:func:`cayley_form`).
+* **Even multiplicities.**  At a generic real point of a factor that divides
+  the discriminant once, ``R`` has exactly one double root, and since ``R``
+  is real that root is real: two real postures meet.  A factor of even
+  multiplicity is where two double roots appear together, for real legs a
+  complex-conjugate pair (an inverse pair ``z, 1/conj(z)`` of ``S`` meeting
+  another off the circle) -- the real count does not change there -- so it
+  is dropped.  The tests cross both kinds of curve and check the exact count
+  with :func:`rpr3.certify.counting.exact_count`.
+* **Constants and powers of the u's** (monomial content) are dropped.
+
+The result is :func:`singular_polynomial`; :func:`singular_curve` fixes
+``s_a`` and gives the plane curve in ``(u_b, u_c)`` with certified samples
+for drawing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import TypeAlias
+
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz
+
+from ..algebra.sextic import _geometry_parts, _parts
+from ..certify.isolate import real_roots
+from ..core.convert import fraction_to_fmpq
+from ..core.geometry import Geometry
+from ..core.numbers import positive_rational
+
+__all__ = [
+    "CTX",
+    "LEG_CTX",
+    "PLANE_CTX",
+    "cayley_form",
+    "singular_polynomial",
+    "SingularCurve",
+    "singular_curve",
+]
+
+#: Polynomials in ``(tau, u_a, u_b, u_c)``.
+CTX = fmpq_mpoly_ctx.get(("tau", "ua", "ub", "uc"), "lex")
+#: Polynomials in the squared legs ``(u_a, u_b, u_c)``.
+LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
+#: Polynomials in ``(u_b, u_c)`` (a fixed ``s_a``).
+PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
+
+
+#: What a :class:`_Z` part can be built from.
+_Scalar: TypeAlias = "fmpq_mpoly | int | fmpz | fmpq"
+
+
+class _Z:
+    """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.algebra.sextic._parts`."""
+
+    __slots__ = ("im", "re")
+
+    def __init__(self, re: _Scalar, im: _Scalar = 0) -> None:
+        self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
+        self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
+
+    @staticmethod
+    def _of(o: _Z | _Scalar) -> _Z:
+        return o if isinstance(o, _Z) else _Z(o)
+
+    def __add__(self, o: _Z | _Scalar) -> _Z:
+        o = _Z._of(o)
+        return _Z(self.re + o.re, self.im + o.im)
+
+    __radd__ = __add__
+
+    def __sub__(self, o: _Z | _Scalar) -> _Z:
+        o = _Z._of(o)
+        return _Z(self.re - o.re, self.im - o.im)
+
+    def __rsub__(self, o: _Z | _Scalar) -> _Z:
+        return _Z._of(o) - self
+
+    def __mul__(self, o: _Z | _Scalar) -> _Z:
+        o = _Z._of(o)
+        return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
+
+    __rmul__ = __mul__
+
+
+def _primitive(f: fmpq_mpoly) -> fmpq_mpoly:
+    """``f`` divided by its leading coefficient's sign and its rational content."""
+    content = f.factor()[0]
+    return f / content
+
+
+def _z_pair(pairs: tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]], conjugate: bool = False) -> tuple[_Z, _Z]:
+    """The two Gaussian rationals ``(re, im)`` of ``pairs`` as :class:`_Z`, conjugated if asked."""
+    (a, b), (c, e) = pairs
+    if conjugate:
+        return _Z(a, -b), _Z(c, -e)
+    return _Z(a, b), _Z(c, e)
+
+
+@lru_cache(maxsize=16)
+def cayley_form(geometry: Geometry) -> fmpq_mpoly:
+    """``R(tau; u_a, u_b, u_c)`` over Q, leg-free factors removed, primitive.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> cayley_form(PAPER_GEOMETRY).degrees(), cayley_form(SIX_MODE_GEOMETRY).degrees()
+    ((4, 2, 2, 2), (6, 2, 2, 2))
+    """
+    p, d = _geometry_parts(geometry)
+    tau, ua, ub, uc = CTX.gens()
+    S = _parts(
+        _Z(tau),
+        _z_pair(p),
+        _z_pair(d),
+        _z_pair(p, conjugate=True),
+        _z_pair(d, conjugate=True),
+        _Z(ua),
+        _Z(ub),
+        _Z(uc),
+    )[0]
+    coeffs = [_Z(0) for _ in range(7)]  # S = sum_k coeffs[k] t**k, coeffs[k] free of tau
+    for part, poly in (("re", S.re), ("im", S.im)):
+        for mono, c in zip(poly.monoms(), poly.coeffs()):
+            z = coeffs[mono[0]]
+            setattr(z, part, getattr(z, part) + CTX.from_dict({(0,) + tuple(mono[1:]): c}))
+    minus, plus = _Z(tau, -1), _Z(tau, 1)
+    R = _Z(0)
+    for k, c in enumerate(coeffs):
+        term = c
+        for _ in range(k):
+            term = term * minus
+        for _ in range(6 - k):
+            term = term * plus
+        R = R + term
+    if not R.im.is_zero():  # cannot happen: S* = S exactly (rpr3.algebra.sextic)
+        raise ArithmeticError("the Cayley form of S is not real")
+    out = CTX.constant(1)
+    for factor, mult in R.re.factor()[1]:
+        if any(factor.degrees()[1:]):
+            out *= factor**mult
+    return _primitive(out)
+
+
+@lru_cache(maxsize=16)
+def singular_polynomial(geometry: Geometry) -> fmpq_mpoly:
+    """The singular locus ``Delta(u_a, u_b, u_c) = 0`` of a geometry, exact and cleaned.
+
+    The product of the factors of ``disc_tau(R)`` of odd multiplicity that
+    involve the legs (see the module docstring), primitive over Z.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> sorted(str(f) for f, _ in singular_polynomial(PAPER_GEOMETRY).factor()[1])  # doctest: +NORMALIZE_WHITESPACE
+    ['25*ua^2 - 32*ua*ub - 18*ua*uc + 16*ub^2 - 2592*ub + 9*uc^2 - 2592*uc + 291600',
+     '25*ua^2 - 32*ua*ub - 18*ua*uc + 16*ub^2 - 288*ub + 9*uc^2 - 288*uc + 3600']
+    """
+    disc = cayley_form(geometry).discriminant("tau")
+    out = LEG_CTX.constant(1)
+    for factor, mult in disc.factor()[1]:
+        if mult % 2 == 1 and factor.total_degree() > 0 and len(factor.monoms()) > 1:
+            out *= LEG_CTX.from_dict({m[1:]: c for m, c in zip(factor.monoms(), factor.coeffs())})
+    return _primitive(out)
+
+
+@dataclass(frozen=True)
+class SingularCurve:
+    """The singular curve at a fixed first leg, in the squared legs ``(u_b, u_c)``.
+
+    Attributes
+    ----------
+    sa : flint.fmpq
+    polynomial : flint.fmpq_mpoly
+        ``Delta(s_a**2, u_b, u_c)`` in :data:`~rpr3.singular.curve.PLANE_CTX`.
+    """
+
+    sa: fmpq
+    polynomial: fmpq_mpoly
+
+    @property
+    def degree(self) -> int:
+        """Total degree in ``(u_b, u_c)`` (in the legs ``(s_b, s_c)`` it is twice that)."""
+        return self.polynomial.total_degree()
+
+    def crossings(self, sb: object) -> list[float]:
+        """The legs ``s_c > 0`` where the curve meets the line ``s_b = sb``, from certified balls.
+
+        Examples
+        --------
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> [round(x, 6) for x in singular_curve(2, PAPER_GEOMETRY).crossings(4)]
+        [2.123221, 5.957511]
+        """
+        ub = fraction_to_fmpq(positive_rational(sb)) ** 2
+        line = self.polynomial.subs({"ub": ub})
+        coeffs = [fmpq(0)] * (line.degrees()[1] + 1)
+        for (_, k), c in zip(line.monoms(), line.coeffs()):
+            coeffs[k] = c
+        return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(fmpq_poly(coeffs), positive=True)]
+
+    def samples(self, sb_values: Iterable[object]) -> list[tuple[float, float]]:
+        """``(s_b, s_c)`` points of the curve on the vertical lines ``s_b in sb_values`` (for drawing)."""
+        return [(float(fraction_to_fmpq(positive_rational(b))), c) for b in sb_values for c in self.crossings(b)]
+
+
+def singular_curve(sa: object, geometry: Geometry) -> SingularCurve:
+    """The curve ``Delta(s_a**2, u_b, u_c) = 0`` of the plane of the two other legs.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+    >>> curve = singular_curve(15, SIX_MODE_GEOMETRY)
+    >>> curve.degree
+    12
+    """
+    a = fraction_to_fmpq(positive_rational(sa))
+    f = singular_polynomial(geometry).subs({"ua": a * a})
+    poly = PLANE_CTX.from_dict({m[1:]: c for m, c in zip(f.monoms(), f.coeffs())})
+    return SingularCurve(a, poly)
