@@ -1,13 +1,18 @@
 """rpr3: the forward position problem of the 3-RPR planar manipulator in the Gauss plane.
 
-The package is layered; imports flow one way, top to bottom:
+The package is layered; imports flow one way, top to bottom (import-linter
+checks it, ``pyproject.toml``):
 
-- :mod:`rpr3.core`: exact Gaussian rationals and their grammar, designs, the
-  position ideal, and the one place that converts representations;
-- :mod:`rpr3.exact`: Groebner bases (closed form and Buchberger), the
-  self-inversive eliminant, inversion, certified roots, exact counts and the
-  certified solve;
-- :mod:`rpr3.numeric`: the compiled batch solver and assembly-mode maps;
+- :mod:`rpr3.core`: exact Gaussian rationals and their grammar, decimals and
+  angles, designs, the position ideal, and the one place that converts
+  representations;
+- :mod:`rpr3.algebra`: polynomials over Q(i), the closed-form eliminant,
+  Groebner bases, inversion and self-inversive polynomials;
+- :mod:`rpr3.certify`: real roots isolated exactly, roots on the unit circle,
+  exact counts and the certified solve;
+- :mod:`rpr3.singular`: the singular curve, cusps and postures tracked along
+  loops of legs, decided on postures;
+- :mod:`rpr3.numeric`: the compiled batch solver, assembly-mode maps, sweeps;
 - :mod:`rpr3.plot`: figures, as byte-stable SVG;
 - :mod:`rpr3.paper`: the paper's printed values, their check, its figures;
 - :mod:`rpr3.display`: LaTeX and Markdown for the book;

@@ -60,7 +60,10 @@ class OutputError(Exception):
 
 
 class Parser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose refusals raise :class:`UsageError` (one ``error:`` line, exit 2)."""
+
     def error(self, message: str) -> None:  # type: ignore[override]  # usage + one line, exit 2
+        """Raise :class:`UsageError` with ``message`` instead of printing and exiting."""
         raise UsageError(message, self)
 
 
@@ -71,6 +74,7 @@ def clean(message: str) -> str:
 
 
 def emit(text: str) -> None:
+    """Write one line to standard output; a failed write raises :class:`OutputError`."""
     try:
         sys.stdout.write(text + "\n")
     except BrokenPipeError:
@@ -80,6 +84,7 @@ def emit(text: str) -> None:
 
 
 def geometry_option(spec: str | None) -> Geometry:
+    """The ``--geometry`` option: a name, ``-`` (a JSON file on standard input) or a JSON file; the paper's if None."""
     if spec is None:
         return geometry_named("paper")
     if spec == "-":
@@ -106,9 +111,11 @@ def inputs(legs: Sequence[object], geometry: Geometry) -> dict[str, object]:
 
 
 def fixed(x: float) -> str:
+    """``x`` with :data:`DECIMALS` decimals."""
     return f"{x:.{DECIMALS}f}"
 
 
 def point(z: Any) -> str:
+    """A point of the plane as ``(x, y)`` with :data:`DECIMALS` decimals."""
     z = complex(z)
     return f"({fixed(z.real)}, {fixed(z.imag)})"
