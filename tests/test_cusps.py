@@ -1,31 +1,129 @@
-"""Cusps (rpr3.singular.cusps) against an independent elimination and exact posture counts.
+"""Cusps and shared-orientation points (rpr3.singular.cusps) against references that share none of its code.
 
-The independent check builds the classical tan-half-angle polynomial of
-``tests/reference_solver.py`` (orientation ``w = tan(alpha/2)``, Cramer's rule
-on the two linear equations, ``R = Nx^2 + Ny^2 - s_a^2 D^2``) with the squared
-legs ``u_b, u_c`` kept symbolic, and eliminates the legs first (resultants in
-``u_c`` then ``u_b``) -- the opposite order to rpr3, which eliminates the
-orientation first from the Gauss-plane eliminant.
+What the references do not share with ``rpr3.singular.cusps``:
+
+* ``tests/pose_reference.py`` (the pose-space oracle) finds Whitney cusps and
+  shared-orientation folds numerically on a grid of the pose torus, refined by
+  Newton's method at 60 digits, from real angles and the leg map written out
+  by hand: no resultant, no chart, no exact arithmetic, no ball arithmetic;
+  and it finds the shared-orientation points from their definition (a fold
+  with a distinct twin of the same legs and orientation), not from the
+  orientations where the position system degenerates.
+* ``three_postures_nearby`` checks the *definition* of a cusp (three postures
+  meet) at legs displaced into the cusp's wedge.
+* The eliminant check (the old, orientation-based criterion: triple real
+  roots of the tan-half-angle eliminant with the legs eliminated first)
+  confirms that the cusps and the shared-orientation points together are
+  exactly what an eliminant reports, so the split is the whole story.
 """
 
+from __future__ import annotations
+
+import functools
 import math
 from fractions import Fraction
 
 import mpmath
+import pose_reference as pr
 import pytest
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import fmpq, fmpq_mpoly_ctx
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from rpr3.certify.counting import exact_count
+from rpr3.certify.postures import solve
 from rpr3.core.designs import GENERAL_GEOMETRY, SIX_MODE_GEOMETRY
-from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.singular.curve import singular_curve
-from rpr3.singular.cusps import cusp_polynomial, cusps
+from rpr3.core.geometry import GSR_GEOMETRY, PAPER_GEOMETRY, Geometry
+from rpr3.errors import CertificationError, InputError
+from rpr3.singular.cusps import cusps, shared_orientations, singular_points
+
+#: A rational design of our own, with two real orientations where the position system degenerates.
+OWN_GEOMETRY = Geometry(0, 12, "3+8*I", 0, 10, "5+9*I")
+
+CASES = {
+    "six-mode": (SIX_MODE_GEOMETRY, Fraction(15), 6, 4),
+    "gsr": (GSR_GEOMETRY, Fraction("14.98"), 6, 4),
+    "general": (GENERAL_GEOMETRY, Fraction(3), 4, 0),
+    "own": (OWN_GEOMETRY, Fraction(9), 6, 4),
+    "paper": (PAPER_GEOMETRY, Fraction(2), 0, 0),
+}
+#: The oracle's grid for shared-orientation points: on our design one fold sits 0.36 degrees from its
+#: twin, which the oracle's default grid (1024 x 1024) misses; the exact search does not.
+SHARED_GRID = {"own": 4096}
+
+
+@functools.cache
+def oracle_cusps(name: str) -> list:
+    geometry, sa, *_ = CASES[name]
+    return pr.pose_cusps(_design(geometry), sa)
+
+
+@functools.cache
+def oracle_shared(name: str) -> list:
+    geometry, sa, *_ = CASES[name]
+    return pr.shared_orientation_points(_design(geometry), sa, n=SHARED_GRID.get(name, 1024))
+
+
+def _design(g: Geometry) -> pr.Design:
+    return pr.Design(*(str(z) for z in (*g.base, *g.platform)))
+
+
+def _gap(a: float, b: object) -> float:
+    """``|a - b|`` for angles in degrees (b an mpf), across the +-180 seam."""
+    d = (a - float(b) + 180.0) % 360.0 - 180.0
+    return abs(d)
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def case(request):
+    name = request.param
+    geometry, sa, n_cusps, n_shared = CASES[name]
+    return name, geometry, sa, n_cusps, n_shared, singular_points(sa, geometry=geometry)
+
+
+def test_cusps_are_the_pose_space_cusps(case):
+    name, _geometry, _sa, n_cusps, _, points = case
+    oracle = oracle_cusps(name)
+    assert len(points.cusps) == len(oracle) == n_cusps
+    for c in points.cusps:
+        o = min(oracle, key=lambda o: math.hypot(float(o.s_b) - c.sb, float(o.s_c) - c.sc))
+        tol = c.enclosure_radius + 1e-12
+        assert abs(c.sb - float(o.s_b)) <= tol and abs(c.sc - float(o.s_c)) <= tol
+        assert _gap(c.alpha, o.alpha_deg) <= tol and _gap(c.theta_a, o.theta_deg) <= tol
+        assert c.multiplicity == 3 and o.nondegenerate
+
+
+def test_three_postures_meet_at_every_cusp(case):
+    name, geometry, sa, *_ = case
+    design = _design(geometry)
+    for o in oracle_cusps(name):
+        assert pr.three_postures_nearby(design, sa, o).ok
+
+
+def test_shared_orientation_points_are_the_pose_space_ones(case):
+    name, _geometry, _sa, _, n_shared, points = case
+    oracle = oracle_shared(name)
+    assert len(points.shared_orientation) == len(oracle) == n_shared
+    for s in points.shared_orientation:
+        o = min(oracle, key=lambda o: math.hypot(float(o.s_b) - s.sb, float(o.s_c) - s.sc))
+        tol = s.enclosure_radius + 1e-12
+        assert abs(s.sb - float(o.s_b)) <= tol and abs(s.sc - float(o.s_c)) <= tol
+        assert _gap(s.alpha, o.alpha_deg) <= tol
+        assert _gap(s.theta_a, o.theta_deg) <= tol and _gap(s.theta_a_twin, o.theta_twin_deg) <= tol
+        assert o.det_j_twin != 0
+
+
+def test_the_certified_solve_sees_the_twins():
+    """At a shared-orientation point, rpr3.solve (another formulation) has two postures with its orientation."""
+    s = shared_orientations(15, geometry=SIX_MODE_GEOMETRY)[0]
+    legs = (15, Fraction(s.sb).limit_denominator(10**12), Fraction(s.sc).limit_denominator(10**12))
+    near = [p for p in solve(legs, geometry=SIX_MODE_GEOMETRY).postures if abs(p.alpha - s.alpha) < 0.05]
+    assert len(near) >= 2  # the fold's pair (split by the rounding of the legs) and the twin
+    assert min(abs(p.theta_a - s.theta_a_twin) for p in near) < 0.05
+
+
+# --- the eliminant's triple roots are the cusps and the shared-orientation points ------------
 
 CT = fmpq_mpoly_ctx.get(("w", "ub", "uc"), "lex")
-SIX_BASE = ((0, 0), (16, 0), (0, 10))
-SIX_PLATFORM = ((0, 0), (17, 0), (13, 16))
-GENERAL_BASE = ((0, 0), (7, 0), (2, 5))
-GENERAL_PLATFORM = ((Fraction(1, 3), 0), (3, -1), (1, 2))
 
 
 def _q(v) -> fmpq:
@@ -33,23 +131,18 @@ def _q(v) -> fmpq:
     return fmpq(v.numerator, v.denominator)
 
 
-def reference_polynomial(base, platform, ua) -> object:
-    """``R(w; u_b, u_c)`` of the tan-half-angle formulation, circular factor ``1 + w^2`` removed."""
+def _tan_half_angle_eliminant(geometry: Geometry, ua: Fraction):
+    """``R(w; u_b, u_c)`` of the tan-half-angle formulation (w = tan(alpha/2)), the factor 1 + w^2 removed."""
     w, ub, uc = CT.gens()
     ere, eim, den = 1 - w * w, 2 * w, 1 + w * w
-    (Ar, Ai), (ar, ai) = base[0], platform[0]
+    A, a = geometry.A, geometry.a
     ux, uy, r = [], [], []
-    for j, u in ((1, ub), (2, uc)):
-        (Kr, Ki), (kr, ki) = base[j], platform[j]
-        dr, di, gr, gi = kr - ar, ki - ai, Ar - Kr, Ai - Ki
+    for K, k, u in ((geometry.B, geometry.b, ub), (geometry.C, geometry.c, uc)):
+        dr, di, gr, gi = (k - a).re, (k - a).im, (A - K).re, (A - K).im
         mr, mi = dr * gr + di * gi, di * gr - dr * gi
         ux.append(ere * _q(dr) - eim * _q(di) + den * _q(gr))
         uy.append(eim * _q(dr) + ere * _q(di) + den * _q(gi))
-        r.append(
-            den * ((u - _q(ua)) / 2 - _q(Fraction(dr * dr + di * di + gr * gr + gi * gi, 2)))
-            - ere * _q(mr)
-            + eim * _q(mi)
-        )
+        r.append(den * ((u - _q(ua)) / 2 - _q((dr * dr + di * di + gr * gr + gi * gi) / 2)) - ere * _q(mr) + eim * _q(mi))
     D = ux[0] * uy[1] - uy[0] * ux[1]
     Nx, Ny = r[0] * uy[1] - uy[0] * r[1], ux[0] * r[1] - r[0] * ux[1]
     R = Nx * Nx + Ny * Ny - D * D * _q(ua)
@@ -62,102 +155,63 @@ def reference_polynomial(base, platform, ua) -> object:
 
 def _ev(f, point) -> mpmath.mpf:
     return sum(
-        mpmath.mpf(int(c.p))
-        / int(c.q)
-        * point[0] ** int(m[0])
-        * point[1] ** int(m[1])
-        * point[2] ** int(m[2])
+        mpmath.mpf(int(c.p)) / int(c.q) * point[0] ** int(m[0]) * point[1] ** int(m[1]) * point[2] ** int(m[2])
         for m, c in zip(f.monoms(), f.coeffs())
     )
 
 
-def _orientation_candidates(R) -> list[float]:
-    """Real ``w`` where ``R, R_w, R_ww`` can vanish together: legs eliminated first, exactly."""
-    Rw = R.derivative("w")
-    Rww = Rw.derivative("w")
-    A = R.resultant(Rw, "uc")
-    G = A.resultant(R.resultant(Rww, "uc"), "ub").gcd(A.resultant(Rw.resultant(Rww, "uc"), "ub"))
-    coeffs = [fmpq(0)] * (G.degrees()[0] + 1)
-    for m, c in zip(G.monoms(), G.coeffs()):
-        coeffs[int(m[0])] += c
-    return [float(r.real.mid()) for r, _ in fmpq_poly(coeffs).complex_roots() if r.imag == 0]
-
-
-def test_paper_geometry_has_no_cusp_at_all():
-    # R is even in tau and quadratic in tau^2 there: a triple root is impossible for every s_a
-    for sa in (2, 3, Fraction(7, 2)):
-        P, even = cusp_polynomial(sa, PAPER_GEOMETRY)
-        assert even and P.degrees()[0] == 2
-        assert cusps(sa, PAPER_GEOMETRY) == []
-
-
-@pytest.fixture(scope="module")
-def six_mode_cusps():
-    return cusps(15, SIX_MODE_GEOMETRY)
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize(
-    "geometry, base, platform, sa, count",
-    [
-        (SIX_MODE_GEOMETRY, SIX_BASE, SIX_PLATFORM, 15, 10),
-        (GENERAL_GEOMETRY, GENERAL_BASE, GENERAL_PLATFORM, 3, 4),
-    ],
-    ids=["six-mode", "general"],
-)
-def test_cusps_match_the_independent_elimination(geometry, base, platform, sa, count):
-    found = cusps(sa, geometry)
-    assert len(found) == count
-    R = reference_polynomial(base, platform, sa * sa)
-    derivs = [R]
+@pytest.mark.parametrize("name", ["six-mode", "own"])
+def test_an_eliminant_sees_cusps_and_shared_orientation_points_alike(name):
+    """Both kinds are triple roots of the tan-half-angle eliminant: an orientation-based search cannot tell them apart."""
+    geometry, sa, *_ = CASES[name]
+    derivs = [_tan_half_angle_eliminant(geometry, sa * sa)]
     for _ in range(3):
         derivs.append(derivs[-1].derivative("w"))
-    candidates = _orientation_candidates(R)
-    mpmath.mp.dps = 60
-    for c in found:
-        w0 = mpmath.tan(mpmath.radians(c.alpha) / 2)  # e = cis(alpha), w = tan(alpha/2)
-        assert min(abs(float(w0) - w) for w in candidates) < 1e-9
-        ub, uc = (mpmath.mpf(u.mid().str(60, radius=False)) for u in (c.ub, c.uc))
-        w0 = mpmath.findroot(lambda w, ub=ub, uc=uc: _ev(derivs[2], (w, ub, uc)), w0)
-        point = (
-            w0,
-            mpmath.mpf(c.ub.mid().str(60, radius=False)),
-            mpmath.mpf(c.uc.mid().str(60, radius=False)),
-        )
-        values = [abs(_ev(f, point)) for f in derivs]
-        assert (
-            values[0] < 1e-25 * values[3] and values[1] < 1e-12 * values[3]
-        )  # a triple root, not more
-        assert c.multiplicity == 3 and c.sb > 0 and c.sc > 0
+    points = [(o.alpha, o.s_b, o.s_c) for o in oracle_cusps(name)]
+    points += [(o.alpha, o.s_b, o.s_c) for o in oracle_shared(name)]
+    assert len(points) == CASES[name][2] + CASES[name][3]
+    with mpmath.workdps(60):
+        for alpha, sb, sc in points:
+            point = (mpmath.tan(alpha / 2), sb * sb, sc * sc)
+            values = [abs(_ev(f, point)) for f in derivs]
+            assert values[0] < 1e-40 * values[3] and values[1] < 1e-40 * values[3] and values[2] < 1e-40 * values[3]
+            assert values[3] > 0
 
 
-@pytest.mark.slow
-def test_counts_inside_the_cusp_wedge_differ_by_two(six_mode_cusps):
-    # next to a cusp a vertical line s_b = const crosses the two branches close together;
-    # between them two more postures are real than just outside (exact counts, rational legs)
-    curve = singular_curve(15, SIX_MODE_GEOMETRY)
-    checked = 0
-    for c in six_mode_cusps[:4]:
-        for delta in (Fraction(1, 200), -Fraction(1, 200)):
-            sb = Fraction(c.sb).limit_denominator(10**6) + delta
-            near = [x for x in curve.crossings(sb) if abs(x - c.sc) < 0.05]
-            if len(near) != 2:
-                continue
-            lo, hi = near
-            gap = Fraction(hi - lo).limit_denominator(10**9)
-            inside = exact_count(
-                [15, sb, Fraction((lo + hi) / 2).limit_denominator(10**9)], SIX_MODE_GEOMETRY
-            )
-            outside = exact_count(
-                [15, sb, Fraction(lo).limit_denominator(10**9) - gap], SIX_MODE_GEOMETRY
-            )
-            assert abs(inside - outside) == 2, (c, sb, near, inside, outside)
-            checked += 1
-    assert checked >= 2
+# --- scaling, degenerate designs, input --------------------------------------------------------
 
 
-def test_cusp_balls_are_tight(six_mode_cusps):
-    for c in six_mode_cusps:
-        assert float(c.ub.rad()) < 1e-30 and float(c.uc.rad()) < 1e-30
-        assert float(c.t.rad()) < 1e-30
-        assert abs(-math.degrees(float(c.t.arg().mid())) - c.alpha) < 1e-9
+@settings(max_examples=4, deadline=None)
+@given(st.fractions(min_value=Fraction(1, 1000), max_value=1000).filter(lambda k: k > 0))
+def test_scaling_the_design_scales_the_legs_and_keeps_the_angles(k):
+    base = singular_points(3, geometry=GENERAL_GEOMETRY)
+    scaled = singular_points(3 * k, geometry=GENERAL_GEOMETRY.scaled(k))
+    assert [(c.alpha, c.theta_a) for c in scaled.cusps] == [(c.alpha, c.theta_a) for c in base.cusps]
+    for c, d in zip(base.cusps, scaled.cusps):
+        assert math.isclose(d.sb, c.sb * float(k), rel_tol=1e-14) and math.isclose(d.sc, c.sc * float(k), rel_tol=1e-14)
+
+
+def test_huge_coordinates():
+    k = Fraction(10**60)
+    scaled = singular_points(15 * k, geometry=SIX_MODE_GEOMETRY.scaled(k))
+    assert len(scaled.cusps) == 6 and len(scaled.shared_orientation) == 4
+
+
+def test_paper_design_has_no_triple_posture_even_where_folds_cross():
+    """The paper's (similar) design: singular at every alpha = 0 posture; no cusp at any s_a tried."""
+    for sa in (2, 5, "7/2"):
+        assert cusps(sa, geometry=PAPER_GEOMETRY) == []
+    assert [p.multiplicity for p in solve((5, 4, 3)).postures] == [4]  # folds crossing: multiplicity four
+
+
+def test_collinear_designs_answer_or_refuse_in_one_line():
+    assert len(cusps(3, geometry=Geometry(0, 4, 9, 0, 2, "1+I"))) == 6  # collinear base
+    with pytest.raises(CertificationError) as err:  # all six joints on one line
+        cusps(1, geometry=Geometry(0, 1, 2, 0, 1, 3))
+    assert "\n" not in str(err.value)
+
+
+@pytest.mark.parametrize("bad", [0, -1, "abc", float("nan"), "1e400"])
+def test_bad_first_leg_is_refused(bad):
+    with pytest.raises(InputError):
+        cusps(bad, geometry=SIX_MODE_GEOMETRY)

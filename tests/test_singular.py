@@ -7,7 +7,7 @@ from rpr3.singular.curve import singular_curve
 
 
 def test_count_changes_by_two_across_the_curve_only():
-    crossings = singular_curve(2, PAPER_GEOMETRY).crossings(4)
+    crossings = singular_curve(2, geometry=PAPER_GEOMETRY).crossings(4)
     assert len(crossings) == 2
     step = Fraction(1, 50)
     for x in crossings:

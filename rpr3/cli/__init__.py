@@ -86,7 +86,7 @@ def _run(argv: Sequence[str] | None) -> int:
     except InputError as err:
         return _fail(str(err), args.subparser.format_usage(), 2)
     except CertificationError as err:
-        return _fail(f"the numeric root step failed: {err}", None, 1)
+        return _fail(f"not proven: {err}", None, 1)
     return 0
 
 
@@ -111,10 +111,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # the reader left (| head): stop quietly
         _mute_stdout()
         return 1
-    except (OutputError, OSError) as err:  # /dev/full and the like
+    except OutputError as err:
+        if err.path is not None:  # an output file: standard output is fine
+            return _fail(str(err), None, 1)
         _mute_stdout()
-        message = err.strerror if isinstance(err, OSError) and err.strerror else str(err)
-        return _fail(f"cannot write to standard output: {message}", None, 1)
+        return _fail(f"cannot write to standard output: {err}", None, 1)
+    except OSError as err:  # /dev/full and the like
+        _mute_stdout()
+        return _fail(f"cannot write to standard output: {err.strerror or err}", None, 1)
     except KeyboardInterrupt:
         return 130
     return code

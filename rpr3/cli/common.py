@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -33,6 +34,10 @@ __all__ = [
     "inputs",
     "fixed",
     "point",
+    "integer_option",
+    "output_file",
+    "write_file",
+    "Progress",
 ]
 
 #: Decimals of every angle (degrees) and coordinate printed by ``solve``, ``count`` and ``map``.
@@ -56,7 +61,11 @@ class UsageError(InputError):
 
 
 class OutputError(Exception):
-    """Standard output could not be written."""
+    """Standard output (or, with ``path`` set, an output file) could not be written."""
+
+    def __init__(self, message: str, path: str | None = None) -> None:
+        super().__init__(message)
+        self.path = path
 
 
 class Parser(argparse.ArgumentParser):
@@ -119,3 +128,68 @@ def point(z: Any) -> str:
     """A point of the plane as ``(x, y)`` with :data:`DECIMALS` decimals."""
     z = complex(z)
     return f"({fixed(z.real)}, {fixed(z.imag)})"
+
+
+def integer_option(text: str, name: str, lo: int, hi: int) -> int:
+    """An integer option written in ASCII digits, from ``lo`` to ``hi`` (refused otherwise, before any work)."""
+    if not (text.isascii() and text.isdigit() and len(text) <= 12):
+        raise InputError(f"{name} must be an integer written in the digits 0-9, got {text!r:.40}")
+    value = int(text)
+    if not lo <= value <= hi:
+        raise InputError(f"{name} must be from {lo} to {hi}, got {value}")
+    return value
+
+
+def output_file(path: str, name: str, suffixes: Sequence[str]) -> str:
+    """The suffix of an output file, after checking it can be written: its folder exists, it is not special.
+
+    Checked before any long work, so a bad path never costs the computation.
+    """
+    suffix = os.path.splitext(path)[1].lower()
+    if suffix not in suffixes:
+        raise InputError(f"{name} {path!r:.80}: the name must end in {', '.join(suffixes)}")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"{name}: folder {folder!r:.80} does not exist (it is not created)")
+    if not os.access(folder, os.W_OK):
+        raise InputError(f"{name}: folder {folder!r:.80} is not writable")
+    if os.path.exists(path) and not os.path.isfile(path):
+        raise InputError(f"{name} {path!r:.80} exists and is not a regular file")
+    return suffix
+
+
+def write_file(path: str, data: str | bytes) -> None:
+    """Write ``path`` whole or not at all (a temporary file renamed over it)."""
+    tmp = f"{path}.{os.getpid()}.tmp"
+    try:
+        with open(tmp, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+        os.replace(tmp, path)
+    except OSError as err:
+        raise OutputError(f"cannot write {path!r}: {err.strerror or err}", path) from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+class Progress:
+    """A progress bar on standard error (tqdm), shown only when standard error is a terminal."""
+
+    def __init__(self, what: str) -> None:
+        self.bar: Any = None
+        try:
+            tty = sys.stderr.isatty()
+        except (AttributeError, ValueError):  # no standard error, or a closed one
+            tty = False
+        if tty:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=1000, desc=what, file=sys.stderr, leave=False, bar_format="{l_bar}{bar}| {elapsed}")
+
+    def __call__(self, fraction: float) -> None:
+        if self.bar is not None:
+            self.bar.update(int(1000 * fraction) - self.bar.n)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()

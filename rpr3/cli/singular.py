@@ -1,125 +1,273 @@
-"""``python -m rpr3 cusps``, ``track`` and ``sweep`` (issue 8): cusps, loops of legs, design sweeps.
+"""``cusps``, ``track``, ``connect`` and ``singular``: the singularities of a design at a fixed first leg.
 
-:func:`register` adds the subcommand to the main parser of :mod:`rpr3.cli`
-and :data:`COMMANDS` maps its name to the handler; heavy imports happen inside
-the handler.  The JSON printed with ``--json`` is a contract::
+Every command decides on postures (:mod:`rpr3.singular`), takes its numbers
+in the package's grammar, checks every input and output path before any long
+work (one ``error:`` line, exit 2), shows progress on a terminal for long
+work (``track``, ``connect``), and prints with ``--json`` an object with
+``schema_version``, ``command`` and the inputs echoed (rationals as strings),
+valid against ``rpr3/schemas/<command>.json``.  Exit 1 when a proof cannot be
+completed (:class:`~rpr3.errors.CertificationError`), 130 on SIGINT (no file
+is left half-written: outputs are written whole at the end).
 
-    {"sa": float, "count": n,
-     "cusps": [{"sb": float, "sc": float, "alpha": float (degrees), "multiplicity": 3}, ...]}
-
-sorted by ``(sb, sc, alpha)``.  Exit 0 when every candidate was decided
-(the list is then proven complete, see :mod:`rpr3.singular.cusps`), 1 when a
-candidate stayed undecided (a ``CertificationError``), 2 for invalid input.
-
-``track --sa S_A --center SB SC --radius R [--samples N] --json`` prints::
-
-    {"sa": float, "samples": N, "legs": [[sb, sc], ...],
-     "alphas": [[alpha, ...] per sample, ascending, degrees],
-     "paths": [[index at sample 0, 1, ..., N] or null per posture of sample 0],
-     "permutation": {"start index": index after one turn}, "mode_changed": bool}
-
-(see :mod:`rpr3.singular.track`; sample 0 is the sample with the most real
-postures, and sample ``N`` is sample 0 again).  Exit 0 for an answer.
-
-``sweep --re LO HI --im LO HI --k K --sa S_A --sb-range LO HI --sc-range LO HI
---n N --csv OUT [--svg OUT] [--workers W | --scheduler ADDRESS] [--cusps]``
-writes the CSV table of :func:`rpr3.numeric.sweep.run_sweep` (columns
-``i,j,c_re,c_im,six_share,max_modes,cusps``) and optionally the design-plane
-figure; a progress bar on standard error when it is a terminal.
+Work bounds: ``cusps`` and ``singular`` take about a second for the named
+designs (longer for coordinates of many digits); ``track`` is bounded by the
+number of proven steps, a few seconds for a loop round a cusp; ``connect``
+tracks at most ``--max-excursions`` loops.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+import csv
+import io
 from collections.abc import Callable
+from fractions import Fraction
+from typing import TYPE_CHECKING
 
-from .common import geometry_option
+from ..core.numbers import positive_rational
+from .common import (
+    GEOMETRY_HELP,
+    Progress,
+    emit,
+    emit_json,
+    geometry_option,
+    integer_option,
+    output_file,
+    write_file,
+)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
 
 __all__ = ["register", "COMMANDS"]
 
 
+def _rational(text: str, name: str) -> Fraction:
+    """A rational number of either sign, in the package's grammar."""
+    from ..core.numbers import gaussian
+    from ..errors import InputError
+
+    try:
+        z = gaussian(text)
+    except InputError as err:
+        raise InputError(f"{name}: {err}") from None
+    if not z.is_real:
+        raise InputError(f"{name} must be a real number, got {text!r:.40}")
+    return z.re
+
+
+def _svg(fig: Figure) -> bytes:
+    from ..plot.style import save_svg
+
+    buf = io.BytesIO()
+    save_svg(fig, buf)
+    return buf.getvalue()
+
+
+# --- cusps -----------------------------------------------------------------------------------
+
+
 def _cusps(args: argparse.Namespace) -> None:
-    """Print the proven cusps (raises ``CertificationError`` when one candidate stays undecided)."""
-    from ..core.numbers import positive_rational
-    from ..singular.cusps import cusps
+    """The proven cusps and shared-orientation points at ``--sa``."""
+    from ..singular.cusps import singular_points
 
-    sa = positive_rational(args.sa)
-    found = cusps(sa, geometry_option(args.geometry))
+    sa = positive_rational(args.sa, "--sa")
+    geometry = geometry_option(args.geometry)
+    points = singular_points(sa, geometry=geometry)
     if args.json:
-        print(
-            json.dumps(
-                {"sa": float(sa), "count": len(found), "cusps": [c.to_dict() for c in found]},
-                indent=2,
-            )
-        )
+        emit_json("cusps", {**points.to_dict(), "geometry": geometry.to_dict()})
         return
-    print(f"{len(found)} cusp(s) at s_a = {args.sa} (proven, every candidate decided)")
-    for c in found:
-        print(f"s_b = {c.sb:.9f}, s_c = {c.sc:.9f}, alpha = {c.alpha:.6f} deg (triple root)")
+    emit(f"{len(points.cusps)} cusp(s) at s_a = {sa} (three postures meet; proven, and the list is complete)")
+    for c in points.cusps:
+        emit(f"  s_b = {c.sb:.9f}, s_c = {c.sc:.9f}, alpha = {c.alpha:.6f} deg, theta_a = {c.theta_a:.6f} deg")
+    if points.shared_orientation:
+        emit(
+            f"{len(points.shared_orientation)} shared-orientation point(s): a fold and a second posture with the "
+            "same orientation (the eliminant has a triple root there; not cusps)"
+        )
+        for s in points.shared_orientation:
+            emit(
+                f"  s_b = {s.sb:.9f}, s_c = {s.sc:.9f}, alpha = {s.alpha:.6f} deg, "
+                f"theta_a = {s.theta_a:.6f} (fold) and {s.theta_a_twin:.6f} deg"
+            )
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add the ``cusps`` and ``track`` subcommands."""
-    register_cusps(subparsers)
-    register_track(subparsers)
-
-
-def register_cusps(subparsers: argparse._SubParsersAction) -> None:
-    """Add the ``cusps`` subcommand."""
-    text = "the cusps (triple real roots of the eliminant) at a fixed s_a, every candidate decided"
+def _register_cusps(subparsers: argparse._SubParsersAction) -> None:
+    text = "the cusps at a fixed s_a (three postures meeting), proven and complete, and the shared-orientation points"
     p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational")
-    p.add_argument(
-        "--geometry",
-        metavar="G",
-        help="a geometry JSON file, - for standard input, or a name (default: paper)",
-    )
+    p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
+# --- track -----------------------------------------------------------------------------------
+
+
+def _track_table(track: object) -> str:
+    """The carried postures at the output points as CSV: s, s_b, s_c, posture, alpha, theta_a."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["s", "sb", "sc", "posture", "alpha", "theta_a"])
+    for c in track.carried:  # type: ignore[attr-defined]
+        for s, (b, cc), p in zip(track.sample_points, track.sample_legs, c.samples):  # type: ignore[attr-defined]
+            if p is not None:
+                writer.writerow([repr(s), repr(b), repr(cc), c.start, repr(p[0]), repr(p[1])])
+    return out.getvalue()
 
 
 def _track(args: argparse.Namespace) -> None:
-    """Print the postures carried around the loop."""
-    from ..errors import InputError
-    from ..singular.track import track_loop
+    """Carry the postures around the loop; print the permutation and the proofs."""
+    from ..singular.track import MAX_SAMPLES, track_loop
 
+    sa = positive_rational(args.sa, "--sa")
+    centre = tuple(positive_rational(v, "--center") for v in args.center)
+    radius = positive_rational(args.radius, "--radius")
+    samples = integer_option(args.samples, "--samples", 1, MAX_SAMPLES)
+    turns = integer_option(args.turns.lstrip("-"), "--turns", 1, 8) * (-1 if args.turns.startswith("-") else 1)
+    start = None if args.start is None else _rational(args.start, "--start")
+    geometry = geometry_option(args.geometry)
+    kind = None if args.out is None else output_file(args.out, "--out", (".csv", ".svg"))
+    bar = Progress("track")
     try:
-        samples = int(args.samples)
-    except ValueError:
-        raise InputError(f"--samples must be an integer, got {args.samples!r}") from None
-    loop = track_loop(args.sa, tuple(args.center), args.radius, geometry_option(args.geometry), samples=samples)
-    if args.json:
-        print(json.dumps(loop.to_dict(), indent=2))
-        return
-    print(f"{len(loop.legs)} samples; real postures at the start: {len(loop.alphas[0])}")
-    for start, end in sorted(loop.permutation.items()):
-        print(
-            f"posture {start} (alpha = {loop.alphas[0][start]:.4f} deg) returns as posture {end} "
-            f"(alpha = {loop.alphas[0][end]:.4f} deg)"
+        loop = track_loop(
+            sa, centre, radius, geometry=geometry, samples=samples, turns=turns, start=start, progress=bar
         )
-    print("assembly mode changed" if loop.mode_changed else "no assembly-mode change")
+    finally:
+        bar.close()
+    if kind == ".csv":
+        write_file(args.out, _track_table(loop))
+    elif kind == ".svg":
+        from ..plot.singular import track_figure
+
+        write_file(args.out, _svg(track_figure(loop)))
+    if args.json:
+        emit_json(
+            "track",
+            {
+                "geometry": geometry.to_dict(),
+                "center": [str(v) for v in centre],
+                "radius": str(radius),
+                "turns": turns,
+                **loop.to_dict(),
+            },
+        )
+        return
+    emit(f"{len(loop.carried)} real postures at the start legs {', '.join(map(str, (sa, *loop.path.start)))}")
+    for c in loop.carried:
+        alpha, theta = loop.start_postures[c.start]
+        head = f"posture {c.start} (alpha {alpha:.4f}, theta_a {theta:.4f} deg)"
+        if c.met is not None:
+            partner = "a posture born on the way" if c.met.partner is None else f"posture {c.met.partner}"
+            emit(f"{head} meets {partner} at s_b = {c.met.sb:.6f}, s_c = {c.met.sc:.6f} (a fold)")
+        else:
+            emit(f"{head} returns as posture {c.end}; |det J| >= {c.min_abs_det:.3g} all the way ({c.steps} steps)")
+    emit("a non-singular assembly-mode change" if loop.mode_changed else "no assembly-mode change")
 
 
-def register_track(subparsers: argparse._SubParsersAction) -> None:
-    """Add the ``track`` subcommand."""
-    text = "real postures carried, with proof, around a circle of legs (s_b, s_c) at a fixed s_a"
+def _register_track(subparsers: argparse._SubParsersAction) -> None:
+    text = "every real posture carried, with proof, around a circle of legs (s_b, s_c) at a fixed s_a"
     p = subparsers.add_parser("track", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
     p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
-    p.add_argument("--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop")
+    p.add_argument("--center", nargs=2, required=True, metavar=("SB", "SC"), help="centre of the loop of legs")
     p.add_argument("--radius", required=True, metavar="R", help="radius of the loop, a positive rational")
-    p.add_argument("--samples", default="48", metavar="N", help="samples on the loop (default 48)")
     p.add_argument(
-        "--geometry",
-        metavar="G",
-        help="a geometry JSON file, - for standard input, or a name (default: paper)",
+        "--samples",
+        default="48",
+        metavar="N",
+        help="output points on the loop (default 48; the steps are chosen by the proofs)",
     )
+    p.add_argument("--turns", default="1", metavar="K", help="full turns, 1 to 8, negative for clockwise (default 1)")
+    p.add_argument(
+        "--start",
+        metavar="T",
+        help="start at the rational point with tan(phi/2) = T of the circle (default: the arc with the most postures)",
+    )
+    p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
+    p.add_argument("--out", metavar="FILE", help="also write the carried postures as a table (.csv) or a figure (.svg)")
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
-#: Subcommand name -> handler, merged into ``rpr3.cli._COMMANDS``.
+# --- connect ---------------------------------------------------------------------------------
+
+
+def _connect(args: argparse.Namespace) -> None:
+    """Plan a non-singular assembly-mode change from posture --from to posture --to."""
+    from ..core.geometry import parse_legs
+    from ..singular.connect import connect
+    from ..singular.track import MAX_SAMPLES
+
+    legs = parse_legs(args.legs)
+    start = integer_option(args.from_, "--from", 0, 5)
+    end = integer_option(args.to, "--to", 0, 5)
+    excursions = integer_option(args.max_excursions, "--max-excursions", 1, 64)
+    samples = integer_option(args.samples, "--samples", 1, MAX_SAMPLES)
+    geometry = geometry_option(args.geometry)
+    kind = None if args.out is None else output_file(args.out, "--out", (".csv", ".svg"))
+    bar = Progress("connect")
+    try:
+        found = connect(
+            legs, start=start, end=end, geometry=geometry, max_excursions=excursions, samples=samples, progress=bar
+        )
+    finally:
+        bar.close()
+    if kind is not None and found.track is not None:
+        if kind == ".csv":
+            write_file(args.out, _track_table(found.track))
+        else:
+            from ..plot.singular import connection_figure
+
+            write_file(args.out, _svg(connection_figure(found)))
+    if args.json:
+        emit_json("connect", {"legs": [str(v) for v in legs], "geometry": geometry.to_dict(), **found.to_dict()})
+        return
+    if not found.found:
+        emit(f"no non-singular path found from posture {start} to posture {end}: {found.reason}")
+        return
+    carried = found.track.carried[0] if found.track is not None else None
+    emit(
+        f"posture {start} becomes posture {end} along {len(found.chain)} loop(s) round cusps "
+        + ", ".join(
+            f"#{e.cusp} ({'anticlockwise' if e.turns > 0 else 'clockwise'}, radius {e.radius})" for e in found.chain
+        )
+    )
+    if carried is not None:
+        emit(
+            f"never singular: |det J| >= {carried.min_abs_det:.3g} along the whole path ({carried.steps} proven steps)"
+        )
+    if kind is not None and found.track is None:
+        emit(f"nothing written to {args.out}: no path")
+
+
+def _register_connect(subparsers: argparse._SubParsersAction) -> None:
+    text = "a closed path of legs (fixed s_a, round cusps) carrying one real posture to another, never singular"
+    p = subparsers.add_parser("connect", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument(
+        "--legs", nargs=3, required=True, metavar=("S_A", "S_B", "S_C"), help="where the path starts and ends"
+    )
+    p.add_argument(
+        "--from", dest="from_", required=True, metavar="K", help="the posture to move (0-based, as solve lists them)"
+    )
+    p.add_argument("--to", required=True, metavar="L", help="the posture to reach")
+    p.add_argument("--max-excursions", default="16", metavar="M", help="loops tracked at most (default 16)")
+    p.add_argument("--samples", default="96", metavar="N", help="output points along the path (default 96)")
+    p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
+    p.add_argument("--out", metavar="FILE", help="also write the path as a table (.csv) or a figure (.svg)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``cusps``, ``track``, ``connect`` and ``singular`` subcommands."""
+    _register_cusps(subparsers)
+    _register_track(subparsers)
+    _register_connect(subparsers)
+
+
+#: Subcommand name -> handler.
 COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
     "cusps": _cusps,
     "track": _track,
+    "connect": _connect,
 }

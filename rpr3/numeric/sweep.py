@@ -134,7 +134,7 @@ def design_feature(
         from ..singular.cusps import cusps
 
         try:
-            row["cusps"] = len(cusps(Fraction(str(sa)), geometry))
+            row["cusps"] = len(cusps(Fraction(str(sa)), geometry=geometry))
         except CertificationError:
             row["cusps"] = -1
     return row

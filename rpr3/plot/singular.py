@@ -1,41 +1,66 @@
-"""Figures of the singular curve, its cusps and a loop of legs around one.
+"""Figures of the singularities: the curve and its special points, a tracked path, a planned mode change.
 
-:func:`singular_map` draws the assembly-mode map of ``rpr3.plot.maps``
-with the singular curve of :mod:`rpr3.singular.curve` on top (the colour
-boundaries must lie on it), the cusps of :mod:`rpr3.singular.cusps` and,
-optionally, a loop of :mod:`rpr3.singular.track`.  :func:`loop_roots_figure`
-draws the orientations of the real postures along the loop, the carried ones
-joined.  Save them with ``rpr3.plot.style.save_svg``.
+* :func:`singular_map`: the assembly-mode map (``rpr3.plot.maps``) with the
+  singular curve on top (certified points of :mod:`rpr3.singular.curve`; the
+  colour boundaries must lie on it), the cusps (stars), the shared-orientation
+  points (open diamonds) and optionally a path of legs (white).
+* :func:`track_figure`: the orientation of every carried posture along a
+  tracked path (:mod:`rpr3.singular.track`), meetings marked, the posture that
+  changes mode in red.
+* :func:`connection_figure`: a planned non-singular mode change
+  (:mod:`rpr3.singular.connect`): the path in the leg plane and the carried
+  posture's orientation along it.
+
+Labels are at least 10 pt on figures at most 6.4 in wide, so they stay legible
+when a page shrinks a figure to a phone's width.  Save with
+``rpr3.plot.style.save_svg``.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
-import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ..core.geometry import Geometry
+from ..singular.connect import Connection
 from ..singular.curve import singular_curve
-from ..singular.cusps import Cusp
+from ..singular.cusps import Cusp, SharedOrientation
+from ..singular.paths import LegPath
 from ..singular.track import Track
 from .maps import assembly_mode_map
+from .style import paper_styled
 
-__all__ = ["singular_map", "loop_roots_figure"]
+__all__ = ["singular_map", "track_figure", "connection_figure"]
+
+_FONT = 11.0
+_TICKS = 10.0
+_CHANGED = "#c0392b"  # the posture that changes mode
+_PALETTE = ("#1f4e79", "#2e7d32", "#6a1b9a", "#ef6c00", "#00838f", "#5d4037")
 
 
+def _path_points(path: LegPath, per_piece: int = 200) -> tuple[list[float], list[float]]:
+    n = len(path.pieces)
+    pts = [path.point(n * k / (per_piece * n)) for k in range(per_piece * n + 1)]
+    return [p[0] for p in pts], [p[1] for p in pts]
+
+
+@paper_styled
 def singular_map(
     geometry: Geometry,
-    sa: float,
+    sa: object,
     sb_range: tuple[float, float],
     sc_range: tuple[float, float],
     n: int,
-    found: Sequence[Cusp] = (),
-    loop: Track | None = None,
+    *,
+    cusps: Sequence[Cusp] = (),
+    shared: Sequence[SharedOrientation] = (),
+    path: LegPath | None = None,
     curve_samples: int = 400,
+    title: str | None = None,
 ) -> Figure:
-    """The mode map with the singular curve (black dots), the cusps (red stars) and a loop (white line).
+    """The mode map with the singular curve (black), cusps (stars), shared-orientation points and a path.
 
     Examples
     --------
@@ -44,86 +69,144 @@ def singular_map(
     >>> len(fig.axes[0].lines) >= 1
     True
     """
-    fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n)
+    fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n, title=title)  # type: ignore[arg-type]
     ax = fig.axes[0]
-    curve = singular_curve(sa, geometry)
+    curve = singular_curve(sa, geometry=geometry)
     lo, hi = sb_range
-    xs = [f"{lo + (hi - lo) * (k + 0.5) / curve_samples:.6f}" for k in range(curve_samples)]
+    xs = [f"{lo + (hi - lo) * (k + 0.5) / curve_samples:.9f}" for k in range(curve_samples)]
     pts = [(b, c) for b, c in curve.samples(xs) if sc_range[0] <= c <= sc_range[1]]
     ax.plot(
         [p[0] for p in pts],
         [p[1] for p in pts],
         linestyle="none",
         marker=".",
-        markersize=1.2,
+        markersize=1.6,
         color="black",
         label="singular curve",
     )
-    if found:
+    inside = [c for c in cusps if sb_range[0] <= c.sb <= sb_range[1] and sc_range[0] <= c.sc <= sc_range[1]]
+    if inside:
         ax.plot(
-            [c.sb for c in found],
-            [c.sc for c in found],
+            [c.sb for c in inside],
+            [c.sc for c in inside],
             linestyle="none",
             marker="*",
-            markersize=9,
+            markersize=12,
             color="red",
             markeredgecolor="white",
-            markeredgewidth=0.5,
+            markeredgewidth=0.6,
             label="cusps",
         )
-    if loop is not None:
-        b = [float(p[0]) for p in loop.legs] + [float(loop.legs[0][0])]
-        c = [float(p[1]) for p in loop.legs] + [float(loop.legs[0][1])]
-        ax.plot(b, c, color="white", linewidth=1.2, label="loop")
+    near = [s for s in shared if sb_range[0] <= s.sb <= sb_range[1] and sc_range[0] <= s.sc <= sc_range[1]]
+    if near:
+        ax.plot(
+            [s.sb for s in near],
+            [s.sc for s in near],
+            linestyle="none",
+            marker="D",
+            markersize=8,
+            markerfacecolor="none",
+            markeredgecolor="white",
+            markeredgewidth=1.4,
+            label="shared orientation",
+        )
+    if path is not None:
+        b, c = _path_points(path)
+        ax.plot(b, c, color="white", linewidth=1.4, label="path of legs")
     ax.set_xlim(*sb_range)
     ax.set_ylim(*sc_range)
+    ax.tick_params(labelsize=_TICKS)
+    ax.xaxis.label.set_fontsize(_FONT)
+    ax.yaxis.label.set_fontsize(_FONT)
+    if inside or near or path is not None:
+        ax.legend(loc="upper left", fontsize=_TICKS, framealpha=0.85)
     return fig
 
 
-def loop_roots_figure(loop: Track) -> Figure:
-    """The real roots ``t = cisbar(alpha)`` on the unit circle at each sample of the loop.
+def _orientation_panel(ax: Axes, track: Track, highlight: set[int]) -> None:
+    for c in track.carried:
+        xs, ys = [], []
+        for s, p in zip(track.sample_points, c.samples):
+            if p is None:
+                continue
+            xs.append(s)
+            ys.append(p[0])
+        colour = _CHANGED if c.start in highlight else _PALETTE[c.start % len(_PALETTE)]
+        ax.plot(
+            xs,
+            ys,
+            color=colour,
+            linewidth=1.8 if c.start in highlight else 1.1,
+            marker="o",
+            markersize=2.5,
+            label=f"posture {c.start}",
+        )
+        if c.met is not None:
+            ax.plot([c.met.s], [c.met.alpha], marker="x", markersize=9, color="black", linestyle="none")
+    ax.set_xlabel("position along the path of legs", fontsize=_FONT)
+    ax.set_ylabel(r"orientation $\alpha$ (degrees)", fontsize=_FONT)
+    ax.tick_params(labelsize=_TICKS)
 
-    Left: ``alpha`` against the sample index, every real posture a dot and
-    each carried posture's path a line (the one changing mode in red).  Right:
-    the same roots on the unit circle, coloured by sample.
+
+@paper_styled
+def track_figure(track: Track) -> Figure:
+    """The orientation of each carried posture along the path; x: a meeting at a fold; red: a mode change.
 
     Examples
     --------
-    >>> from rpr3.singular.track import Track
-    >>> fig = loop_roots_figure(Track(3.0, [(1, 1), (1, 2)], [[10.0], [12.0]], [[0, 0, 0]]))
-    >>> len(fig.axes)
+    >>> from rpr3.core.designs import GENERAL_GEOMETRY
+    >>> from rpr3.singular.track import track_loop
+    >>> fig = track_figure(track_loop(3, ("5", "3"), "1/10", geometry=GENERAL_GEOMETRY, samples=6))
+    >>> len(fig.axes[0].lines)
     2
     """
-    fig = Figure(figsize=(7.2, 3.2))
+    fig = Figure(figsize=(6.4, 3.8))
+    ax = fig.add_subplot(1, 1, 1)
+    moved = {c.start for c in track.carried if c.end is not None and c.end != c.start}
+    _orientation_panel(ax, track, moved)
+    ax.legend(loc="best", fontsize=_TICKS, ncols=2, framealpha=0.85)
+    fig.tight_layout()
+    return fig
+
+
+@paper_styled
+def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samples: int = 300) -> Figure:
+    """A planned mode change: left, the path in the leg plane with the singular curve and the cusps; right, alpha.
+
+    Examples
+    --------
+    >>> from rpr3.core.designs import GENERAL_GEOMETRY
+    >>> from rpr3.singular.connect import connect
+    >>> found = connect((3, "4347/625", "9847/1250"), start=1, end=3, geometry=GENERAL_GEOMETRY)
+    >>> len(connection_figure(found).axes)
+    2
+    """
+    fig = Figure(figsize=(6.4, 3.4))
     left, right = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
-    n = len(loop.legs)
-    for k, alphas in enumerate(loop.alphas):
-        left.plot([k] * len(alphas), alphas, linestyle="none", marker=".", color="0.6", markersize=3)
-    for path in loop.paths:
-        if path is None:
-            continue
-        ys = [loop.alphas[k % n][i] for k, i in enumerate(path)]
-        changed = path[0] != path[-1]
-        left.plot(range(len(path)), ys, color="red" if changed else "black", linewidth=1.0)
-    left.set_xlabel("sample along the loop")
-    left.set_ylabel(r"$\alpha$ (degrees)")
-    theta = np.linspace(0.0, 2 * math.pi, 361)
-    right.plot(np.cos(theta), np.sin(theta), color="0.7", linewidth=0.8)
-    colours = [(k / max(n - 1, 1), 0.2, 1 - k / max(n - 1, 1)) for k in range(n)]
-    for k, alphas in enumerate(loop.alphas):
-        right.plot(
-            [math.cos(-math.radians(a)) for a in alphas],
-            [math.sin(-math.radians(a)) for a in alphas],
-            linestyle="none",
-            marker="o",
-            markersize=2.5,
-            color=colours[k],
-        )
-    right.set_aspect("equal")
-    right.set_xlim(-1.15, 1.15)
-    right.set_ylim(-1.15, 1.15)
-    right.set_title(r"roots $t = \overline{\mathrm{cis}}\,\alpha$ (blue: start, red: end)", fontsize=8)
-    right.set_xticks([])
-    right.set_yticks([])
+    track = connection.track
+    if track is None:
+        left.text(0.5, 0.5, "no path found", ha="center", va="center", fontsize=_FONT, transform=left.transAxes)
+        right.set_axis_off()
+        return fig
+    b, c = _path_points(track.path)
+    lo_b, hi_b, lo_c, hi_c = min(b) - margin, max(b) + margin, min(c) - margin, max(c) + margin
+    curve = singular_curve(connection.legs[0], geometry=connection.geometry)
+    xs = [f"{lo_b + (hi_b - lo_b) * (k + 0.5) / curve_samples:.9f}" for k in range(curve_samples)]
+    pts = [(x, y) for x, y in curve.samples(xs) if lo_c <= y <= hi_c]
+    left.plot([p[0] for p in pts], [p[1] for p in pts], linestyle="none", marker=".", markersize=1.6, color="black")
+    left.plot(b, c, color=_CHANGED, linewidth=1.4)
+    left.plot([float(connection.legs[1])], [float(connection.legs[2])], marker="o", color=_CHANGED, markersize=5)
+    from ..singular.cusps import cusps
+
+    for cusp in cusps(connection.legs[0], geometry=connection.geometry):
+        if lo_b <= cusp.sb <= hi_b and lo_c <= cusp.sc <= hi_c:
+            left.plot([cusp.sb], [cusp.sc], marker="*", markersize=12, color="red", markeredgecolor="white")
+    left.set_xlim(lo_b, hi_b)
+    left.set_ylim(lo_c, hi_c)
+    left.set_xlabel(r"$s_b$", fontsize=_FONT)
+    left.set_ylabel(r"$s_c$", fontsize=_FONT)
+    left.tick_params(labelsize=_TICKS)
+    _orientation_panel(right, track, {connection.start})
+    right.set_xlabel("along the path", fontsize=_FONT)
     fig.tight_layout()
     return fig

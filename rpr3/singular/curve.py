@@ -39,6 +39,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache
 from typing import TypeAlias
 
@@ -47,7 +48,7 @@ from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz
 from ..algebra.sextic import _geometry_parts, _parts
 from ..certify.isolate import real_roots
 from ..core.convert import fraction_to_fmpq
-from ..core.geometry import Geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
 from ..core.numbers import positive_rational
 
 __all__ = [
@@ -212,7 +213,7 @@ class SingularCurve:
         Examples
         --------
         >>> from rpr3.core.geometry import PAPER_GEOMETRY
-        >>> [round(x, 6) for x in singular_curve(2, PAPER_GEOMETRY).crossings(4)]
+        >>> [round(x, 6) for x in singular_curve(2, geometry=PAPER_GEOMETRY).crossings(4)]
         [2.123221, 5.957511]
         """
         ub = fraction_to_fmpq(positive_rational(sb)) ** 2
@@ -222,22 +223,47 @@ class SingularCurve:
             coeffs[k] = c
         return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(fmpq_poly(coeffs), positive=True)]
 
+    def circle_crossings(self, centre: tuple[Fraction, Fraction], radius: Fraction) -> list[tuple[fmpq, fmpq]]:
+        """Where the curve meets the circle of legs ``centre + radius ((1 - t**2), 2 t) / (1 + t**2)``.
+
+        Isolating rational intervals of the parameters ``t`` (exact; the point
+        ``t = oo``, the circle's leftmost point, is not a parameter).  Between two
+        consecutive crossings no leg triple of the circle is on the curve.
+
+        Examples
+        --------
+        >>> from fractions import Fraction
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> len(singular_curve(2, geometry=PAPER_GEOMETRY).circle_crossings((Fraction(4), Fraction(4)), Fraction(2)))
+        2
+        """
+        b0, c0, r = (fraction_to_fmpq(Fraction(v)) for v in (*centre, radius))
+        t = fmpq_poly([0, 1])
+        d = 1 + t * t
+        sb, sc = b0 * d + r * (1 - t * t), c0 * d + r * 2 * t  # the legs times (1 + t**2)
+        ub, uc = sb * sb, sc * sc  # the squared legs times (1 + t**2)**2
+        n = self.degree
+        total = fmpq_poly([0])
+        for (i, j), c in zip(self.polynomial.monoms(), self.polynomial.coeffs()):
+            total += c * ub ** int(i) * uc ** int(j) * d ** (2 * (n - int(i) - int(j)))
+        return real_roots(total)
+
     def samples(self, sb_values: Iterable[object]) -> list[tuple[float, float]]:
         """``(s_b, s_c)`` points of the curve on the vertical lines ``s_b in sb_values`` (for drawing)."""
         return [(float(fraction_to_fmpq(positive_rational(b))), c) for b in sb_values for c in self.crossings(b)]
 
 
-def singular_curve(sa: object, geometry: Geometry) -> SingularCurve:
+def singular_curve(sa: object, *, geometry: object = PAPER_GEOMETRY) -> SingularCurve:
     """The curve ``Delta(s_a**2, u_b, u_c) = 0`` of the plane of the two other legs.
 
     Examples
     --------
     >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> curve = singular_curve(15, SIX_MODE_GEOMETRY)
+    >>> curve = singular_curve(15, geometry=SIX_MODE_GEOMETRY)
     >>> curve.degree
     12
     """
-    a = fraction_to_fmpq(positive_rational(sa))
-    f = singular_polynomial(geometry).subs({"ua": a * a})
+    a = fraction_to_fmpq(positive_rational(sa, "s_a"))
+    f = singular_polynomial(as_geometry(geometry)).subs({"ua": a * a})
     poly = PLANE_CTX.from_dict({m[1:]: c for m, c in zip(f.monoms(), f.coeffs())})
     return SingularCurve(a, poly)

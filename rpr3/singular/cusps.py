@@ -1,454 +1,387 @@
-"""Cusps of the singular curve: three postures meeting in one, all of them, proven.
+"""Cusps at a fixed first leg: the postures where three assembly modes coalesce, all of them, proven.
 
-At a fixed first leg ``s_a`` a cusp is a point ``(u_b, u_c) = (s_b**2, s_c**2)``,
-``u_b, u_c > 0``, where the eliminant ``S(t)`` has a root of multiplicity
-exactly three on the unit circle.  We work with the real Cayley form
-``R(tau; u_b, u_c)`` of :func:`rpr3.singular.curve.cayley_form` (real
-roots = circle roots), in a variable ``x``: ``x = tau``, or ``x = tau**2``
-when ``R`` is even in ``tau`` (platforms similar to the base, such as the
-paper's).  A triple root of ``R`` at ``tau_0 != 0`` is a triple root of the
-polynomial ``P(x)`` at ``x_0 = tau_0**2 > 0`` and conversely; roots at
-``tau = 0`` and ``tau = oo`` of an even ``R`` have even multiplicity, never
-three.  A cusp is a real solution of the square system ``P = P' = P'' = 0``.
+Everything is decided on *postures*, points ``(theta, alpha)`` of the pose
+torus (:mod:`rpr3.singular.pose`), not on roots of an eliminant.
 
-**Candidates (exact).**  With ``F`` the square-free part of ``disc_x(P)``
-(its factors involving the legs), ``r2 = res_x(P', P'')`` and
-``r3 = res_x(P, P'')``, every cusp has ``u_b`` among the positive real roots
-of ``h_b = gcd(res_uc(F, r2), res_uc(F, r3))`` and ``u_c`` among those of the
-same with the roles exchanged.  The roots are isolated exactly, so each
-candidate box ``I_b x I_c`` holds exactly one root pair ``(u_b*, u_c*)``:
-it is a cusp or not, and it is decided below.
+**Cusps.**  A posture is singular where ``det J = 0`` for the leg map
+``F = (u_b, u_c)``; there ``J`` has rank one and a kernel vector
+``v = (-J12, J11)`` (from row b; from row c where row b vanishes).  A cusp is a
+point of the singular curve at which ``v`` is tangent to it,
+``K = grad(det J) . v = 0``, with first-order contact.  Every real solution of
+``det J = K = 0`` is found and proven by :func:`~rpr3.singular.pose.torus_roots`;
+a solution is a cusp when
 
-**Deciding a box (proven, ball arithmetic).**  The real ``x`` line is covered
-by two compact charts, ``|x| <= X0`` for ``P`` and ``|sigma| <= 1/X0`` for the
-reversed polynomial ``sigma**n P(1/sigma)`` (``sigma = 1/x``; a Moebius change
-keeps multiplicities; ``X0 = 13/10`` so that no special value sits on the
-seam).  Each chart is bisected; an interval is dropped as soon as ``P``,
-``P'`` or ``P''`` (coefficients enclosed over the whole box) excludes zero
-on it.  What is left are small clusters.  On each cluster hull (times the
-box) ``P'''`` must exclude zero -- so ``P''`` is monotone there and at most
-one triple root sits in the cluster, and a root there has multiplicity exactly
-three -- and a Krawczyk test on ``(P, P', P'')`` in ``(x, u_b, u_c)`` must
-prove a zero in a box whose ``(u_b, u_c)`` part lies inside the candidate box
-(so it is ``(u_b*, u_c*)``).  A box whose charts are all dropped holds no cusp.
-Anything else is retried with narrower candidate boxes and more precision, and
-if still undecided raises ``CertificationError``.
+* the Krawczyk test proved it a *regular* solution of ``(det J, K)``: then
+  ``grad(det J) != 0`` (the singular curve is smooth there) and ``K`` has a
+  simple zero along it, which with ``v`` tangent is Whitney's condition for a
+  cusp of a map of the plane: near it ``F`` is ``(x, y**3 + x y)`` in local
+  coordinates, so three postures meet there, and two on the other side;
+* the row of ``J`` that gave ``v`` is proven nonzero (otherwise ``K`` vanishes
+  for no geometric reason: such points are re-examined with the other row and
+  dropped when that ``K`` is proven nonzero);
+* both legs are proven positive.
 
-**Degenerate triple roots.**  Where the quadratic part of ``P(x_0; u)`` in
-the legs degenerates (``D(x_0) = 4 q_20 q_02 - q_11**2 = 0``) the conic can be
-a double line and the Krawczyk Jacobian is singular; those triple roots are
-found and proven exactly by a Groebner basis over Q (``_degenerate``), and
-a cluster that Krawczyk cannot prove is accepted only when such a root lies in
-it with its legs inside the candidate box.  The six-mode design has four of
-them at ``s_a = 15``.
+A candidate that is not a regular solution (a point where the singular curve
+crosses itself in pose space) is dropped only when it is proven not to be a
+triple posture: its other-row ``K`` is nonzero, or the design admits no posture
+of multiplicity three at all (the real Cayley form of the eliminant is a
+polynomial in ``tau**2`` of degree at most two and the position system is
+regular at every real orientation, as for platforms similar to the base).  Any
+other undecided candidate raises :class:`~rpr3.errors.CertificationError`;
+so the list is complete.
 
-**Completeness.**  ``F`` keeps the odd-multiplicity factors of the formal
-discriminant (``res_x(P, P') / lc``, so roots at ``x = oo`` are covered); at a
-triple root that is a regular solution of the system the discriminant is
-locally the reduced cusp ``4 p**3 + 27 q**2``, so it lies on such a factor and
-is a candidate.  Every candidate is then decided, so the list is complete
-for regular cusps and for the degenerate ones above; any other degenerate
-candidate raises instead of being guessed.
+**Shared orientations.**  Where the two base-side vectors ``(k - a) cis(alpha)
+- (K - A)`` are parallel (:attr:`~rpr3.singular.pose.PoseSystem.degenerate`,
+at most two real orientations of a design), the linear part of the position
+system is singular and every leg triple reachable there has *two* postures with
+that orientation, mirror images across the direction of ``v_b``.  Where one of
+them is a fold (``det J = 0``), the eliminant has a triple root (a double root
+for the fold, a simple one for its twin), which an eliminant-based search
+reports as a cusp.  :func:`shared_orientations` finds those points exactly as
+solutions of ``(det J, degenerate) = 0`` and proves the twin distinct; they are
+not cusps, and the singular curve is smooth there.
+
+Examples
+--------
+>>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+>>> points = singular_points(15, geometry=SIX_MODE_GEOMETRY)
+>>> len(points.cusps), len(points.shared_orientation)
+(6, 4)
+>>> cusps(2)   # the paper's design: no posture of multiplicity three, at any s_a
+[]
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import lru_cache
+from typing import Any
 
-import mpmath
-import sympy
-from flint import acb, arb, arb_mat, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_poly
+from flint import acb, arb, ctx
 
-from ..certify.isolate import excludes_zero, real_roots, refine_root
-from ..core.angles import circle_alpha
-from ..core.convert import fraction_to_fmpq
-from ..core.geometry import Geometry
+from ..certify.isolate import excludes_zero
+from ..certify.roots import round_ball
+from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
 from ..core.numbers import positive_rational
-from ..errors import CertificationError
-from .cuspform import (
-    XCTX,
-    ball,
-    cusp_polynomial,
-    evaluate,
-    exact_cusp_polynomial,
-    leg_part,
-    reverse,
-    to_mpf,
-    univariate,
-    x_coefficient,
+from ..errors import CertificationError, InputError
+from .curve import cayley_form
+from .pose import (
+    PoseSystem,
+    TorusRoot,
+    alpha_roots,
+    degrees_ball,
+    krawczyk,
+    newton,
+    pose_system,
+    tighten,
+    torus_roots,
 )
+from .trig import Powers
 
-__all__ = ["Cusp", "cusps", "cusp_polynomial"]
+__all__ = ["Cusp", "SharedOrientation", "SingularPoints", "singular_points", "cusps", "shared_orientations"]
 
-_SEAM = fmpq(13, 10)
-_BITS = (120, 240, 480)  # candidate box widths 2**-bits tried in turn
-_DEGENERATE_PREC = 2048  # bits of the exactly decided degenerate roots' balls (finer than any candidate box)
+#: Bits of the final refinement: every reported float is correctly rounded from enclosures this tight, or its
+#: error is bounded by ``enclosure_radius``.
+_REPORT_PREC = 256
 
 
 @dataclass(frozen=True)
 class Cusp:
-    """A cusp at fixed ``s_a``: legs, orientation and proven enclosures.
+    """A cusp at fixed ``s_a``: three postures coalesce into this one.
 
     Attributes
     ----------
-    sa, sb, sc : float
-        The legs (``sb, sc`` rounded from enclosures of width below ``1e-30``).
-    alpha : float
-        The orientation in degrees where three postures coalesce, ``t = cisbar(alpha)``.
+    sa : Fraction
+        The fixed first leg, exactly.
+    sb, sc : float
+        The other two legs.
+    alpha, theta_a : float
+        The posture: orientation and leg a's direction, degrees in ``(-180, 180]``.
     multiplicity : int
-        Three (proven).
-    t : flint.acb
-        A ball holding the triple root ``t = cisbar(alpha)`` of ``S``.
-    ub, uc : flint.arb
-        Balls holding ``s_b**2`` and ``s_c**2``.
+        Three.
+    enclosure_radius : float
+        A proven bound on the error of ``sb``, ``sc`` (units of length) and of the
+        angles (degrees).
+    theta, orientation : flint.arb
+        The proven box of the posture (radians).
     """
 
-    sa: float
+    sa: Fraction
     sb: float
     sc: float
     alpha: float
+    theta_a: float
     multiplicity: int = 3
-    t: acb = field(default_factory=lambda: acb(1), compare=False, repr=False)
-    ub: arb = field(default_factory=arb, compare=False, repr=False)
-    uc: arb = field(default_factory=arb, compare=False, repr=False)
+    enclosure_radius: float = 0.0
+    theta: arb = field(default_factory=arb, compare=False, repr=False)
+    orientation: arb = field(default_factory=arb, compare=False, repr=False)
 
-    def to_dict(self) -> dict[str, float | int]:
-        """``{"sb", "sc", "alpha", "multiplicity"}`` (the JSON of ``python -m rpr3 cusps``)."""
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of one cusp in ``python -m rpr3 cusps --json``."""
         return {
             "sb": self.sb,
             "sc": self.sc,
             "alpha": self.alpha,
+            "theta_a": self.theta_a,
             "multiplicity": self.multiplicity,
+            "enclosure_radius": self.enclosure_radius,
         }
 
 
-@lru_cache(maxsize=32)
-def _candidates(sa: fmpq, geometry: Geometry) -> tuple[tuple[fmpq_mpoly, ...], fmpq_poly, fmpq_poly]:
-    """``((F, r2, r3), h_b, h_c)`` (see the module docstring)."""
-    P, _ = exact_cusp_polynomial(sa, geometry)
-    P1 = P.derivative("x")
-    P2 = P1.derivative("x")
-    lead = x_coefficient(P, P.degrees()[0])
-    F = leg_part(P.resultant(P1, "x") / lead, odd=True)  # res = lc * disc: the formal discriminant
-    r2, r3 = leg_part(P1.resultant(P2, "x")), leg_part(P.resultant(P2, "x"))
-    hb = F.resultant(r2, "uc").gcd(F.resultant(r3, "uc"))
-    hc = F.resultant(r2, "ub").gcd(F.resultant(r3, "ub"))
-    if hb.is_zero() or hc.is_zero():
-        raise CertificationError("the discriminant and the triple-root resultants share a curve")
-    return (F, r2, r3), univariate(hb, 1), univariate(hc, 2)
+@dataclass(frozen=True)
+class SharedOrientation:
+    """A fold posture and a second posture with the same legs and the same orientation (not a cusp).
 
-
-def _clusters(polys: list[arb_poly], lo: fmpq, hi: fmpq, width: fmpq) -> list[tuple[fmpq, fmpq]]:
-    """Maximal runs of ``[lo, hi]`` (bisected down to ``width``) where no ``polys`` excludes zero."""
-    stack, left = [(lo, hi)], []
-    while stack:
-        a, b = stack.pop()
-        x = ball(a, b)
-        if any(excludes_zero(p(x)) for p in polys):
-            continue
-        if b - a <= width:
-            left.append((a, b))
-        else:
-            m = (a + b) / 2
-            stack += [(m, b), (a, m)]
-    left.sort()
-    runs: list[tuple[fmpq, fmpq]] = []
-    for a, b in left:
-        if runs and runs[-1][1] == a:
-            runs[-1] = (runs[-1][0], b)
-        else:
-            runs.append((a, b))
-    return runs
-
-
-def _krawczyk(system: list[fmpq_mpoly], x0: list[mpmath.mpf], rad: list[fmpq]) -> list[arb] | None:
-    """The box ``x0 +/- rad`` when a Krawczyk test proves a unique zero of ``system`` in it."""
-    k = len(system)
-    jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
-    mid = [arb(mpmath.nstr(v, mpmath.mp.dps)).mid() for v in x0]
-    box = [m + arb(0, float(r)) for m, r in zip(mid, rad)]
-    fm = arb_mat([[evaluate(f, tuple(mid), arb)] for f in system])
-    J = arb_mat([[evaluate(d, tuple(box), arb) for d in row] for row in jac])
-    Y = mpmath.inverse(mpmath.matrix([[evaluate(d, tuple(x0), to_mpf) for d in row] for row in jac]))
-    Ya = arb_mat([[arb(mpmath.nstr(Y[i, j], 40)).mid() for j in range(k)] for i in range(k)])
-    K = (
-        arb_mat([[m] for m in mid])
-        - Ya * fm
-        + (arb_mat(k, k, [int(i == j) for i in range(k) for j in range(k)]) - Ya * J)
-        * arb_mat([[b - m] for b, m in zip(box, mid)])
-    )
-    inside = all(bool(K[i, 0].lower() > box[i].lower() and K[i, 0].upper() < box[i].upper()) for i in range(k))
-    return box if inside else None
-
-
-def _newton(system: list[fmpq_mpoly], x: list[mpmath.mpf], steps: int = 60) -> list[mpmath.mpf]:
-    """Newton's method in mpmath until the step stops shrinking (only a starting point for Krawczyk)."""
-    jac = [[g.derivative(v) for v in ("x", "ub", "uc")] for g in system]
-    tiny = mpmath.mpf(2) ** (-mpmath.mp.prec + 8)
-    for _ in range(steps):
-        f = mpmath.matrix([evaluate(g, tuple(x), to_mpf) for g in system])
-        J = mpmath.matrix([[evaluate(d, tuple(x), to_mpf) for d in row] for row in jac])
-        step = mpmath.lu_solve(J, f)
-        x = list(mpmath.matrix(x) - step)
-        if mpmath.norm(step) <= tiny * (1 + mpmath.norm(mpmath.matrix(x))):
-            break
-    return x
-
-
-def _decide(
-    P: fmpq_mpoly,
-    box: tuple[fmpq, fmpq, fmpq, fmpq],
-    even: bool,
-    degenerate: tuple[tuple[tuple[arb, arb, arb], ...], ...],
-) -> list[tuple[arb, int, arb, arb]] | None:
-    """The triple roots ``(x or sigma ball, chart, u_b ball, u_c ball)`` at the box's root pair; None if undecided."""
-    blo, bhi, clo, chi = box
-    B, C = ball(blo, bhi), ball(clo, chi)
-    found = []
-    for chart in (0, 1):
-        Q = P if chart == 0 else reverse(P, P.degrees()[0])
-        system = [Q]
-        for _ in range(3):
-            system.append(system[-1].derivative("x"))
-        balls = [
-            arb_poly([evaluate(x_coefficient(g, k), (arb(0), B, C), arb) for k in range(max(g.degrees()[0], 0) + 1)])
-            for g in system
-        ]
-        bound = _SEAM if chart == 0 else 1 / _SEAM
-        lo = fmpq(0) if even else -bound
-        for a, b in _clusters(balls[:3], lo, bound, fmpq(1, 2**40)):
-            if not excludes_zero(balls[3](ball(a, b))):
-                return None  # the third derivative may vanish: uniqueness and multiplicity unproven
-            try:
-                x = _newton(system[:3], [to_mpf((a + b) / 2), to_mpf((blo + bhi) / 2), to_mpf((clo + chi) / 2)])
-            except ZeroDivisionError:
-                return None
-            kbox: Sequence[arb] | None = _krawczyk(
-                system[:3], x, [(bhi - blo) / 16, (bhi - blo) / 16, (chi - clo) / 16]
-            )
-            inside = lambda k: bool(k[1] > B.lower() and k[1] < B.upper() and k[2] > C.lower() and k[2] < C.upper())  # noqa: E731
-            if kbox is None or not inside(kbox):  # singular Jacobian: try the exactly decided degenerate roots
-                kbox = next((d for d in degenerate[chart] if d[0].overlaps(ball(a, b)) and inside(d)), None)
-            if kbox is None or not inside(kbox):
-                return None
-            xb = kbox[0]
-            if not (xb > a and xb < b):  # must be the cluster's own root (P'' is monotone on it)
-                return None
-            if even and not xb > 0:
-                return None  # x = 0 has even multiplicity in tau; a tiny positive root cannot be told apart
-            if abs(xb) < bound:
-                found.append((xb, chart, kbox[1], kbox[2]))
-            elif not abs(xb) > bound:
-                return None  # on the seam between the charts
-    return found
-
-
-def _circle_points(xb: arb, chart: int, even: bool) -> list[acb]:
-    """The roots ``t = (tau - i)/(tau + i)`` of ``S`` behind a chart value (``tau = 1/sigma`` in chart 1)."""
-    taus = [xb.sqrt(), -xb.sqrt()] if even else [xb]
-    if chart == 0:
-        return [acb(r, -1) / acb(r, 1) for r in taus]
-    return [acb(1, -r) / acb(1, r) for r in taus]
-
-
-@lru_cache(maxsize=32)
-def _cusps(sa: fmpq, geometry: Geometry) -> tuple[Cusp, ...]:
-    P, even = exact_cusp_polynomial(sa, geometry)
-    if P.degrees()[0] < 3:  # no triple root unless P vanishes identically in x (a continuum, not a cusp)
-        return ()
-    polys, hb, hc = _candidates(sa, geometry)
-    F, r2, r3 = polys
-    sqb, sqc = hb / hb.gcd(hb.derivative()), hc / hc.gcd(hc.derivative())
-    pending = [
-        (blo, bhi, clo, chi)
-        for blo, bhi in real_roots(hb, bits=_BITS[0], positive=True)
-        for clo, chi in real_roots(hc, bits=_BITS[0], positive=True)
-    ]
-    out: list[Cusp] = []
-    old = ctx.prec, mpmath.mp.dps
-    try:
-        for bits in _BITS:
-            ctx.prec = 3 * bits
-            mpmath.mp.dps = ctx.prec // 3
-            undecided = []
-            for blo, bhi, clo, chi in pending:
-                eps = fmpq(1, 2**bits)
-                (blo, bhi), (clo, chi) = (
-                    refine_root(sqb, blo, bhi, eps),
-                    refine_root(sqc, clo, chi, eps),
-                )
-                point = (arb(0), ball(blo, bhi), ball(clo, chi))
-                if any(excludes_zero(evaluate(f, point, arb)) for f in (F, r2, r3)):
-                    continue  # not a common zero of the candidate curves
-                roots = _decide(
-                    P,
-                    (blo, bhi, clo, chi),
-                    even,
-                    (_degenerate(sa, geometry, 0), _degenerate(sa, geometry, 1)),
-                )
-                if roots is None:
-                    undecided.append((blo, bhi, clo, chi))
-                    continue
-                for xb, chart, ub, uc in roots:
-                    for t in _circle_points(xb, chart, even):
-                        out.append(
-                            Cusp(
-                                float(sa),
-                                float(ub.sqrt().mid()),
-                                float(uc.sqrt().mid()),
-                                circle_alpha(t),
-                                3,
-                                t,
-                                ub,
-                                uc,
-                            )
-                        )
-            pending = undecided
-            if not pending:
-                break
-    finally:
-        ctx.prec, mpmath.mp.dps = old
-    if pending:
-        raise CertificationError(
-            f"{len(pending)} candidate cusp box(es) neither excluded nor proven near (s_b, s_c) = "
-            f"{[(round(float(b) ** 0.5, 6), round(float(c) ** 0.5, 6)) for b, _, c, _ in pending]}"
-        )
-    return tuple(sorted(out, key=lambda c: (c.sb, c.sc, c.alpha)))
-
-
-def cusps(sa: object, geometry: Geometry) -> list[Cusp]:
-    """Every cusp at fixed ``s_a`` with ``s_b, s_c > 0``, proven; raises if a candidate stays undecided.
-
-    A ``CertificationError`` (from ``rpr3.errors``) is raised when a candidate
-    is neither excluded nor proven at the finest precision.
-
-    Examples
-    --------
-    >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> cusps(2, PAPER_GEOMETRY)  # R is a quadratic in tau**2 there: no triple root for any s_a
-    []
+    Attributes
+    ----------
+    sa : Fraction
+    sb, sc : float
+        The legs.
+    alpha : float
+        The shared orientation (degrees).
+    theta_a : float
+        Leg a's direction at the fold posture (degrees).
+    theta_a_twin : float
+        Leg a's direction at the other posture (degrees), proven regular (``det J != 0``).
+    enclosure_radius : float
+        A proven bound on the error of every number above.
     """
-    return list(_cusps(fraction_to_fmpq(positive_rational(sa)), geometry))
+
+    sa: Fraction
+    sb: float
+    sc: float
+    alpha: float
+    theta_a: float
+    theta_a_twin: float
+    enclosure_radius: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of one point in ``"shared_orientation"`` of ``python -m rpr3 cusps --json``."""
+        return {
+            "sb": self.sb,
+            "sc": self.sc,
+            "alpha": self.alpha,
+            "theta_a": self.theta_a,
+            "theta_a_twin": self.theta_a_twin,
+            "enclosure_radius": self.enclosure_radius,
+        }
 
 
-def _quadratic_form_degeneracy(Q: fmpq_mpoly) -> fmpq_poly:
-    """``D(x) = 4 q_20 q_02 - q_11**2``: where the quadratic part of ``Q`` in ``(u_b, u_c)`` is degenerate."""
-    q = {(int(m[1]), int(m[2])): None for m in Q.monoms()}
-    coeff = {
-        k: univariate(
-            XCTX.from_dict({m: c for m, c in zip(Q.monoms(), Q.coeffs()) if (m[1], m[2]) == k})
-            if k in q
-            else XCTX.constant(0),
-            0,
-        )
-        for k in ((2, 0), (1, 1), (0, 2))
-    }
-    return 4 * coeff[(2, 0)] * coeff[(0, 2)] - coeff[(1, 1)] ** 2
+@dataclass(frozen=True)
+class SingularPoints:
+    """The cusps and the shared-orientation points of one design at one ``s_a``, each list sorted by ``(sb, sc)``."""
+
+    sa: Fraction
+    geometry: Geometry
+    cusps: tuple[Cusp, ...]
+    shared_orientation: tuple[SharedOrientation, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        """``{"sa", "count", "cusps", "shared_orientation"}`` (``sa`` as an exact rational string)."""
+        return {
+            "sa": str(self.sa),
+            "count": len(self.cusps),
+            "cusps": [c.to_dict() for c in self.cusps],
+            "shared_orientation": [s.to_dict() for s in self.shared_orientation],
+        }
 
 
-def _sympy(f: fmpq_mpoly, gens: tuple) -> sympy.Expr:
-    return sympy.Add(
-        *[
-            sympy.Rational(int(c.p), int(c.q)) * gens[0] ** int(m[0]) * gens[1] ** int(m[1]) * gens[2] ** int(m[2])
-            for m, c in zip(f.monoms(), f.coeffs())
-        ]
+def singular_points(sa: object, *, geometry: object = PAPER_GEOMETRY) -> SingularPoints:
+    """Every cusp and every shared-orientation point at the first leg ``sa``, proven (see the module docstring).
+
+    Raises
+    ------
+    InputError
+        For an invalid ``sa`` or geometry, or a design that is singular at
+        every posture or at every orientation (nothing isolated to report).
+    CertificationError
+        If a candidate is neither excluded nor proven.
+    """
+    return _singular_points(positive_rational(sa, "s_a"), as_geometry(geometry))
+
+
+def cusps(sa: object, *, geometry: object = PAPER_GEOMETRY) -> list[Cusp]:
+    """The cusps at ``sa`` (three postures coalescing), proven and complete; see :func:`singular_points`."""
+    return list(singular_points(sa, geometry=geometry).cusps)
+
+
+def shared_orientations(sa: object, *, geometry: object = PAPER_GEOMETRY) -> list[SharedOrientation]:
+    """The shared-orientation points at ``sa`` (fold plus twin posture); see :func:`singular_points`."""
+    return list(singular_points(sa, geometry=geometry).shared_orientation)
+
+
+@lru_cache(maxsize=64)
+def _singular_points(sa: Fraction, geometry: Geometry) -> SingularPoints:
+    system = pose_system(sa, geometry=geometry)
+    if not system.det.terms:
+        raise InputError("every posture of this design is singular (det J vanishes identically)")
+    if not system.degenerate.terms:
+        raise InputError("the position system of this design is singular at every orientation")
+    found = [_cusp(system, r) for r in _cusp_roots(system)]
+    shared = [_shared(system, r) for r in _shared_roots(system)]
+    return SingularPoints(
+        sa,
+        geometry,
+        tuple(sorted((c for c in found if c is not None), key=lambda c: (c.sb, c.sc, c.alpha))),
+        tuple(sorted((s for s in shared if s is not None), key=lambda s: (s.sb, s.sc, s.alpha))),
     )
 
 
-def _ball_poly(expr: sympy.Poly, values: dict) -> arb:
-    """Evaluate a sympy polynomial with rational coefficients at arb values."""
-    total = arb(0)
-    for mono, c in expr.terms():
-        term = arb(fmpq(int(c.p), int(c.q)))
-        for g, e in zip(expr.gens, mono):
-            if e:
-                term = term * values[g] ** e
-        total += term
-    return total
+def _row_nonzero(system: PoseSystem, row: int, pw: Powers) -> bool:
+    j = system.jacobian
+    return any(excludes_zero(f.at(pw)) for f in (j[2 * row], j[2 * row + 1]))
 
 
-@lru_cache(maxsize=32)
-def _degenerate(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
-    """Triple roots ``(x ball, u_b ball, u_c ball)`` of the chart at which ``D(x) = 0``, decided exactly.
-
-    There the quadratic part of ``Q(x_0; u)`` in the legs is degenerate and the
-    Krawczyk Jacobian is singular (the conic is a double line, ``grad_u Q = 0``
-    on it).  For each irreducible factor ``m`` of ``D`` a lex Groebner basis of
-    ``(m, Q, Q', Q'')`` (sympy, exact over Q) must be triangular:
-    ``m(x)``, a polynomial of degree at most two in ``u_c``, one linear in
-    ``u_b``; its real solutions are then enclosed in balls (signs of the
-    discriminants and leading coefficients proven) and ``Q''' != 0`` proves
-    multiplicity three.  Any other shape raises.
-    """
-    old = ctx.prec
-    ctx.prec = _DEGENERATE_PREC
-    try:
-        return _degenerate_at_prec(sa, geometry, chart)
-    finally:
-        ctx.prec = old
-
-
-def _degenerate_at_prec(sa: fmpq, geometry: Geometry, chart: int) -> tuple[tuple[arb, arb, arb], ...]:
-    P, _ = exact_cusp_polynomial(sa, geometry)
-    Q = P if chart == 0 else reverse(P, P.degrees()[0])
-    x, ub, uc = sympy.symbols("x ub uc")
-    system = [Q]
-    for _ in range(3):
-        system.append(system[-1].derivative("x"))
+def _cusp_roots(system: PoseSystem) -> list[TorusRoot]:
+    """The proven cusps among the solutions of ``det J = K_b = 0`` (module docstring)."""
+    kb, kc = system.kernel
+    roots, undecided = torus_roots((system.det, kb), what="cusp condition")
     out = []
-    for m, _ in _quadratic_form_degeneracy(Q).factor()[1]:
-        if m.degree() < 1:
-            continue
-        reals = [ball(lo, hi) for lo, hi in real_roots(m, bits=_DEGENERATE_PREC - 64)]
-        if not reals:
-            continue
-        G = sympy.groebner(
-            [_sympy(XCTX.from_dict({(k, 0, 0): c for k, c in enumerate(m.coeffs())}), (x, ub, uc))]
-            + [_sympy(f, (x, ub, uc)) for f in system[:3]],
-            ub,
-            uc,
-            x,
-            order="lex",
-        )
-        polys = [sympy.Poly(g, ub, uc, x) for g in G.exprs]
-        if polys == [sympy.Poly(1, ub, uc, x)]:
-            continue
-        lin = [p for p in polys if p.degree(ub) == 1]
-        mid = [p for p in polys if p.degree(ub) == 0 and p.degree(uc) > 0]
-        if len(polys) != 3 or len(lin) != 1 or len(mid) != 1 or mid[0].degree(uc) > 2 or lin[0].degree(uc) > 1:
-            raise CertificationError("a degenerate triple-root system of unexpected shape")
-        g1, g2 = lin[0], mid[0]
-        for x0 in reals:
-            coeffs = [
-                _ball_poly(sympy.Poly(g2.as_expr().coeff(uc, k), ub, uc, x), {x: x0}) for k in range(g2.degree(uc) + 1)
-            ]
-            for u in _real_quadratic_roots(coeffs):
-                vals = {x: x0, uc: u, ub: arb(0)}
-                lead = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 1), ub, uc, x), vals)
-                rest = _ball_poly(sympy.Poly(g1.as_expr().coeff(ub, 0), ub, uc, x), vals)
-                if not excludes_zero(lead):
-                    raise CertificationError("a degenerate triple root whose leg u_b is not determined")
-                b = -rest / lead
-                third = evaluate(system[3], (x0, b, u), arb)
-                if not excludes_zero(third):
-                    raise CertificationError("a degenerate root of multiplicity above three")
-                out.append((x0, b, u))
-    return tuple(out)
+    for r in roots:
+        with ctx.workprec(256):
+            pw = Powers(r.theta, r.alpha)
+            if _row_nonzero(system, 0, pw):
+                out.append(r)
+                continue
+            if excludes_zero(kc.at(pw)):
+                continue  # row b vanishes: K_b = 0 says nothing, and K_c != 0
+            x = newton((system.det, kc), r.theta, r.alpha)
+            box = None if x is None else krawczyk((system.det, kc), x, arb(2) ** -100)
+            if box is None or not _row_nonzero(system, 1, Powers(*box)):
+                raise CertificationError(_where("a cusp candidate whose kernel is not decided", r))
+            out.append(TorusRoot(box[0], box[1], r.chart))
+    for r in undecided:
+        with ctx.workprec(1024):
+            pw = Powers(r.theta, r.alpha)
+            if excludes_zero(kc.at(pw)):
+                continue
+            rank_zero = not (_row_nonzero(system, 0, pw) or _row_nonzero(system, 1, pw))
+        if not _no_triple_postures(system.sa, system.geometry):
+            what = (
+                "a posture where J may vanish entirely (all joints on one line?)"
+                if rank_zero
+                else "a point where the singular curve crosses itself in pose space"
+            )
+            raise CertificationError(_where(what + ", whose multiplicity is not decided", r))
+    return out
 
 
-def _real_quadratic_roots(coeffs: list[arb]) -> list[arb]:
-    """Real roots of ``c0 + c1 u (+ c2 u**2)`` with ball coefficients; raises when a sign is undecided."""
-    if len(coeffs) == 2:
-        if not excludes_zero(coeffs[1]):
-            raise CertificationError("a degenerate triple root with an undetermined leg")
-        return [-coeffs[0] / coeffs[1]]
-    c0, c1, c2 = coeffs
-    disc = c1 * c1 - 4 * c0 * c2
-    if not excludes_zero(c2) or not excludes_zero(disc):
-        raise CertificationError("a degenerate triple root with an undecided discriminant")
-    if disc < 0:
-        return []
-    r = disc.sqrt()
-    return [(-c1 - r) / (2 * c2), (-c1 + r) / (2 * c2)]
+def _shared_roots(system: PoseSystem) -> list[TorusRoot]:
+    roots, undecided = torus_roots((system.det, system.degenerate), what="shared-orientation condition")
+    if undecided:
+        raise CertificationError(_where("an undecided fold at a singular orientation", undecided[0]))
+    return roots
+
+
+def _where(what: str, r: TorusRoot) -> str:
+    return f"{what} near theta_a = {float(degrees_ball(r.theta).mid()):.6f}, alpha = " + (
+        f"{float(degrees_ball(r.alpha).mid()):.6f} degrees"
+    )
+
+
+@lru_cache(maxsize=64)
+def _no_triple_postures(sa: Fraction, geometry: Geometry) -> bool:
+    """Whether no posture of the design can have multiplicity exactly three (an exact argument).
+
+    The real Cayley form ``R(tau)`` of the eliminant (leg-free factors
+    removed; its real roots are the circle roots of ``S`` other than ``t = 1``)
+    is then ``Q(tau**2)`` with ``deg Q <= 2``: a root ``tau_0 != 0`` has the
+    multiplicity of ``tau_0**2`` in ``Q``, at most two, and ``tau = 0`` or
+    ``oo`` have even multiplicity; with the position system regular at every
+    real orientation (``degenerate`` has no real zero) a posture's multiplicity
+    is that of its orientation's root.
+    """
+    R = cayley_form(geometry)
+    if any(m[0] % 2 for m in R.monoms()) or R.degrees()[0] > 4:
+        return False
+    return not alpha_roots(pose_system(sa, geometry=geometry).degenerate)
+
+
+def _report(x: arb) -> tuple[float, float]:
+    """``(float, error bound)``: the correctly rounded value when it can be told, else the midpoint."""
+    value = round_ball(x)
+    if value is None:
+        value = float(x.mid()) + 0.0
+    return value, float((x - value).abs_upper())
+
+
+def _legs(system: PoseSystem, pw: Powers) -> tuple[arb, arb]:
+    ub, uc = (f.at(pw) for f in system.legs)
+    if not (ub > 0 and uc > 0):
+        raise CertificationError("a singular point whose leg lengths are not proven positive")
+    return ub.sqrt(), uc.sqrt()
+
+
+def _cusp(system: PoseSystem, root: TorusRoot) -> Cusp | None:
+    polys = (system.det, system.kernel[0])
+    with ctx.workprec(_REPORT_PREC):
+        fine = tighten(polys, root, _REPORT_PREC) if _row_nonzero(system, 0, Powers(root.theta, root.alpha)) else root
+        pw = Powers(fine.theta, fine.alpha)
+        sb, sc = _legs(system, pw)
+        values = [_report(v) for v in (sb, sc, degrees_ball(fine.alpha), degrees_ball(fine.theta))]
+    radius = max(e for _, e in values)
+    (b, _), (c, _), (alpha, _), (theta, _) = values
+    return Cusp(
+        system.sa,
+        b,
+        c,
+        _normal(alpha),
+        _normal(theta),
+        3,
+        math.nextafter(radius, math.inf),
+        fine.theta,
+        fine.alpha,
+    )
+
+
+def _shared(system: PoseSystem, root: TorusRoot) -> SharedOrientation | None:
+    """The shared-orientation point of a fold at a singular orientation; None where the twins coincide."""
+    polys = (system.det, system.degenerate)
+    with ctx.workprec(_REPORT_PREC):
+        fine = tighten(polys, root, _REPORT_PREC)
+        pw = Powers(fine.theta, fine.alpha)
+        # the fibre at this orientation: u_b - u_a is 2 s_a Re(cis(theta) conj(v_b)) plus a constant, so the
+        # twin mirrors cis(theta) across the direction of v_b (or of v_c, parallel to it, when v_b = 0)
+        v = system.base_side(1, pw)
+        if not (v.real.abs_lower() > 0 or v.imag.abs_lower() > 0):
+            v = system.base_side(2, pw)
+        x = pw.x[1]
+        if not excludes_zero((x * v.conjugate()).imag):
+            endpoint = _arg(v)
+            for e in (endpoint, endpoint + arb.pi()):
+                if _contains_mod_2pi(root.theta, e):
+                    return None  # the end of the segment of reachable legs: both postures are this one
+            raise CertificationError(_where("a fold at a singular orientation whose twin is not decided", root))
+        twin = (v / v.conjugate()) * x.conjugate()
+        twin_theta = _arg(twin)
+        det_twin = system.det.at(Powers(twin_theta, fine.alpha))
+        if not excludes_zero(det_twin):
+            raise CertificationError(_where("a shared-orientation twin whose regularity is not decided", root))
+        sb, sc = _legs(system, pw)
+        values = [
+            _report(w) for w in (sb, sc, degrees_ball(fine.alpha), degrees_ball(fine.theta), degrees_ball(twin_theta))
+        ]
+    radius = max(e for _, e in values)
+    (b, _), (c, _), (alpha, _), (theta, _), (theta2, _) = values
+    return SharedOrientation(
+        system.sa, b, c, _normal(alpha), _normal(theta), _normal(theta2), math.nextafter(radius, math.inf)
+    )
+
+
+def _arg(z: acb) -> arb:
+    """``arg z`` as a ball (continuous for balls off the negative real axis; callers reduce angles mod 2 pi)."""
+    if z.real > 0 or z.imag > 0 or z.imag < 0:
+        return z.arg()
+    return (-z).arg() + arb.pi()
+
+
+def _contains_mod_2pi(box: arb, angle: arb) -> bool:
+    two_pi = 2 * arb.pi()
+    turns = round((float(box.mid()) - float(angle.mid())) / float(two_pi.mid()))
+    return bool(box.contains(angle + turns * two_pi))
+
+
+def _normal(angle: float) -> float:
+    return 180.0 if angle == -180.0 else angle + 0.0

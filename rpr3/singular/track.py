@@ -1,286 +1,608 @@
-"""Postures tracked, with proof, along a closed loop of leg lengths.
+"""Postures carried with proof along a path of legs at a fixed first leg: assembly-mode changes, decided on postures.
 
-The loop is the closed polygon through ``N`` rational points of the circle
-``(s_b, s_c) = (b0 + r cos theta, c0 + r sin theta)`` at fixed ``s_a``; it
-starts at the first sample with the most real postures (inside a cusp's
-wedge when the loop goes around a cusp).  The postures are the real roots of
-the Cayley form ``R(tau; u)`` of :func:`rpr3.singular.curve.cayley_form`
-(``tau = oo`` is ``t = 1``; a second chart ``sigma = 1/tau`` is used for
-``|tau| > 3``).
+A posture is a point ``(theta, alpha)`` of the pose torus (:mod:`rpr3.singular.pose`);
+along a path of legs (:class:`~rpr3.singular.paths.LegPath`) each real posture
+of the start is carried on its own, so two postures that share an orientation
+are never confused.
 
-**At the samples** every real root is isolated exactly (rational intervals,
-signs of exact rational polynomials, :func:`rpr3.certify.isolate.real_roots`).
+**A step** from parameter ``lam_0`` to ``lam_1`` of a piece is accepted when a
+parametric Krawczyk test proves, on a box ``X`` (the tube) of poses, that for
+*every* parameter of ``[lam_0, lam_1]`` the leg equations
+``u_b(theta, alpha) = s_b(lam)**2``, ``u_c(theta, alpha) = s_c(lam)**2`` have
+exactly one solution in ``X``, with ``J`` regular on all of ``X``; and when the
+proven boxes of the posture at ``lam_0`` and at ``lam_1`` (point Krawczyk tests)
+lie inside ``X``.  The posture is then a continuous function of the parameter
+inside the tube, no other posture comes into it, and the smallest ``|det J|``
+over the tube bounds how far it stayed from a singular posture.  Steps grow
+after a success and halve after a failure.
 
-**Along a segment** (legs linear in ``lambda in [0, 1]``) each root is carried
-by steps ``Lambda = [lambda_0, lambda_1]``: an interval ``J`` is accepted when,
-in ball arithmetic over the whole of ``Lambda``, ``R'`` excludes zero on ``J``
-(at most one root of ``R(.; lambda)`` in ``J`` for each ``lambda``) and ``R``
-has strict opposite signs at the two ends of ``J`` (at least one).  So the root
-is a continuous function of ``lambda`` inside ``J`` over ``Lambda`` -- no other
-root meets it.  At ``lambda_1`` (rational legs) it is re-isolated exactly
-inside ``J`` and the next step starts there.  A step that cannot be accepted
-down to ``2**-24`` of the segment marks the root untracked (two roots meet:
-the loop crosses the singular curve for that pair).  At the end of a segment
-the carried root's ball on the unit circle overlaps exactly one of the next
-sample's root balls, which are disjoint: that is the matching.
+**A meeting.**  When steps shrink below ``2**-30`` of a piece, the posture is
+approaching a fold: a Krawczyk test on ``(u_b - s_b(lam)**2, u_c - s_c(lam)**2,
+det J)`` in ``(theta, alpha, lam)`` then proves a unique, regular fold point in a
+box that also holds the posture's last proven position (the path crosses the
+singular curve there and two postures merge).  Two carried postures whose
+fold boxes share that fold met each other; a partner that was not a start
+posture (it appeared on the way) is reported as such.  Where neither a step nor
+a fold can be proven, :class:`~rpr3.errors.CertificationError` is raised.
 
-The permutation of the tracked roots after one turn is the assembly-mode
-change; it is not the identity when the loop goes around a cusp.
+**A closed path** returns each surviving posture to one of the start
+postures: its proven box at the end lies inside exactly one start box.  The
+permutation of the start postures is the assembly-mode change; a posture that
+comes back as *another* posture without meeting any is a non-singular
+assembly-mode change.
+
+Examples
+--------
+>>> from fractions import Fraction
+>>> from rpr3.core.designs import GENERAL_GEOMETRY
+>>> loop = track_loop(3, ("5", "3"), "1/10", geometry=GENERAL_GEOMETRY, samples=6)
+>>> len(loop.carried), loop.permutation, loop.mode_changed
+(2, {0: 0, 1: 1}, False)
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
+from typing import Any
 
-from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_mpoly, fmpq_poly
+from flint import arb, arb_mat, ctx
 
-from ..certify.isolate import excludes_zero, real_roots, refine_root
-from ..core.angles import circle_alpha
-from ..core.convert import fraction_to_fmpq
-from ..core.geometry import Geometry
+from ..core.convert import fmpq_to_fraction, fraction_to_fmpq
+from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
 from ..core.numbers import positive_rational
-from ..errors import InputError
-from .curve import CTX, cayley_form
+from ..errors import CertificationError, InputError
+from .paths import LegPath, Piece
+from .pose import PoseSystem, degrees_ball, pose_system
+from .trig import Powers
 
-__all__ = ["Track", "track_loop"]
+__all__ = ["Meeting", "CarriedPosture", "Track", "track_path", "track_loop", "MAX_SAMPLES"]
 
-_SWITCH = fmpq(3)  # chart 0 (tau) while |tau| <= 3, chart 1 (sigma = 1/tau) beyond
-_MIN_STEP = fmpq(1, 2**24)
-_WIDTH = fmpq(1, 2**60)
+#: The most output points a track reports (the steps themselves are chosen by the proofs).
+MAX_SAMPLES = 10_000
+_PREC = 128
+_MIN_STEP = 2.0**-30
+_FIRST_STEP = 1 / 64
+
+
+@dataclass(frozen=True)
+class Meeting:
+    """Where a carried posture meets another at a fold (the path crosses the singular curve).
+
+    Attributes
+    ----------
+    s : float
+        Path parameter of the fold (piece ``floor(s)``).
+    sb, sc : float
+        The legs there.
+    theta_a, alpha : float
+        The fold posture (degrees).
+    partner : int or None
+        The start posture it meets; None when the other one was not a start posture.
+    """
+
+    s: float
+    sb: float
+    sc: float
+    theta_a: float
+    alpha: float
+    partner: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "s": self.s,
+            "sb": self.sb,
+            "sc": self.sc,
+            "theta_a": self.theta_a,
+            "alpha": self.alpha,
+            "partner": self.partner,
+        }
+
+
+@dataclass
+class CarriedPosture:
+    """One start posture along the path.
+
+    Attributes
+    ----------
+    start : int
+        Its index among the start postures (sorted by ``(alpha, theta_a)``).
+    end : int or None
+        The start posture it comes back as (closed paths), None if it met another.
+    min_abs_det : float
+        A proven lower bound of ``|det J|`` over every tube of its path while it was
+        carried (``det J`` of the leg map in ``(theta, alpha)``): zero never, so it
+        stayed regular.
+    steps : int
+        Proven steps.
+    met : Meeting or None
+    samples : list
+        ``(alpha, theta_a)`` in degrees at each output point, None after a meeting.
+    """
+
+    start: int
+    end: int | None = None
+    min_abs_det: float = math.inf
+    steps: int = 0
+    met: Meeting | None = None
+    samples: list[tuple[float, float] | None] = field(default_factory=list)
+    _fold: tuple[arb, arb, arb] | None = field(default=None, repr=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "start": self.start,
+            "end": self.end,
+            "min_abs_det": self.min_abs_det if self.steps else None,
+            "steps": self.steps,
+            "met": None if self.met is None else self.met.to_dict(),
+            "samples": [None if s is None else list(s) for s in self.samples],
+        }
 
 
 @dataclass(frozen=True)
 class Track:
-    """A loop of legs and the postures carried along it.
+    """The postures of the start legs, carried along a path of legs (see the module docstring).
 
     Attributes
     ----------
-    sa : float
-    legs : list of (Fraction, Fraction)
-        The samples ``(s_b, s_c)``, in order; the loop closes back on ``legs[0]``.
-    alphas : list of list of float
-        Per sample, the orientations (degrees) of the real postures, ascending.
-    paths : list of list of int or None
-        For each posture of sample 0, its index in ``alphas[k]`` at samples
-        ``k = 0..N`` (``N`` is sample 0 again), or None when it was not
-        carried through (it meets another posture on the way).
+    sa : Fraction
+    geometry : Geometry
+    path : LegPath
+    sample_points : list of float
+        The path parameters of the output points, and their legs in ``sample_legs``.
+    start_postures : list of (float, float)
+        ``(alpha, theta_a)`` of each start posture, degrees.
+    carried : list of CarriedPosture
     """
 
-    sa: float
-    legs: list[tuple[Fraction, Fraction]]
-    alphas: list[list[float]]
-    paths: list[list[int] | None]
+    sa: Fraction
+    geometry: Geometry
+    path: LegPath
+    sample_points: list[float]
+    sample_legs: list[tuple[float, float]]
+    start_postures: list[tuple[float, float]]
+    carried: list[CarriedPosture]
 
     @property
     def permutation(self) -> dict[int, int]:
-        """Start index -> index after one turn, for the postures carried all the way."""
-        return {p[0]: p[-1] for p in self.paths if p is not None}
+        """Start index -> the start posture it returns as, for the postures that met no other."""
+        return {c.start: c.end for c in self.carried if c.end is not None}
 
     @property
     def mode_changed(self) -> bool:
-        """True when a carried posture comes back as another one (an assembly-mode change)."""
+        """A posture came back as another one without meeting any: a non-singular assembly-mode change."""
         return any(a != b for a, b in self.permutation.items())
 
-    def to_dict(self) -> dict[str, object]:
-        """The JSON of ``python -m rpr3 track`` (see :mod:`rpr3.cli.singular`)."""
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of ``python -m rpr3 track`` (without the echoed inputs)."""
         return {
-            "sa": self.sa,
-            "samples": len(self.legs),
-            "legs": [[float(b), float(c)] for b, c in self.legs],
-            "alphas": self.alphas,
-            "paths": self.paths,
+            "sa": str(self.sa),
+            "start_legs": [str(x) for x in self.path.start],
+            "closed": self.path.closed,
+            "samples": [{"s": s, "sb": b, "sc": c} for s, (b, c) in zip(self.sample_points, self.sample_legs)],
+            "start_postures": [{"alpha": a, "theta_a": t} for a, t in self.start_postures],
+            "postures": [c.to_dict() for c in self.carried],
             "permutation": {str(k): v for k, v in sorted(self.permutation.items())},
             "mode_changed": self.mode_changed,
         }
 
 
-def _coefficients(R: fmpq_mpoly, chart: int) -> list[fmpq_mpoly]:
-    """Coefficients in the chart variable of ``R`` (``sigma**n R(1/sigma)`` in chart 1), in ``(u_a, u_b, u_c)``."""
-    n = R.degrees()[0]
-    out = [CTX.constant(0) for _ in range(n + 1)]
-    for m, c in zip(R.monoms(), R.coeffs()):
-        k = int(m[0]) if chart == 0 else n - int(m[0])
-        out[k] += CTX.from_dict({(0,) + tuple(m[1:]): c})
-    return out
+# --- the leg equations in ball arithmetic ----------------------------------------------------
 
 
-def _at(coeffs: list[fmpq_mpoly], u: tuple) -> list:
-    """Coefficient values at ``u = (u_a, u_b, u_c)`` (rationals or balls)."""
-    vals = []
-    for f in coeffs:
-        total: int | fmpq | arb = 0
-        for m, c in zip(f.monoms(), f.coeffs()):
-            term = c if not isinstance(u[0], arb) else arb(c)
-            for v, e in zip(u, m[1:]):
-                if e:
-                    term = term * v ** int(e)
-            total = total + term
-        vals.append(total)
-    return vals
+def _values(system: PoseSystem, x: Sequence[arb], u: Sequence[arb]) -> list[arb]:
+    pw = Powers(x[0], x[1], 1)
+    return [f.at(pw) - v for f, v in zip(system.legs, u)]
 
 
-def _isolate(
-    coeffs: tuple[list[fmpq_mpoly], list[fmpq_mpoly]], u: tuple[fmpq, fmpq, fmpq]
-) -> list[tuple[int, fmpq, fmpq]]:
-    """Every real root at rational legs, once: ``(chart, lo, hi)``; chart 0 owns ``|tau| <= 3``."""
-    out = []
-    for chart in (0, 1):
-        poly = fmpq_poly(_at(coeffs[chart], u))
-        for lo, hi in real_roots(poly, bits=60):
-            sqf = poly / poly.gcd(poly.derivative())
-            while lo < _SWITCH < hi or lo < -_SWITCH < hi or lo < 1 / _SWITCH < hi or lo < -1 / _SWITCH < hi:
-                lo, hi = refine_root(sqf, lo, hi, (hi - lo) / 2)
-            inner = max(abs(lo), abs(hi)) <= _SWITCH if chart == 0 else max(abs(lo), abs(hi)) < 1 / _SWITCH
-            if inner:
-                out.append((chart, lo, hi))
-    return out
+def _jacobian(system: PoseSystem, x: Sequence[arb]) -> arb_mat:
+    pw = Powers(x[0], x[1], 1)
+    j = [f.at(pw) for f in system.jacobian]
+    return arb_mat([[j[0], j[1]], [j[2], j[3]]])
 
 
-def _circle(chart: int, lo: fmpq, hi: fmpq) -> acb:
-    """The ball of ``t = (tau - i)/(tau + i)`` over the interval (``tau = 1/sigma`` in chart 1)."""
-    x = arb(lo).union(arb(hi))
-    return acb(x, -1) / acb(x, 1) if chart == 0 else acb(1, -x) / acb(1, x)
+def _mid(m: arb_mat) -> arb_mat:
+    return arb_mat([[m[i, j].mid() for j in range(m.ncols())] for i in range(m.nrows())])
 
 
-def _carry(coeffs, slopes, chart: int, lo: fmpq, hi: fmpq, legs0: tuple, legs1: tuple) -> tuple[int, fmpq, fmpq] | None:
-    """Carry one root from ``lambda = 0`` to ``1`` (module docstring), or None when a step fails.
-
-    ``slopes[chart][k]`` are the partial derivatives of coefficient ``k`` in
-    ``(u_a, u_b, u_c)``; the sign of ``R`` at the ends of ``J`` over a step
-    uses the mean-value form ``R(x; mid) + (Lambda - mid) dR/dlambda(x; Lambda)``,
-    much tighter than evaluating with ball coefficients.
-    """
-    lam, h = fmpq(0), fmpq(1, 8)
-    d = [b - a for a, b in zip(legs0, legs1)]
-    while lam < 1:
-        nxt = min(fmpq(1), lam + h)
-        L = arb(lam).union(arb(nxt))
-        u = tuple((arb(a) + L * e) ** 2 for a, e in zip(legs0, d))
-        poly = arb_poly(_at(coeffs[chart], u))  # R over the step: for the sign of R'
-        mid = (lam + nxt) / 2
-        centre = arb_poly(_at(coeffs[chart], tuple(arb((a + mid * e) ** 2) for a, e in zip(legs0, d))))
-        rate = arb_poly(
-            [
-                sum((2 * (arb(a) + L * e) * e * v for a, e, v in zip(legs0, d, _at(row, u))), arb(0))
-                for row in slopes[chart]
-            ]
-        )  # dR/dlambda over the step, coefficient-wise
-        half = arb(0, float((nxt - lam) / 2) * (1 + 2**-40))
-        # the mean-value form R(x; Lambda) of this step (loop values bound as defaults)
-        value = lambda x, c=centre, h=half, r=rate: c(x) + h * r(x)  # noqa: E731
-        exact = fmpq_poly(_at(coeffs[chart], tuple((a + nxt * e) ** 2 for a, e in zip(legs0, d))))
-        guess = _predict(exact, lo, hi)
-        ok = False
-        if guess is not None:
-            for widen in (1, 4, 16, 64):  # ball overestimation needs a wider J
-                mid, spread = (guess[0] + guess[1]) / 2, (guess[1] - guess[0]) * widen / 2
-                a, b = mid - spread, mid + spread
-                if not excludes_zero(poly.derivative()(arb(a).union(arb(b)))):
-                    break
-                ends = value(arb(a)), value(arb(b))
-                if (ends[0] > 0 and ends[1] < 0) or (ends[0] < 0 and ends[1] > 0):
-                    ok = True
-                    break
-        if not ok:
-            h /= 2
-            if h < _MIN_STEP:
-                return None
-            continue
-        sqf = exact / exact.gcd(exact.derivative())
-        lo, hi = refine_root(sqf, a, b, _WIDTH) if sqf(a) != 0 and sqf(b) != 0 else (a, b)
-        lam, h = nxt, min(h * 2, fmpq(1, 4))
-        if chart == 0 and min(abs(lo), abs(hi)) > _SWITCH:
-            chart, lo, hi = 1, 1 / hi, 1 / lo
-        elif chart == 1 and min(abs(lo), abs(hi)) > 1 / _SWITCH:
-            chart, lo, hi = 0, 1 / hi, 1 / lo
-    return chart, lo, hi
-
-
-def _predict(exact: fmpq_poly, lo: fmpq, hi: fmpq) -> tuple[fmpq, fmpq] | None:
-    """An interval around the old root and the nearest sign change of ``exact`` (the root one step on)."""
-    x0 = (lo + hi) / 2
-    f = [float(c) for c in exact.coeffs()]
-    df = [k * c for k, c in enumerate(f)][1:]
-    x = float(x0)
-    for _ in range(30):  # Newton in floats: only a guess, checked in ball arithmetic by the caller
-        dv = sum(c * x**k for k, c in enumerate(df))
-        if dv == 0 or not math.isfinite(dv):
+def _newton(system: PoseSystem, x: Sequence[arb], u: Sequence[arb], steps: int = 40) -> list[arb] | None:
+    """Newton's method on midpoints for ``F(x) = u`` (a guess for the proofs; nothing decided from it)."""
+    x = [v.mid() for v in x]
+    u = [v.mid() for v in u]
+    tiny = 2.0 ** (-ctx.prec + 20)
+    for _ in range(steps):
+        f = arb_mat([[v.mid()] for v in _values(system, x, u)])
+        try:
+            step = _mid(_jacobian(system, x)).solve(f)
+        except ZeroDivisionError:
             return None
-        x -= sum(c * x**k for k, c in enumerate(f)) / dv
-    if not math.isfinite(x):
+        x = [(x[i] - step[i, 0]).mid() for i in range(2)]
+        size = max(abs(float(step[i, 0].mid())) for i in range(2))
+        if not math.isfinite(size) or size > 4:
+            return None
+        if size <= tiny:
+            return x
+    return x
+
+
+def _krawczyk(system: PoseSystem, centre: Sequence[arb], radius: Sequence[float], u: Sequence[arb]) -> float | None:
+    """Prove one solution of ``F(x) = u`` in ``centre +/- radius`` for every ``u`` of the balls; None if not proven.
+
+    Returns a proven lower bound of ``|det J|`` over the box: with ``Y`` the
+    inverse of the midpoint Jacobian, ``det J(x) = det(Y J(x)) / det Y``, and
+    ``det(Y J(x))`` is enclosed over the whole box (``Y J(box)`` is close to ``I``).
+    """
+    m = [v.mid() for v in centre]
+    box = [arb(v, r) for v, r in zip(m, radius)]
+    try:
+        y = _mid(_mid(_jacobian(system, m)).inv())
+    except ZeroDivisionError:
         return None
-    x1 = fraction_to_fmpq(Fraction(x))
-    span = abs(x1 - x0) + (hi - lo) + fmpq(1, 2**40)
-    a, b = min(x0, x1) - span / 2, max(x0, x1) + span / 2
-    return (a, b) if a < b else None
+    fm = arb_mat([[v] for v in _values(system, m, u)])
+    e = arb_mat([[1, 0], [0, 1]]) - y * _jacobian(system, box)
+    k = arb_mat([[v] for v in m]) - y * fm + e * arb_mat([[b - v] for b, v in zip(box, m)])
+    if not all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(2)):
+        return None
+    near_one = (1 - e[0, 0]) * (1 - e[1, 1]) - e[0, 1] * e[1, 0]
+    det_y = (y[0, 0] * y[1, 1] - y[0, 1] * y[1, 0]).abs_upper()
+    return float((near_one.abs_lower() / det_y).lower())
+
+
+def _same_turn(box: Sequence[arb], reference: Sequence[arb]) -> list[arb]:
+    """``box`` moved by whole turns (exactly) to the branch of the angles of ``reference``."""
+    two_pi = 2 * arb.pi()
+    turns = [round(float((r.mid() - b.mid()) / two_pi)) for b, r in zip(box, reference)]
+    return [b + k * two_pi for b, k in zip(box, turns)]
+
+
+def _box(centre: Sequence[arb], radius: Sequence[float]) -> list[arb]:
+    return [arb(v.mid(), r) for v, r in zip(centre, radius)]
+
+
+def _inside(inner: Sequence[arb], outer: Sequence[arb]) -> bool:
+    return all(bool(a.lower() > b.lower() and a.upper() < b.upper()) for a, b in zip(inner, outer))
+
+
+def _point_box(system: PoseSystem, x: Sequence[arb], u: Sequence[arb], bits: int = 0) -> list[arb] | None:
+    """A box around ``x`` (radius ``2**-bits``, default half the precision) proven to hold one solution of ``F = u``."""
+    r = [2.0 ** -(bits or ctx.prec // 2)] * 2
+    return _box(x, r) if _krawczyk(system, x, r, u) is not None else None
+
+
+# --- carrying one posture ------------------------------------------------------------------
+
+
+class _Carrier:
+    def __init__(self, system: PoseSystem, path: LegPath, sample_points: Sequence[float]) -> None:
+        self.system = system
+        self.path = path
+        self.samples = list(sample_points)
+
+    def carry(
+        self, index: int, x0: list[arb], box0: list[arb], tick: Callable[[float], None]
+    ) -> tuple[CarriedPosture, list[arb] | None]:
+        """The posture carried along the path, and its proven box at the end (None if it met another)."""
+        out = CarriedPosture(index)
+        x, box = x0, box0
+        targets = sorted(set(self.samples))
+        out.samples = [None] * len(self.samples)
+        self._record(out, 0.0, x)
+        for k, piece in enumerate(self.path.pieces):
+            lam, h = 0.0, _FIRST_STEP
+            ends = [s - k for s in targets if k < s < k + 1] + [1.0]
+            while lam < 1.0:
+                nxt = min(lam + h, next(e for e in ends if e > lam))
+                ok = self._step(piece, x, box, lam, nxt, out)
+                if ok is None:
+                    h /= 2
+                    if h < _MIN_STEP:
+                        out.met, out._fold = self._meet(piece, k, x, lam)
+                        return out, None
+                    continue
+                x, box = ok
+                lam, h = nxt, min(h * 1.5, 0.25)
+                out.steps += 1
+                self._record(out, k + lam, x)
+                tick(k + lam)
+        tight = _point_box(self.system, x, self.path.pieces[-1].squares(arb(1)), ctx.prec - 32)
+        if tight is None or not _inside(tight, box):
+            raise CertificationError("the end of a carried posture could not be refined")
+        return out, tight
+
+    def _record(self, out: CarriedPosture, s: float, x: Sequence[arb]) -> None:
+        for j, p in enumerate(self.samples):
+            if p == s:
+                out.samples[j] = (_degrees(x[1]), _degrees(x[0]))
+
+    def _step(
+        self, piece: Piece, x: list[arb], box: list[arb], lam: float, nxt: float, out: CarriedPosture
+    ) -> tuple[list[arb], list[arb]] | None:
+        system = self.system
+        u1 = piece.squares(arb(nxt))
+        x1 = _newton(system, x, u1)
+        if x1 is None:
+            return None
+        box1 = _point_box(system, x1, u1)
+        if box1 is None:
+            return None
+        centre = [((a + b) / 2).mid() for a, b in zip(x, x1)]
+        u = piece.squares(arb(lam).union(arb(nxt)))
+        # the tube holds the poses of every leg pair of the ball u (a box, wider than the path's image),
+        # which the linearised solve J^-1 (u - u_mid) bounds, and the chord between the two ends
+        try:
+            y = _mid(_jacobian(system, centre)).inv()
+        except ZeroDivisionError:
+            return None
+        spread = [sum(abs(float(y[i, j].mid())) * float(u[j].rad()) for j in range(2)) for i in range(2)]
+        chord = [abs(float((b - a).mid())) for a, b in zip(x, x1)]
+        tiny = 2.0 ** (-ctx.prec // 3)
+        radius = [1.25 * s + 0.6 * c + tiny for s, c in zip(spread, chord)]
+        tube = _box(centre, radius)
+        if not (_inside(box, tube) and _inside(box1, tube)):
+            return None
+        det_lower = _krawczyk(system, centre, radius, u)
+        if det_lower is None:
+            return None
+        out.min_abs_det = min(out.min_abs_det, det_lower)
+        return x1, box1
+
+    def _meet(self, piece: Piece, k: int, x: list[arb], lam: float) -> tuple[Meeting, tuple[arb, arb, arb]]:
+        """The certified fold ahead of the posture (module docstring); raises when none can be proven."""
+        system = self.system
+        fold = _fold_point(system, piece, x, lam)
+        if fold is None:
+            raise CertificationError(
+                f"a posture could be carried no further at path parameter {k + lam:.9f} and no fold was proven there"
+            )
+        theta, alpha, where = fold
+        b, c = piece.legs(where)
+        return Meeting(k + float(where.mid()), float(b.mid()), float(c.mid()), _degrees(theta), _degrees(alpha)), fold
+
+
+def _fold_point(system: PoseSystem, piece: Piece, x: list[arb], lam: float) -> tuple[arb, arb, arb] | None:
+    """``(theta, alpha, lam)`` balls of the unique regular fold near the posture, by Newton and Krawczyk in 3-D."""
+    pd = (system.det.d_theta(), system.det.d_alpha())
+
+    def f(v: Sequence[arb]) -> list[arb]:
+        pw = Powers(v[0], v[1], 2)
+        u = piece.squares(v[2])
+        return [system.legs[0].at(pw) - u[0], system.legs[1].at(pw) - u[1], system.det.at(pw)]
+
+    def jac(v: Sequence[arb]) -> arb_mat:
+        pw = Powers(v[0], v[1], 2)
+        j = [g.at(pw) for g in system.jacobian]
+        r = piece.rates(v[2])
+        return arb_mat([[j[0], j[1], -r[0]], [j[2], j[3], -r[1]], [pd[0].at(pw), pd[1].at(pw), arb(0)]])
+
+    v = [x[0].mid(), x[1].mid(), arb(lam)]
+    for _ in range(60):
+        try:
+            step = _mid(jac(v)).solve(arb_mat([[w.mid()] for w in f(v)]))
+        except ZeroDivisionError:
+            return None
+        v = [(v[i] - step[i, 0]).mid() for i in range(3)]
+        if max(abs(float(step[i, 0].mid())) for i in range(3)) < 2.0 ** (-ctx.prec + 20):
+            break
+    if not -1e-9 <= float(v[2]) <= 1 + 1e-9:
+        return None
+    reach = [abs(float((v[i] - x[i].mid()).mid())) for i in range(2)] + [abs(float(v[2]) - lam)]
+    for scale in (2.0, 8.0):
+        # one radius for the three coordinates: the lam-width of a fold's box has to hold the
+        # quadratic turn of the solution curve, not only the distance in lam to the last posture
+        radius = [scale * max(*reach, 2.0 ** (-ctx.prec // 3))] * 3
+        m = v
+        box = [arb(w, r) for w, r in zip(m, radius)]
+        try:
+            y = _mid(_mid(jac(m)).inv())
+        except ZeroDivisionError:
+            return None
+        k = arb_mat([[w] for w in m]) - y * arb_mat([[w] for w in f(m)]) + (
+            arb_mat([[int(i == j) for j in range(3)] for i in range(3)]) - y * jac(box)
+        ) * arb_mat([[b - w] for b, w in zip(box, m)])
+        if all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(3)):
+            tight = 2.0 ** (-ctx.prec // 3)  # the Newton point is far closer to the fold than the proven box
+            return arb(m[0], tight), arb(m[1], tight), arb(m[2], tight)
+    return None
+
+
+def _degrees(angle: arb) -> float:
+    value = float(degrees_ball(angle).mid())
+    return 180.0 if value == -180.0 else value + 0.0
+
+
+# --- the public entry points ---------------------------------------------------------------------
+
+
+def _start_postures(system: PoseSystem, legs: tuple[Fraction, Fraction, Fraction]) -> list[tuple[list[arb], list[arb]]]:
+    """Pose-space boxes of the real postures of the start legs, from the certified solve."""
+    from ..certify.postures import solve
+
+    solution = solve(legs, geometry=system.geometry)
+    if solution.status != "finite":
+        raise InputError(f"the start legs have {solution.describe()}: nothing to carry")
+    if any(p.singular for p in solution.postures):
+        raise InputError("a start posture is singular: move the start of the path off the singular curve")
+    u = [arb(fraction_to_fmpq(leg * leg)) for leg in legs[1:]]
+    out = []
+    for p in solution.postures:
+        guess = [arb(math.radians(p.theta_a)), arb(math.radians(p.alpha))]
+        x = _newton(system, guess, u)
+        box = None if x is None else _point_box(system, x, u)
+        if x is None or box is None:
+            raise CertificationError("a start posture could not be refined in pose space")
+        out.append((x, box))
+    for i in range(len(out)):
+        for j in range(i):
+            if all(a.overlaps(b) for a, b in zip(out[i][1], out[j][1])):
+                raise CertificationError("two start postures could not be separated in pose space")
+    return out
+
+
+def track_path(
+    sa: object,
+    path: LegPath,
+    *,
+    geometry: object = PAPER_GEOMETRY,
+    samples: int = 48,
+    only: Sequence[int] | None = None,
+    progress: Callable[[float], None] | None = None,
+) -> Track:
+    """Carry every real posture of the path's start legs along ``path`` (see the module docstring).
+
+    Parameters
+    ----------
+    sa : positive rational
+        The fixed first leg.
+    path : LegPath
+    geometry : Geometry, a name or the JSON-file dict
+    samples : int
+        Output points, evenly spaced in the path parameter (``1 <= samples <=`` :data:`MAX_SAMPLES`);
+        not the number of steps, which the proofs choose.
+    only : sequence of int, optional
+        Carry only these start postures (indices in the order of :func:`rpr3.certify.postures.solve`).
+    progress : callable, optional
+        Called with the fraction done (0 to 1) as the work goes on.
+
+    Raises
+    ------
+    InputError
+        For bad input, or a singular start posture.
+    CertificationError
+        Where neither a step nor a fold can be proven.
+    """
+    if type(samples) is not int or not 1 <= samples <= MAX_SAMPLES:
+        raise InputError(f"samples must be an integer from 1 to {MAX_SAMPLES}, got {samples!r:.40}")
+    a = positive_rational(sa, "s_a")
+    g = as_geometry(geometry)
+    system = pose_system(a, geometry=g)
+    n = len(path.pieces)
+    points = [n * j / samples for j in range(samples + 1)]
+    legs = (a, path.start[0], path.start[1])
+    with ctx.workprec(_PREC):
+        starts = _start_postures(system, legs)
+        start_boxes = [b for _, b in starts]
+        carrier = _Carrier(system, path, points)
+        carried = []
+        chosen = range(len(starts)) if only is None else sorted(set(only))
+        if any(not 0 <= i < len(starts) for i in chosen):
+            raise InputError(f"posture indices run from 0 to {len(starts) - 1}, got {list(chosen)}")
+        total = len(chosen) * n or 1
+        for done, i in enumerate(chosen):
+            x, box = starts[i]
+            c, end_box = carrier.carry(i, x, box, _ticker(progress, done * n, total))
+            if end_box is not None and path.closed:
+                hits = [j for j, b in enumerate(start_boxes) if _inside(_same_turn(end_box, b), b)]
+                if len(hits) != 1:
+                    raise CertificationError("a carried posture came back to no single start posture")
+                c.end = hits[0]
+            carried.append(c)
+        _pair_meetings(carried)
+    if progress:
+        progress(1.0)
+    start_postures = [(_degrees(x[1]), _degrees(x[0])) for x, _ in starts]
+    return Track(a, g, path, points, [path.point(s) for s in points], start_postures, carried)
+
+
+def _ticker(progress: Callable[[float], None] | None, offset: int, total: int) -> Callable[[float], None]:
+    """The progress callback of one posture: path parameter ``s`` -> fraction of the whole work."""
+
+    def tick(s: float) -> None:
+        if progress is not None:
+            progress((offset + s) / total)
+
+    return tick
+
+
+def _pair_meetings(carried: list[CarriedPosture]) -> None:
+    """Match postures that met at one fold (their fold boxes hold the same proven point)."""
+    for c in carried:
+        if c.met is None or c._fold is None:
+            continue
+        for d in carried:
+            if d is c or d.met is None or d._fold is None:
+                continue
+            if all(a.overlaps(b) for a, b in zip(c._fold, d._fold)):
+                c.met = replace(c.met, partner=d.start)
 
 
 def track_loop(
-    sa: object, center: tuple[object, object], radius: object, geometry: Geometry, samples: object = 48
+    sa: object,
+    center: Sequence[object],
+    radius: object,
+    *,
+    geometry: object = PAPER_GEOMETRY,
+    samples: int = 48,
+    turns: int = 1,
+    start: object = None,
+    progress: Callable[[float], None] | None = None,
 ) -> Track:
-    """Carry every real posture around the loop of legs of the module docstring.
+    """Carry the postures around the circle of legs ``(s_b, s_c) = center + radius (cos phi, sin phi)``.
+
+    Parameters
+    ----------
+    start : rational or None
+        ``t0 = tan(phi_0 / 2)`` of the start point (a rational point of the
+        circle); None chooses, among 64 rational points spread over the circle,
+        the first with the most real postures (inside a cusp's wedge, when the
+        loop goes round a cusp), none of them singular.
+    turns : int
+        Full turns, ``1 <= |turns| <= 8``; clockwise when negative.
+
+    See :func:`track_path` for the rest.
+    """
+    b0, c0 = (positive_rational(v, name) for v, name in zip(center, ("centre s_b", "centre s_c")))
+    r = positive_rational(radius, "radius")
+    if type(turns) is not int or not 1 <= abs(turns) <= 8:
+        raise InputError(f"turns must be a nonzero integer from -8 to 8, got {turns!r:.40}")
+    g = as_geometry(geometry)
+    if start is None:
+        t0 = _richest_start(positive_rational(sa, "s_a"), (b0, c0), r, g)
+    else:
+        from ..core.numbers import gaussian
+
+        t0 = gaussian(start).re
+    return track_path(sa, LegPath.circle((b0, c0), r, turns, t0), geometry=g, samples=samples, progress=progress)
+
+
+def _richest_start(sa: Fraction, centre: tuple[Fraction, Fraction], radius: Fraction, geometry: Geometry) -> Fraction:
+    """``t0`` of a rational point of the loop with the most real postures, on no singular posture.
+
+    The exact crossings of the loop with the singular curve cut it into arcs of
+    constant count; each arc is tried once, at a rational point inside it.
+    """
+    from ..certify.postures import solve
+    from .curve import singular_curve
+
+    crossings = singular_curve(sa, geometry=geometry).circle_crossings(centre, radius)
+    cuts = [tuple(map(fmpq_to_fraction, c)) for c in crossings]
+    if not cuts:
+        return Fraction(0)
+    inside = [_simplest_between(cuts[k][1], cuts[k + 1][0]) for k in range(len(cuts) - 1)]
+    inside.append(_simplest_between(cuts[-1][1], None))  # the arc through the leftmost point, t = oo
+    best, best_count = Fraction(0), -1
+    for t0 in inside:
+        postures = solve((sa, *LegPath.circle(centre, radius, 1, t0).start), geometry=geometry).postures
+        if not any(p.singular for p in postures) and len(postures) > best_count:
+            best, best_count = t0, len(postures)
+    return best
+
+
+def _simplest_between(lo: Fraction, hi: Fraction | None) -> Fraction:
+    """The rational of smallest denominator in the open interval ``(lo, hi)`` (``hi = None``: no upper end).
 
     Examples
     --------
-    >>> from rpr3.core.designs import GENERAL_GEOMETRY
-    >>> loop = track_loop(3, ("5", "3"), "1/10", GENERAL_GEOMETRY, samples=6)
-    >>> [len(a) for a in loop.alphas], loop.mode_changed
-    ([2, 2, 2, 2, 2, 2], False)
+    >>> _simplest_between(Fraction(1, 3), Fraction(1, 2)), _simplest_between(Fraction(-7, 5), Fraction(3))
+    (Fraction(2, 5), Fraction(0, 1))
     """
-    if not isinstance(samples, int) or samples < 4:
-        raise InputError(f"samples must be an integer from 4 up, got {samples!r}")
-    a = fraction_to_fmpq(positive_rational(sa))
-    b0, c0, r = (positive_rational(v) for v in (*center, radius))
-    pts = []
-    for k in range(samples):
-        theta = 2 * math.pi * k / samples
-        sb = b0 + Fraction(math.cos(theta)).limit_denominator(10**6) * r
-        sc = c0 + Fraction(math.sin(theta)).limit_denominator(10**6) * r
-        if sb <= 0 or sc <= 0:
-            raise InputError("the loop leaves the positive quadrant of (s_b, s_c)")
-        pts.append((sb, sc))
-    old = ctx.prec
-    ctx.prec = 128
-    try:
-        return _track(a, pts, cayley_form(geometry))
-    finally:
-        ctx.prec = old
-
-
-def _track(a: fmpq, pts: list[tuple[Fraction, Fraction]], R: fmpq_mpoly) -> Track:
-    samples = len(pts)
-    coeffs = (_coefficients(R, 0), _coefficients(R, 1))
-    slopes = tuple([[c.derivative(v) for v in ("ua", "ub", "uc")] for c in cs] for cs in coeffs)
-    legs = [(a, fraction_to_fmpq(sb), fraction_to_fmpq(sc)) for sb, sc in pts]
-    roots = [_isolate(coeffs, (x * x, y * y, z * z)) for x, y, z in legs]
-    start = max(range(samples), key=lambda k: (len(roots[k]), -k))
-    legs, pts, roots = (
-        legs[start:] + legs[:start],
-        pts[start:] + pts[:start],
-        roots[start:] + roots[:start],
-    )
-    balls = [[_circle(*x) for x in rs] for rs in roots]
-    order = [sorted(range(len(bs)), key=lambda i: circle_alpha(bs[i])) for bs in balls]
-    rank = [{i: j for j, i in enumerate(o)} for o in order]
-    paths: list[list[int] | None] = []
-    for i0 in range(len(roots[0])):
-        path = [rank[0][i0]]
-        current = roots[0][i0]
-        state: tuple[int, fmpq, fmpq] | None = current
-        for k in range(samples):
-            nxt = (k + 1) % samples
-            state = _carry(coeffs, slopes, *current, legs[k], legs[nxt])
-            if state is None:
-                break
-            ball = _circle(*state)
-            hits = [j for j, other in enumerate(balls[nxt]) if ball.overlaps(other)]
-            if len(hits) != 1:
-                state = None
-                break
-            current = state = roots[nxt][hits[0]]
-            path.append(rank[nxt][hits[0]])
-        paths.append(path if state is not None else None)
-    alphas = [[circle_alpha(bs[i]) for i in o] for bs, o in zip(balls, order)]
-    return Track(float(a), pts, alphas, paths)
+    if hi is not None and lo < 0 < hi:
+        return Fraction(0)
+    if hi is not None and hi <= 0:
+        return -_simplest_between(-hi, -lo)
+    whole = math.floor(lo)
+    if hi is None or whole + 1 < hi:
+        return Fraction(whole + 1)
+    # lo and hi in [whole, whole + 1]: the continued fraction of the interval
+    return whole + 1 / _simplest_between(1 / (hi - whole), 1 / (lo - whole) if lo > whole else None)

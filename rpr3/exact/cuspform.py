@@ -1,5 +1,0 @@
-"""Deprecated alias of :mod:`rpr3.singular.cuspform` (see :mod:`rpr3._moved`)."""
-
-from .._moved import forward
-
-__getattr__ = forward(__name__, "rpr3.singular.cuspform")
