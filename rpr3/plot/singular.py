@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 
 from ..core.geometry import Geometry
 from ..singular.connect import Connection
-from ..singular.curve import singular_curve
+from ..singular.curve import SingularCurve, singular_curve
 from ..singular.cusps import Cusp, SharedOrientation
 from ..singular.paths import LegPath
 from ..singular.track import Track
@@ -44,6 +44,21 @@ def _path_points(path: LegPath, per_piece: int = 200) -> tuple[list[float], list
     n = len(path.pieces)
     pts = [path.point(n * k / (per_piece * n)) for k in range(per_piece * n + 1)]
     return [p[0] for p in pts], [p[1] for p in pts]
+
+
+def _curve_points(
+    curve: SingularCurve, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int
+) -> list[tuple[float, float]]:
+    """Certified points of the curve on ``n`` vertical and ``n`` horizontal lines of the window (steep parts too)."""
+    pts = []
+    for k in range(n):
+        sb = sb_range[0] + (sb_range[1] - sb_range[0]) * (k + 0.5) / n
+        sc = sc_range[0] + (sc_range[1] - sc_range[0]) * (k + 0.5) / n
+        if sb > 0:
+            pts += [(sb, y) for y in curve.crossings(f"{sb:.9f}") if sc_range[0] <= y <= sc_range[1]]
+        if sc > 0:
+            pts += [(x, sc) for x in curve.crossings_at_sc(f"{sc:.9f}") if sb_range[0] <= x <= sb_range[1]]
+    return pts
 
 
 @paper_styled
@@ -72,9 +87,7 @@ def singular_map(
     fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n, title=title)  # type: ignore[arg-type]
     ax = fig.axes[0]
     curve = singular_curve(sa, geometry=geometry)
-    lo, hi = sb_range
-    xs = [f"{lo + (hi - lo) * (k + 0.5) / curve_samples:.9f}" for k in range(curve_samples)]
-    pts = [(b, c) for b, c in curve.samples(xs) if sc_range[0] <= c <= sc_range[1]]
+    pts = _curve_points(curve, sb_range, sc_range, curve_samples)
     ax.plot(
         [p[0] for p in pts],
         [p[1] for p in pts],
@@ -123,14 +136,19 @@ def singular_map(
     return fig
 
 
-def _orientation_panel(ax: Axes, track: Track, highlight: set[int]) -> None:
+def _orientation_panel(ax: Axes, track: Track, highlight: set[int], only: Sequence[int] | None = None) -> None:
     for c in track.carried:
+        if only is not None and c.start not in only:
+            continue
         xs, ys = [], []
         for s, p in zip(track.sample_points, c.samples):
             if p is None:
                 continue
+            alpha = p[0]
+            if ys:  # drawn continuously across +-180 degrees, not folded back
+                alpha += 360.0 * round((ys[-1] - alpha) / 360.0)
             xs.append(s)
-            ys.append(p[0])
+            ys.append(alpha)
         colour = _CHANGED if c.start in highlight else _PALETTE[c.start % len(_PALETTE)]
         ax.plot(
             xs,
@@ -149,8 +167,10 @@ def _orientation_panel(ax: Axes, track: Track, highlight: set[int]) -> None:
 
 
 @paper_styled
-def track_figure(track: Track) -> Figure:
-    """The orientation of each carried posture along the path; x: a meeting at a fold; red: a mode change.
+def track_figure(track: Track, postures: Sequence[int] | None = None) -> Figure:
+    """The orientation of each carried posture (or of ``postures`` only) along the path.
+
+    A cross marks a meeting at a fold; red, the posture that changes mode.
 
     Examples
     --------
@@ -163,7 +183,7 @@ def track_figure(track: Track) -> Figure:
     fig = Figure(figsize=(6.4, 3.8))
     ax = fig.add_subplot(1, 1, 1)
     moved = {c.start for c in track.carried if c.end is not None and c.end != c.start}
-    _orientation_panel(ax, track, moved)
+    _orientation_panel(ax, track, moved, postures)
     ax.legend(loc="best", fontsize=_TICKS, ncols=2, framealpha=0.85)
     fig.tight_layout()
     return fig
@@ -191,8 +211,7 @@ def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samp
     b, c = _path_points(track.path)
     lo_b, hi_b, lo_c, hi_c = min(b) - margin, max(b) + margin, min(c) - margin, max(c) + margin
     curve = singular_curve(connection.legs[0], geometry=connection.geometry)
-    xs = [f"{lo_b + (hi_b - lo_b) * (k + 0.5) / curve_samples:.9f}" for k in range(curve_samples)]
-    pts = [(x, y) for x, y in curve.samples(xs) if lo_c <= y <= hi_c]
+    pts = _curve_points(curve, (lo_b, hi_b), (lo_c, hi_c), curve_samples)
     left.plot([p[0] for p in pts], [p[1] for p in pts], linestyle="none", marker=".", markersize=1.6, color="black")
     left.plot(b, c, color=_CHANGED, linewidth=1.4)
     left.plot([float(connection.legs[1])], [float(connection.legs[2])], marker="o", color=_CHANGED, markersize=5)
@@ -203,6 +222,7 @@ def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samp
             left.plot([cusp.sb], [cusp.sc], marker="*", markersize=12, color="red", markeredgecolor="white")
     left.set_xlim(lo_b, hi_b)
     left.set_ylim(lo_c, hi_c)
+    left.set_aspect("equal", adjustable="datalim")
     left.set_xlabel(r"$s_b$", fontsize=_FONT)
     left.set_ylabel(r"$s_c$", fontsize=_FONT)
     left.tick_params(labelsize=_TICKS)

@@ -216,12 +216,26 @@ class SingularCurve:
         >>> [round(x, 6) for x in singular_curve(2, geometry=PAPER_GEOMETRY).crossings(4)]
         [2.123221, 5.957511]
         """
-        ub = fraction_to_fmpq(positive_rational(sb)) ** 2
+        return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(self.line(sb), positive=True)]
+
+    def line(self, sb: object) -> fmpq_poly:
+        """``Delta`` on the vertical line ``s_b = sb``, a polynomial in ``u_c = s_c**2`` (exact).
+
+        A root of multiplicity two or more is a point where branches of the curve
+        meet the line together (a node on it) or touch it.
+
+        Examples
+        --------
+        >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+        >>> [m for f, m in singular_curve(15, geometry=SIX_MODE_GEOMETRY).line(14).factor()[1] if f.degree() == 1]
+        [2]
+        """
+        ub = fraction_to_fmpq(positive_rational(sb, "s_b")) ** 2
         line = self.polynomial.subs({"ub": ub})
         coeffs = [fmpq(0)] * (line.degrees()[1] + 1)
         for (_, k), c in zip(line.monoms(), line.coeffs()):
             coeffs[k] = c
-        return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(fmpq_poly(coeffs), positive=True)]
+        return fmpq_poly(coeffs)
 
     def circle_crossings(self, centre: tuple[Fraction, Fraction], radius: Fraction) -> list[tuple[fmpq, fmpq]]:
         """Where the curve meets the circle of legs ``centre + radius ((1 - t**2), 2 t) / (1 + t**2)``.
@@ -247,6 +261,22 @@ class SingularCurve:
         for (i, j), c in zip(self.polynomial.monoms(), self.polynomial.coeffs()):
             total += c * ub ** int(i) * uc ** int(j) * d ** (2 * (n - int(i) - int(j)))
         return real_roots(total)
+
+    def crossings_at_sc(self, sc: object) -> list[float]:
+        """The legs ``s_b > 0`` where the curve meets the line ``s_c = sc`` (certified, as :meth:`crossings`).
+
+        Examples
+        --------
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> len(singular_curve(2, geometry=PAPER_GEOMETRY).crossings_at_sc(4))
+        2
+        """
+        uc = fraction_to_fmpq(positive_rational(sc, "s_c")) ** 2
+        line = self.polynomial.subs({"uc": uc})
+        coeffs = [fmpq(0)] * (line.degrees()[0] + 1)
+        for (k, _), c in zip(line.monoms(), line.coeffs()):
+            coeffs[k] = c
+        return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(fmpq_poly(coeffs), positive=True)]
 
     def samples(self, sb_values: Iterable[object]) -> list[tuple[float, float]]:
         """``(s_b, s_c)`` points of the curve on the vertical lines ``s_b in sb_values`` (for drawing)."""

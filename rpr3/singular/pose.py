@@ -4,7 +4,7 @@ At fixed ``s_a`` a posture is a point ``(theta, alpha)`` of the torus:
 ``theta = theta_a`` is the direction of leg a and ``alpha`` the platform's
 orientation, so that
 
-    O_a = A + s_a cis(theta),   O_k = O_a + (k - a) cis(alpha),   u_k = |O_k - K|**2  (k = b, c).
+    O_a = A + s_a cis(theta),   O_k = O_a + (k - a) cis(alpha),   u_k = abs(O_k - K)**2  (k = b, c).
 
 The *leg map* ``F = (u_b, u_c)`` sends a posture to the squared lengths of the
 other two legs; the postures of legs ``(s_a, s_b, s_c)`` are the points of the
@@ -51,6 +51,7 @@ Examples
 
 from __future__ import annotations
 
+import cmath
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -78,6 +79,8 @@ __all__ = [
     "angle_ball",
     "degrees_ball",
     "PRECISIONS",
+    "joints",
+    "SquareSystem",
 ]
 
 #: Working precisions (bits) tried in turn when a candidate is not decided.
@@ -95,8 +98,8 @@ class PoseSystem:
     geometry : Geometry
     legs : (TrigPoly, TrigPoly)
         ``u_b``, ``u_c``.
-    jacobian : four TrigPoly
-        ``du_b/dtheta, du_b/dalpha, du_c/dtheta, du_c/dalpha``.
+    jacobian : tuple
+        Four TrigPoly, ``du_b/dtheta, du_b/dalpha, du_c/dtheta, du_c/dalpha``.
     det : TrigPoly
         ``det J``.
     kernel : (TrigPoly, TrigPoly)
@@ -168,6 +171,20 @@ def pose_system(sa: object, *, geometry: object = PAPER_GEOMETRY) -> PoseSystem:
     return _pose_system(positive_rational(sa, "s_a"), as_geometry(geometry))
 
 
+def joints(theta_a: float, alpha: float, *, sa: object, geometry: object = PAPER_GEOMETRY) -> tuple[complex, ...]:
+    """The platform joints ``(O_a, O_b, O_c)`` of the posture ``(theta_a, alpha)`` (degrees), in floats, for drawing.
+
+    Examples
+    --------
+    >>> [round(abs(z), 9) for z in joints(60.75, 19.18, sa=2)[:1]]
+    [2.0]
+    """
+    g = as_geometry(geometry)
+    o_a = complex(g.A) + float(positive_rational(sa, "s_a")) * cmath.exp(1j * math.radians(theta_a))
+    turn = cmath.exp(1j * math.radians(alpha))
+    return tuple(o_a + (complex(k) - complex(g.a)) * turn for k in g.platform)
+
+
 # --- angles as balls -----------------------------------------------------------------
 
 
@@ -190,8 +207,8 @@ def degrees_ball(angle: arb) -> arb:
 # --- Newton and Krawczyk --------------------------------------------------------------
 
 
-class _Square:
-    """A square system on the torus with its partial derivatives (all exact, evaluated in balls)."""
+class SquareSystem:
+    """Two trigonometric polynomials on the torus with their partial derivatives (exact; evaluated in balls)."""
 
     def __init__(self, polys: Sequence[TrigPoly]) -> None:
         self.polys = list(polys)
@@ -207,12 +224,14 @@ class _Square:
         return arb_mat([[g.at(pw) for g in row] for row in self.partials])
 
 
-def newton(system: Sequence[TrigPoly] | _Square, theta: arb, alpha: arb, steps: int = 80) -> tuple[arb, arb] | None:
+def newton(
+    system: Sequence[TrigPoly] | SquareSystem, theta: arb, alpha: arb, steps: int = 80
+) -> tuple[arb, arb] | None:
     """Newton's method from ``(theta, alpha)`` on midpoints at the working precision; None if it breaks down.
 
     Only a starting point for :func:`krawczyk`: nothing is decided from it.
     """
-    sq = system if isinstance(system, _Square) else _Square(system)
+    sq = system if isinstance(system, SquareSystem) else SquareSystem(system)
     x = [theta.mid(), alpha.mid()]
     tiny = arb(2) ** (-ctx.prec + 24)
     for _ in range(steps):
@@ -233,9 +252,9 @@ def newton(system: Sequence[TrigPoly] | _Square, theta: arb, alpha: arb, steps: 
     return x[0], x[1]
 
 
-def krawczyk(system: Sequence[TrigPoly] | _Square, point: tuple[arb, arb], radius: arb) -> tuple[arb, arb] | None:
+def krawczyk(system: Sequence[TrigPoly] | SquareSystem, point: tuple[arb, arb], radius: arb) -> tuple[arb, arb] | None:
     """The box ``point +/- radius`` when the Krawczyk test proves one solution in it (and a regular Jacobian)."""
-    sq = system if isinstance(system, _Square) else _Square(system)
+    sq = system if isinstance(system, SquareSystem) else SquareSystem(system)
     m = [point[0].mid(), point[1].mid()]
     box = [arb(v, radius.upper()) for v in m]
     fm = arb_mat([[v] for v in sq.values(*m)])
@@ -246,8 +265,10 @@ def krawczyk(system: Sequence[TrigPoly] | _Square, point: tuple[arb, arb], radiu
         return None
     y = arb_mat([[y[i, j].mid() for j in range(2)] for i in range(2)])
     jx = sq.jacobian(*box)
-    k = arb_mat([[v] for v in m]) - y * fm + (arb_mat([[1, 0], [0, 1]]) - y * jx) * arb_mat(
-        [[b - v] for b, v in zip(box, m)]
+    k = (
+        arb_mat([[v] for v in m])
+        - y * fm
+        + (arb_mat([[1, 0], [0, 1]]) - y * jx) * arb_mat([[b - v] for b, v in zip(box, m)])
     )
     inside = all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(2))
     return (box[0], box[1]) if inside else None
@@ -321,7 +342,7 @@ def torus_roots(polys: Sequence[TrigPoly], *, what: str = "system") -> tuple[lis
         If the two polynomials share a curve of zeros (a resultant vanishes identically).
     """
     f1, f2 = polys
-    square = _Square(polys)
+    square = SquareSystem(polys)
     roots: list[TorusRoot] = []
     undecided: list[TorusRoot] = []
     for chart in _CHARTS:
@@ -341,7 +362,7 @@ def torus_roots(polys: Sequence[TrigPoly], *, what: str = "system") -> tuple[lis
 
 
 def _decide(
-    square: _Square,
+    square: SquareSystem,
     chart: tuple[int, int],
     it: tuple[fmpq, fmpq],
     iw: tuple[fmpq, fmpq],
@@ -398,7 +419,7 @@ def tighten(polys: Sequence[TrigPoly], root: TorusRoot, prec: int) -> TorusRoot:
     CertificationError
         If the refinement cannot be proven (never seen for a regular solution).
     """
-    square = _Square(polys)
+    square = SquareSystem(polys)
     with ctx.workprec(prec):
         x = newton(square, root.theta, root.alpha)
         if x is not None:

@@ -172,7 +172,7 @@ class Track:
 
     @property
     def mode_changed(self) -> bool:
-        """A posture came back as another one without meeting any: a non-singular assembly-mode change."""
+        """Whether a posture came back as another one without meeting any (a non-singular assembly-mode change)."""
         return any(a != b for a, b in self.permutation.items())
 
     def to_dict(self) -> dict[str, Any]:
@@ -579,7 +579,11 @@ def _richest_start(sa: Fraction, centre: tuple[Fraction, Fraction], radius: Frac
     cuts = [tuple(map(fmpq_to_fraction, c)) for c in crossings]
     if not cuts:
         return Fraction(0)
-    inside = [_simplest_between(cuts[k][1], cuts[k + 1][0]) for k in range(len(cuts) - 1)]
+    # a simple rational in the middle third of each arc (in t), away from both crossings
+    inside = [
+        _simplest_between(a + (b - a) / 3, b - (b - a) / 3)
+        for a, b in ((cuts[k][1], cuts[k + 1][0]) for k in range(len(cuts) - 1))
+    ]
     inside.append(_simplest_between(cuts[-1][1], None))  # the arc through the leftmost point, t = oo
     best, best_count = Fraction(0), -1
     for t0 in inside:
