@@ -140,7 +140,8 @@ def _orientation_panel(ax: Axes, track: Track, highlight: set[int], only: Sequen
     for c in track.carried:
         if only is not None and c.start not in only:
             continue
-        xs, ys = [], []
+        xs: list[float] = []
+        ys: list[float] = []
         for s, p in zip(track.sample_points, c.samples):
             if p is None:
                 continue
