@@ -345,20 +345,43 @@ def torus_roots(polys: Sequence[TrigPoly], *, what: str = "system") -> tuple[lis
     square = SquareSystem(polys)
     roots: list[TorusRoot] = []
     undecided: list[TorusRoot] = []
+    # The theta chart centred at pi is the one centred at 0 composed with T -> -1/T, which leaves the
+    # resultant eliminating W unchanged but for the reversal v**N p(-1/v) (N from the formal degree in T,
+    # twice the trigonometric degree, and the actual degrees in W); likewise for alpha.  So four
+    # resultants serve the four charts: in T from the charts centred at theta = 0, in W from alpha = 0.
+    degrees = (f1.degrees(), f2.degrees())
+    eliminants: dict[tuple[int, int, int], fmpq_poly] = {}
+    for s in (1, -1):
+        for var, chart in ((0, (1, s)), (1, (s, 1))):
+            F1, F2 = f1.chart(*chart), f2.chart(*chart)
+            res = F1.resultant(F2, "W" if var == 0 else "T")
+            if res.is_zero():
+                raise CertificationError(f"the {what} vanishes on a whole curve of postures (a common factor)")
+            q = _univariate(res, var)
+            other = 1 - var  # the eliminated variable: its actual degrees enter the reversal's exponent
+            n = 2 * degrees[0][var] * F2.degrees()[other] + 2 * degrees[1][var] * F1.degrees()[other]
+            flipped = (-1, s) if var == 0 else (s, -1)
+            eliminants[(var, *chart)] = q
+            eliminants[(var, *flipped)] = _reverse(q, n)
+    owned = {key: _owned_roots(q, key[1 + key[0]] == 1) for key, q in eliminants.items()}
+    squarefree = {key: q / q.gcd(q.derivative()) for key, q in eliminants.items()}
     for chart in _CHARTS:
-        F1, F2 = f1.chart(*chart), f2.chart(*chart)
-        rt, rw = F1.resultant(F2, "W"), F1.resultant(F2, "T")
-        if rt.is_zero() or rw.is_zero():
-            raise CertificationError(f"the {what} vanishes on a whole curve of postures (a common factor)")
-        pt, pw = _univariate(rt, 0), _univariate(rw, 1)
-        ts, ws = _owned_roots(pt, chart[0] == 1), _owned_roots(pw, chart[1] == 1)
-        sqt, sqw = pt / pt.gcd(pt.derivative()), pw / pw.gcd(pw.derivative())
-        for it in ts:
-            for iw in ws:
-                root, proven = _decide(square, chart, it, iw, sqt, sqw)
+        for it in owned[0, *chart]:
+            for iw in owned[1, *chart]:
+                root, proven = _decide(square, chart, it, iw, squarefree[0, *chart], squarefree[1, *chart])
                 if root is not None:
                     (roots if proven else undecided).append(root)
     return roots, undecided
+
+
+def _reverse(p: fmpq_poly, n: int) -> fmpq_poly:
+    """``v**n p(-1/v)``: the polynomial of the chart centred at ``pi`` (``n`` a bound of the formal degree)."""
+    coeffs = p.coeffs()
+    n = max(n, len(coeffs) - 1)
+    out = [fmpq(0)] * (n + 1)
+    for k, c in enumerate(coeffs):
+        out[n - k] = -c if k % 2 else c
+    return fmpq_poly(out)
 
 
 def _decide(

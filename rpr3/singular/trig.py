@@ -32,16 +32,13 @@ from functools import lru_cache
 from flint import acb, arb, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx
 
 from ..algebra.pair import GaussPair
-from ..core.convert import fraction_to_fmpq, qi_to_acb
+from ..core.convert import qi_to_fmpq
 from ..core.numbers import QI
 
-__all__ = ["CHART_CTX", "TrigPoly", "Powers"]
+__all__ = ["CHART_CTX", "Coefficient", "TrigPoly", "Powers"]
 
 #: Polynomials in the chart variables ``T = tan((theta - theta_0)/2)``, ``W = tan((alpha - alpha_0)/2)``.
 CHART_CTX = fmpq_mpoly_ctx.get(("T", "W"), "lex")
-
-_ZERO = QI(0)
-
 
 class Powers:
     """``x**j`` and ``w**k`` (``|j|, |k| <= n``) for angle balls ``theta``, ``alpha``: shared by many evaluations."""
@@ -62,39 +59,52 @@ def _powers(z: acb, n: int) -> dict[int, acb]:
     return out
 
 
+#: A coefficient ``re + i im`` of a :class:`TrigPoly`, as two python-flint rationals.
+Coefficient = tuple[fmpq, fmpq]
+
+
+def _pair(c: QI | Coefficient) -> Coefficient:
+    return qi_to_fmpq(c) if isinstance(c, QI) else (fmpq(c[0]), fmpq(c[1]))
+
+
 class TrigPoly:
     """``sum c_jk x**j w**k`` with ``x = cis(theta)``, ``w = cis(alpha)``, real-valued (see the module docstring).
 
     Parameters
     ----------
-    terms : mapping ``(j, k) -> QI``
-        Zero coefficients are dropped.
+    terms : mapping ``(j, k) -> QI`` or ``(j, k) -> (re, im)``
+        The coefficients; zeros are dropped.  They are kept as pairs of ``fmpq``
+        (:attr:`terms`), so the exact algebra runs in FLINT.
     """
 
     __slots__ = ("_balls", "terms")
 
-    def __init__(self, terms: Mapping[tuple[int, int], QI]) -> None:
-        self.terms: dict[tuple[int, int], QI] = {m: c for m, c in terms.items() if c != _ZERO}
+    def __init__(self, terms: Mapping[tuple[int, int], QI | Coefficient]) -> None:
+        pairs = ((m, _pair(c)) for m, c in terms.items())
+        self.terms: dict[tuple[int, int], Coefficient] = {m: c for m, c in pairs if c[0] != 0 or c[1] != 0}
         self._balls: dict[int, list[tuple[int, int, acb]]] = {}
 
     def __add__(self, other: TrigPoly) -> TrigPoly:
         out = dict(self.terms)
-        for m, c in other.terms.items():
-            out[m] = out.get(m, _ZERO) + c
+        for m, (a, b) in other.terms.items():
+            old = out.get(m)
+            out[m] = (a, b) if old is None else (old[0] + a, old[1] + b)
         return TrigPoly(out)
 
     def __sub__(self, other: TrigPoly) -> TrigPoly:
-        return self + other * QI(-1)
+        return self + other * -1
 
     def __mul__(self, other: TrigPoly | QI | int) -> TrigPoly:
         if not isinstance(other, TrigPoly):
-            q = QI(other) if isinstance(other, int) else other
-            return TrigPoly({m: c * q for m, c in self.terms.items()})
-        out: dict[tuple[int, int], QI] = {}
-        for (j, k), c in self.terms.items():
-            for (p, n), e in other.terms.items():
+            x, y = _pair(QI(other) if isinstance(other, int) else other)
+            return TrigPoly({m: (a * x - b * y, a * y + b * x) for m, (a, b) in self.terms.items()})
+        out: dict[tuple[int, int], Coefficient] = {}
+        for (j, k), (a, b) in self.terms.items():
+            for (p, n), (c, d) in other.terms.items():
                 key = (j + p, k + n)
-                out[key] = out.get(key, _ZERO) + c * e
+                re, im = a * c - b * d, a * d + b * c
+                old = out.get(key)
+                out[key] = (re, im) if old is None else (old[0] + re, old[1] + im)
         return TrigPoly(out)
 
     def __eq__(self, other: object) -> bool:
@@ -103,12 +113,12 @@ class TrigPoly:
     __hash__ = None  # type: ignore[assignment]  # mutable-looking value type: compared, never hashed
 
     def d_theta(self) -> TrigPoly:
-        """``df/dtheta`` exactly."""
-        return TrigPoly({(j, k): c * QI(0, j) for (j, k), c in self.terms.items() if j})
+        """``df/dtheta`` exactly (``c_jk`` times ``i j``)."""
+        return TrigPoly({(j, k): (-j * b, j * a) for (j, k), (a, b) in self.terms.items() if j})
 
     def d_alpha(self) -> TrigPoly:
-        """``df/dalpha`` exactly."""
-        return TrigPoly({(j, k): c * QI(0, k) for (j, k), c in self.terms.items() if k})
+        """``df/dalpha`` exactly (``c_jk`` times ``i k``)."""
+        return TrigPoly({(j, k): (-k * b, k * a) for (j, k), (a, b) in self.terms.items() if k})
 
     def degrees(self) -> tuple[int, int]:
         """``(max |j|, max |k|)``: the trigonometric degrees in ``theta`` and ``alpha``."""
@@ -118,7 +128,8 @@ class TrigPoly:
 
     def is_real(self) -> bool:
         """Whether ``c_{-j,-k} = conj(c_jk)`` for every term (the polynomial takes real values)."""
-        return all(self.terms.get((-j, -k), _ZERO) == c.conjugate() for (j, k), c in self.terms.items())
+        zero = (fmpq(0), fmpq(0))
+        return all(self.terms.get((-j, -k), zero) == (a, -b) for (j, k), (a, b) in self.terms.items())
 
     def _coefficient_balls(self) -> list[tuple[int, int, acb]]:
         """One half of the terms, ``(j, k) > (0, 0)``, as balls at the working precision (the rest is conjugate)."""
@@ -126,11 +137,11 @@ class TrigPoly:
         balls = self._balls.get(prec)
         if balls is None:
             balls = []
-            for (j, k), c in self.terms.items():
+            for (j, k), (a, b) in self.terms.items():
                 if (j, k) > (0, 0):
-                    balls.append((j, k, qi_to_acb(c) * 2))
+                    balls.append((j, k, acb(arb(a), arb(b)) * 2))
                 elif (j, k) == (0, 0):
-                    balls.append((0, 0, qi_to_acb(c)))
+                    balls.append((0, 0, acb(arb(a), arb(b))))
             self._balls[prec] = balls
         return balls
 
@@ -151,9 +162,9 @@ class TrigPoly:
         m, n = self.degrees()
         tx, tw = _chart_powers(0, m), _chart_powers(1, n)
         total = GaussPair(CHART_CTX.constant(0), CHART_CTX.constant(0))
-        for (j, k), c in self.terms.items():
+        for (j, k), (a, b) in self.terms.items():
             sign = (sign_theta if j % 2 else 1) * (sign_alpha if k % 2 else 1)
-            coeff = GaussPair(fraction_to_fmpq(c.re) * sign, fraction_to_fmpq(c.im) * sign)
+            coeff = GaussPair(a * sign, b * sign)
             total = total + coeff * tx[j] * tw[k]
         if not total.im.is_zero():  # cannot happen for a real f (is_real)
             raise ArithmeticError("the chart of a trigonometric polynomial is not real")
