@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import json
 from collections.abc import Callable
 from fractions import Fraction
 from typing import TYPE_CHECKING
@@ -258,11 +259,96 @@ def _register_connect(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 
 
+# --- singular -------------------------------------------------------------------------------
+
+#: Most lines per direction that ``singular`` samples.
+MAX_LINES = 2000
+
+
+def _singular(args: argparse.Namespace) -> None:
+    """The singular curve as data: its polynomial, certified points in a window, cusps and nodes."""
+    from ..errors import InputError
+    from ..singular.curve import singular_curve
+    from ..singular.cusps import singular_points
+    from ..singular.nodes import nodes
+
+    sa = positive_rational(args.sa, "--sa")
+    ranges = []
+    for name, values in (("--sb-range", args.sb_range), ("--sc-range", args.sc_range)):
+        lo, hi = (positive_rational(v, name) for v in values)
+        if not lo < hi:
+            raise InputError(f"{name} must be increasing, got {lo} {hi}")
+        ranges.append((lo, hi))
+    n = integer_option(args.n, "--n", 1, MAX_LINES)
+    geometry = geometry_option(args.geometry)
+    kind = None if args.out is None else output_file(args.out, "--out", (".csv",))
+    curve = singular_curve(sa, geometry=geometry)
+    points = []
+    (b0, b1), (c0, c1) = ranges
+    for k in range(n):
+        sb = b0 + (b1 - b0) * Fraction(2 * k + 1, 2 * n)
+        sc = c0 + (c1 - c0) * Fraction(2 * k + 1, 2 * n)
+        points += [(float(sb), y, "sb") for y in curve.crossings(sb) if c0 <= y <= c1]
+        points += [(x, float(sc), "sc") for x in curve.crossings_at_sc(sc) if b0 <= x <= b1]
+    special = singular_points(sa, geometry=geometry)
+    found = nodes(sa, geometry=geometry)
+    if kind == ".csv":
+        head = f"# rpr3 singular: s_a = {sa}, geometry = {json.dumps(geometry.to_dict(), separators=(',', ':'))}\n"
+        head += "# points of the singular curve on the lines s_b = const (line = sb) and s_c = const (line = sc)\n"
+        rows = "".join(f"{b!r},{c!r},{line}\n" for b, c, line in points)
+        write_file(args.out, head + "sb,sc,line\n" + rows)
+    factors = [
+        {"polynomial": str(f), "multiplicity": int(m), "degree": int(f.total_degree())}
+        for f, m in curve.polynomial.factor()[1]
+    ]
+    if args.json:
+        emit_json(
+            "singular",
+            {
+                "sa": str(sa),
+                "geometry": geometry.to_dict(),
+                "variables": ["ub", "uc"],
+                "degree": int(curve.degree),
+                "factors": factors,
+                "window": {"sb_range": [str(v) for v in ranges[0]], "sc_range": [str(v) for v in ranges[1]], "n": n},
+                "points": [{"sb": b, "sc": c, "line": line} for b, c, line in points],
+                "cusps": [c.to_dict() for c in special.cusps],
+                "nodes": [v.to_dict() for v in found],
+                "shared_orientation": [s.to_dict() for s in special.shared_orientation],
+            },
+        )
+        return
+    emit(
+        f"singular curve at s_a = {sa}: degree {curve.degree} in (u_b, u_c) = (s_b^2, s_c^2), {len(factors)} factor(s)"
+    )
+    emit(f"{len(points)} certified points on {2 * n} lines of the window")
+    counts = (len(special.cusps), len(found), len(special.shared_orientation))
+    emit("{} cusp(s), {} node(s), {} shared-orientation point(s)".format(*counts))
+    for v in found:
+        emit(f"  {v.kind}: s_b = {v.sb:.9f}, s_c = {v.sc:.9f}")
+
+
+def _register_singular(subparsers: argparse._SubParsersAction) -> None:
+    text = "the singular curve at a fixed s_a as data: its exact polynomial, certified points, cusps and nodes"
+    p = subparsers.add_parser("singular", help=text, description=text[0].upper() + text[1:] + ".")
+    p.set_defaults(subparser=p)
+    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a")
+    p.add_argument("--sb-range", nargs=2, default=["1/2", "40"], metavar=("LO", "HI"), help="the window in s_b")
+    p.add_argument("--sc-range", nargs=2, default=["1/2", "40"], metavar=("LO", "HI"), help="the window in s_c")
+    p.add_argument(
+        "--n", default="100", metavar="N", help=f"lines per direction sampled (default 100, at most {MAX_LINES})"
+    )
+    p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
+    p.add_argument("--out", metavar="FILE", help="also write the sampled points as a table (.csv)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of lines")
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``cusps``, ``track``, ``connect`` and ``singular`` subcommands."""
     _register_cusps(subparsers)
     _register_track(subparsers)
     _register_connect(subparsers)
+    _register_singular(subparsers)
 
 
 #: Subcommand name -> handler.
@@ -270,4 +356,5 @@ COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
     "cusps": _cusps,
     "track": _track,
     "connect": _connect,
+    "singular": _singular,
 }

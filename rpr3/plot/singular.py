@@ -3,7 +3,8 @@
 * :func:`singular_map`: the assembly-mode map (``rpr3.plot.maps``) with the
   singular curve on top (certified points of :mod:`rpr3.singular.curve`; the
   colour boundaries must lie on it), the cusps (stars), the shared-orientation
-  points (open diamonds) and optionally a path of legs (white).
+  points (open diamonds), the nodes (yellow: discs for crunodes, squares for
+  acnodes) and optionally a path of legs (white).
 * :func:`track_figure`: the orientation of every carried posture along a
   tracked path (:mod:`rpr3.singular.track`), meetings marked, the posture that
   changes mode in red.
@@ -27,6 +28,7 @@ from ..core.geometry import Geometry
 from ..singular.connect import Connection
 from ..singular.curve import SingularCurve, singular_curve
 from ..singular.cusps import Cusp, SharedOrientation
+from ..singular.nodes import Node
 from ..singular.paths import LegPath
 from ..singular.track import Track
 from .maps import assembly_mode_map
@@ -71,6 +73,7 @@ def singular_map(
     *,
     cusps: Sequence[Cusp] = (),
     shared: Sequence[SharedOrientation] = (),
+    nodes: Sequence[Node] = (),
     path: LegPath | None = None,
     curve_samples: int = 400,
     title: str | None = None,
@@ -123,6 +126,21 @@ def singular_map(
             markeredgewidth=1.4,
             label="shared orientation",
         )
+    for kind, marker in (("crunode", "o"), ("acnode", "s")):
+        found = [v for v in nodes if v.kind == kind and sb_range[0] <= v.sb <= sb_range[1]]
+        found = [v for v in found if sc_range[0] <= v.sc <= sc_range[1]]
+        if found:
+            ax.plot(
+                [v.sb for v in found],
+                [v.sc for v in found],
+                linestyle="none",
+                marker=marker,
+                markersize=7,
+                markerfacecolor="yellow",
+                markeredgecolor="black",
+                markeredgewidth=0.8,
+                label=f"{kind}s",
+            )
     if path is not None:
         b, c = _path_points(path)
         ax.plot(b, c, color="white", linewidth=1.4, label="path of legs")
@@ -131,7 +149,7 @@ def singular_map(
     ax.tick_params(labelsize=_TICKS)
     ax.xaxis.label.set_fontsize(_FONT)
     ax.yaxis.label.set_fontsize(_FONT)
-    if inside or near or path is not None:
+    if inside or near or nodes or path is not None:
         ax.legend(loc="upper left", fontsize=_TICKS, framealpha=0.85)
     return fig
 

@@ -12,7 +12,7 @@ Examples
 >>> schema("solve")["properties"]["schema_version"]["const"] == SCHEMA_VERSION
 True
 >>> sorted(COMMANDS)
-['basis', 'connect', 'count', 'cusps', 'map', 'solve', 'track']
+['basis', 'connect', 'count', 'cusps', 'map', 'singular', 'solve', 'track']
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ __all__ = ["SCHEMA_VERSION", "COMMANDS", "schema"]
 #: The version of the JSON output of every command (the ``"schema_version"`` field).
 SCHEMA_VERSION = 1
 #: The subcommands with a ``--json`` output, each with a schema.
-COMMANDS = ("solve", "basis", "count", "map", "cusps", "track", "connect")
+COMMANDS = ("solve", "basis", "count", "map", "cusps", "track", "connect", "singular")
 
 
 @cache
@@ -52,7 +52,7 @@ def schema(command: str) -> dict[str, Any]:
     >>> schema("help")
     Traceback (most recent call last):
         ...
-    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, cusps, track, connect
+    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, cusps, track, connect, singular
     """
     if command not in COMMANDS:
         raise InputError(f"no JSON schema for {command!r:.40}; known: {', '.join(COMMANDS)}")
