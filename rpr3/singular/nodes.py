@@ -28,9 +28,8 @@ posture at complex angles, off the real torus, with real legs and
 Examples
 --------
 >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
->>> found = nodes(15, geometry=SIX_MODE_GEOMETRY)
->>> sorted({n.kind for n in found}), len(found) > 0
-(['acnode', 'crunode'], True)
+>>> [n.kind for n in nodes(15, geometry=SIX_MODE_GEOMETRY)]
+['crunode', 'crunode', 'crunode', 'crunode', 'crunode', 'crunode']
 """
 
 from __future__ import annotations
