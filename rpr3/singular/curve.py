@@ -41,15 +41,17 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
-from typing import TypeAlias
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
+from ..algebra.cayley import cayley
+from ..algebra.pair import GaussPair
 from ..algebra.sextic import _geometry_parts, _parts
 from ..certify.isolate import real_roots
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
 from ..core.numbers import positive_rational
+from ..errors import CertificationError
 
 __all__ = [
     "CTX",
@@ -69,55 +71,10 @@ LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
 PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
 
 
-#: What a :class:`_Z` part can be built from.
-_Scalar: TypeAlias = "fmpq_mpoly | int | fmpz | fmpq"
-
-
-class _Z:
-    """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.algebra.sextic._parts`."""
-
-    __slots__ = ("im", "re")
-
-    def __init__(self, re: _Scalar, im: _Scalar = 0) -> None:
-        self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
-        self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
-
-    @staticmethod
-    def _of(o: _Z | _Scalar) -> _Z:
-        return o if isinstance(o, _Z) else _Z(o)
-
-    def __add__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re + o.re, self.im + o.im)
-
-    __radd__ = __add__
-
-    def __sub__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re - o.re, self.im - o.im)
-
-    def __rsub__(self, o: _Z | _Scalar) -> _Z:
-        return _Z._of(o) - self
-
-    def __mul__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
-
-    __rmul__ = __mul__
-
-
 def _primitive(f: fmpq_mpoly) -> fmpq_mpoly:
     """``f`` divided by its leading coefficient's sign and its rational content."""
     content = f.factor()[0]
     return f / content
-
-
-def _z_pair(pairs: tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]], conjugate: bool = False) -> tuple[_Z, _Z]:
-    """The two Gaussian rationals ``(re, im)`` of ``pairs`` as :class:`_Z`, conjugated if asked."""
-    (a, b), (c, e) = pairs
-    if conjugate:
-        return _Z(a, -b), _Z(c, -e)
-    return _Z(a, b), _Z(c, e)
 
 
 @lru_cache(maxsize=16)
@@ -131,34 +88,33 @@ def cayley_form(geometry: Geometry) -> fmpq_mpoly:
     >>> cayley_form(PAPER_GEOMETRY).degrees(), cayley_form(SIX_MODE_GEOMETRY).degrees()
     ((4, 2, 2, 2), (6, 2, 2, 2))
     """
-    p, d = _geometry_parts(geometry)
+    (pb, pc), (db, dc) = _geometry_parts(geometry)
     tau, ua, ub, uc = CTX.gens()
+
+    def pair(z: tuple[fmpq, fmpq], conjugate: bool = False) -> GaussPair:
+        return GaussPair(CTX.constant(z[0]), CTX.constant(-z[1] if conjugate else z[1]))
+
+    def lift(x: fmpq_mpoly) -> GaussPair:
+        return GaussPair(x, CTX.constant(0))
+
     S = _parts(
-        _Z(tau),
-        _z_pair(p),
-        _z_pair(d),
-        _z_pair(p, conjugate=True),
-        _z_pair(d, conjugate=True),
-        _Z(ua),
-        _Z(ub),
-        _Z(uc),
+        lift(tau),
+        (pair(pb), pair(pc)),
+        (pair(db), pair(dc)),
+        (pair(pb, True), pair(pc, True)),
+        (pair(db, True), pair(dc, True)),
+        lift(ua),
+        lift(ub),
+        lift(uc),
     )[0]
-    coeffs = [_Z(0) for _ in range(7)]  # S = sum_k coeffs[k] t**k, coeffs[k] free of tau
+    coeffs = [GaussPair(CTX.constant(0), CTX.constant(0)) for _ in range(7)]  # S = sum_k coeffs[k] t**k
     for part, poly in (("re", S.re), ("im", S.im)):
         for mono, c in zip(poly.monoms(), poly.coeffs()):
             z = coeffs[mono[0]]
             setattr(z, part, getattr(z, part) + CTX.from_dict({(0,) + tuple(mono[1:]): c}))
-    minus, plus = _Z(tau, -1), _Z(tau, 1)
-    R = _Z(0)
-    for k, c in enumerate(coeffs):
-        term = c
-        for _ in range(k):
-            term = term * minus
-        for _ in range(6 - k):
-            term = term * plus
-        R = R + term
+    R = cayley(coeffs, tau, 6)
     if not R.im.is_zero():  # cannot happen: S* = S exactly (rpr3.algebra.sextic)
-        raise ArithmeticError("the Cayley form of S is not real")
+        raise CertificationError("the Cayley form of S is not real")
     out = CTX.constant(1)
     for factor, mult in R.re.factor()[1]:
         if any(factor.degrees()[1:]):
