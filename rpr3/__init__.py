@@ -33,7 +33,7 @@ Examples
 from __future__ import annotations
 
 import importlib
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ._version import __version__
 
@@ -87,12 +87,72 @@ _EXPORTS: dict[str, str] = {
     "pose_legs": "rpr3.certify.postures",
     "count_real_postures": "rpr3.certify.counting",
     "ModeCount": "rpr3.certify.counting",
+    # singularities, decided on postures
+    "singular_points": "rpr3.singular.cusps",
+    "cusps": "rpr3.singular.cusps",
+    "nodes": "rpr3.singular.nodes",
+    "singular_curve": "rpr3.singular.curve",
+    "track_loop": "rpr3.singular.track",
+    "connect": "rpr3.singular.connect",
     # many leg triples at once (loads the compiled kernel)
     "count_batch": "rpr3.numeric.batch",
     "solve_batch": "rpr3.numeric.batch",
 }
 
 __all__ = ["__version__", *_EXPORTS]
+
+if TYPE_CHECKING:  # the names as the checkers see them; at run time they load on first use
+    from .algebra.groebner import Elimination as Elimination
+    from .algebra.groebner import ExtensionStep as ExtensionStep
+    from .algebra.groebner import eliminate as eliminate
+    from .algebra.groebner import elimination_basis as elimination_basis
+    from .algebra.groebner import reduced_basis as reduced_basis
+    from .algebra.inversion import are_harmonic_conjugates as are_harmonic_conjugates
+    from .algebra.inversion import harmonic_ratios as harmonic_ratios
+    from .algebra.inversion import inversion_relation as inversion_relation
+    from .algebra.inversion import invert as invert
+    from .algebra.inversion import invert_unit as invert_unit
+    from .algebra.selfinversive import RootClassification as RootClassification
+    from .algebra.selfinversive import classify_roots as classify_roots
+    from .algebra.selfinversive import conjugate_reciprocal as conjugate_reciprocal
+    from .algebra.selfinversive import is_self_inversive as is_self_inversive
+    from .algebra.selfinversive import is_self_reciprocal as is_self_reciprocal
+    from .algebra.selfinversive import reciprocal as reciprocal
+    from .algebra.selfinversive import self_inversive_factor as self_inversive_factor
+    from .certify.counting import ModeCount as ModeCount
+    from .certify.counting import count_real_postures as count_real_postures
+    from .certify.postures import Posture as Posture
+    from .certify.postures import Solution as Solution
+    from .certify.postures import is_real_point as is_real_point
+    from .certify.postures import pose_legs as pose_legs
+    from .certify.postures import solve as solve
+    from .core.geometry import GEOMETRIES as GEOMETRIES
+    from .core.geometry import PAPER_EXAMPLES as PAPER_EXAMPLES
+    from .core.geometry import PAPER_GEOMETRY as PAPER_GEOMETRY
+    from .core.geometry import Geometry as Geometry
+    from .core.geometry import geometry_from_dict as geometry_from_dict
+    from .core.geometry import load_geometry as load_geometry
+    from .core.geometry import parse_legs as parse_legs
+    from .core.ideal import VARIABLES as VARIABLES
+    from .core.ideal import PositionIdeal as PositionIdeal
+    from .core.ideal import position_ideal as position_ideal
+    from .core.numbers import QI as QI
+    from .core.numbers import gaussian as gaussian
+    from .core.numbers import positive_rational as positive_rational
+    from .core.variables import VARIABLE_NAMES as VARIABLE_NAMES
+    from .errors import CertificationError as CertificationError
+    from .errors import InputError as InputError
+    from .errors import NumericalFailure as NumericalFailure
+    from .errors import Rpr3Error as Rpr3Error
+    from .numeric.batch import count_batch as count_batch
+    from .numeric.batch import solve_batch as solve_batch
+    from .singular.connect import connect as connect
+    from .singular.curve import singular_curve as singular_curve
+    from .singular.cusps import cusps as cusps
+    from .singular.cusps import singular_points as singular_points
+    from .singular.nodes import nodes as nodes
+    from .singular.track import track_loop as track_loop
+
 
 
 def __getattr__(name: str) -> Any:

@@ -36,7 +36,8 @@ from flint import acb, arb, ctx, fmpq
 
 from ..algebra.gausspoly import GaussPoly
 from ..core.convert import fraction_to_fmpq, qi_from_fmpq, qi_to_acb
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry, parse_legs
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..core.numbers import QI
 from ..core.variables import VARIABLE_NAMES
 from .roots import MAX_PREC, CertifiedRoot, certified_roots, midpoint, round_ball, self_inversive_unit, to_acb_poly

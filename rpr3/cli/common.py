@@ -15,8 +15,8 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
-from ..core.designs import DESIGNS, geometry_named
-from ..core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry
+from ..core.designs import NAMED, as_geometry
+from ..core.geometry import MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json
 from ..errors import InputError
 from ..schemas import SCHEMA_VERSION
 
@@ -45,10 +45,9 @@ DECIMALS = 4
 #: ``map`` output formats, chosen by the file's extension.
 FIGURE_FORMATS = ("svg", "png", "pdf")
 _MAX_MESSAGE = 300
-_GEOMETRY_NAMES = (*GEOMETRIES, *DESIGNS)
 GEOMETRY_HELP = (
     f'a JSON file {{"base": {{"A","B","C"}}, "platform": {{"a","b","c"}}}}, '
-    f"- to read it from standard input, or a name: {', '.join(_GEOMETRY_NAMES)} (default: paper)"
+    f"- to read it from standard input, or a name: {', '.join(NAMED)} (default: paper)"
 )
 
 
@@ -95,7 +94,7 @@ def emit(text: str) -> None:
 def geometry_option(spec: str | None) -> Geometry:
     """The ``--geometry`` option: a name, ``-`` (a JSON file on standard input) or a JSON file; the paper's if None."""
     if spec is None:
-        return geometry_named("paper")
+        return as_geometry("paper")
     if spec == "-":
         if sys.stdin is None:
             raise InputError("--geometry -: standard input is closed")
@@ -104,9 +103,7 @@ def geometry_option(spec: str | None) -> Geometry:
         except OSError as err:
             raise InputError(f"cannot read standard input: {err.strerror or err}") from None
         return geometry_from_json(raw, "standard input")
-    if spec in _GEOMETRY_NAMES:
-        return geometry_named(spec)
-    return load_geometry(spec)
+    return as_geometry(spec)
 
 
 def emit_json(command: str, payload: dict[str, object]) -> None:

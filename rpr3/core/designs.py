@@ -12,10 +12,12 @@ Examples
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping
 from fractions import Fraction
 
 from ..errors import InputError
-from .geometry import GEOMETRIES, Geometry
+from .geometry import GEOMETRIES, Geometry, geometry_from_dict, load_geometry
 
 __all__ = [
     "SIX_MODE_GEOMETRY",
@@ -30,7 +32,8 @@ __all__ = [
     "TRANSLATION_GEOMETRY",
     "TRANSLATION_LEGS",
     "DESIGNS",
-    "geometry_named",
+    "NAMED",
+    "as_geometry",
 ]
 
 #: Six real assembly modes, all simple.  Found by scanning integer legs with
@@ -69,16 +72,42 @@ DESIGNS: dict[str, tuple[Geometry, tuple[int | Fraction, ...]]] = {
 }
 
 
-def geometry_named(name: str) -> Geometry:
-    """A geometry by name: one of :data:`rpr3.core.geometry.GEOMETRIES` or of :data:`DESIGNS`.
+#: Every design the package knows by name: the paper's, the literature's and the ones above.
+NAMED: dict[str, Geometry] = {**GEOMETRIES, **{name: g for name, (g, _) in DESIGNS.items()}}
+
+
+def as_geometry(value: object) -> Geometry:
+    """The one resolver of a design: a :class:`Geometry`, a name of :data:`NAMED`, a JSON file or its dict.
+
+    A string is a name when it is one of :data:`NAMED`, else the path of a
+    geometry JSON file (:func:`rpr3.core.geometry.load_geometry`).
+
+    Raises
+    ------
+    InputError
+        For an unknown name, an unreadable or malformed file, or anything else.
 
     Examples
     --------
-    >>> geometry_named("six-mode") is SIX_MODE_GEOMETRY, geometry_named("paper").B
+    >>> as_geometry("six-mode") is SIX_MODE_GEOMETRY, as_geometry("paper").B
     (True, QI('6'))
+    >>> as_geometry({"base": {"A": 0, "B": 6, "C": "8*I"}, "platform": {"a": 0, "b": 3, "c": "4*I"}}) == NAMED["paper"]
+    True
+    >>> as_geometry("no-such-design")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: unknown geometry 'no-such-design' (not a name, and no such file); known: paper, ...
     """
-    if name in GEOMETRIES:
-        return GEOMETRIES[name]
-    if name in DESIGNS:
-        return DESIGNS[name][0]
-    raise InputError(f"unknown geometry {name!r:.60}; known: {', '.join([*GEOMETRIES, *DESIGNS])}")
+    if isinstance(value, Geometry):
+        return value
+    if isinstance(value, str):
+        if value in NAMED:
+            return NAMED[value]
+        if os.path.isfile(value):
+            return load_geometry(value)
+        raise InputError(f"unknown geometry {value!r:.60} (not a name, and no such file); known: {', '.join(NAMED)}")
+    if isinstance(value, Mapping):
+        return geometry_from_dict(value)
+    raise InputError(
+        f"geometry must be a Geometry, a name ({', '.join(NAMED)}), a file or a dict, got {type(value).__name__}"
+    )

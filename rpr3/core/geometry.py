@@ -23,8 +23,6 @@ __all__ = [
     "PAPER_GEOMETRY",
     "PAPER_EXAMPLES",
     "GEOMETRIES",
-    "geometry_by_name",
-    "as_geometry",
     "geometry_from_dict",
     "load_geometry",
     "parse_legs",
@@ -150,38 +148,10 @@ PAPER_EXAMPLES: dict[str, tuple[Fraction, Fraction, Fraction]] = {
 #: 13.236375+16.096707i.  With legs 14.98, 15.38, 12 it has six real postures.
 GSR_GEOMETRY = Geometry(A=0, B="15.91", C="10*I", a=0, b="17.04", c="13.236375+16.096707*I")
 
-#: Named geometries available to the command line and the book; more designs
-#: (six modes with integer data, a singular pose, ...) are in :mod:`rpr3.core.designs`.
+#: The paper's design and the classical six-mode design by name; every named design, and the one
+#: resolver of names, dicts, files and geometries, :func:`rpr3.core.designs.as_geometry`, are in
+#: :mod:`rpr3.core.designs`.
 GEOMETRIES: dict[str, Geometry] = {"paper": PAPER_GEOMETRY, "gsr": GSR_GEOMETRY}
-
-
-def geometry_by_name(name: str) -> Geometry:
-    """One of :data:`GEOMETRIES`, e.g. ``"paper"``."""
-    try:
-        return GEOMETRIES[name]
-    except (KeyError, TypeError):
-        raise InputError(f"unknown geometry {name!r:.60}; known: {', '.join(GEOMETRIES)}") from None
-
-
-def as_geometry(value: object) -> Geometry:
-    """A :class:`Geometry` from itself, a name of :data:`GEOMETRIES`, or the JSON-file dict.
-
-    Examples
-    --------
-    >>> as_geometry("paper") is PAPER_GEOMETRY
-    True
-    >>> as_geometry({"base": {"A": 0, "B": 6, "C": "8*I"}, "platform": {"a": 0, "b": 3, "c": "4*I"}}) == PAPER_GEOMETRY
-    True
-    """
-    if isinstance(value, Geometry):
-        return value
-    if isinstance(value, str):
-        return geometry_by_name(value)
-    if isinstance(value, Mapping):
-        return geometry_from_dict(value)
-    raise InputError(
-        f"geometry must be a Geometry, a name ({', '.join(GEOMETRIES)}) or a dict, got {type(value).__name__}"
-    )
 
 
 def geometry_from_dict(data: object) -> Geometry:

@@ -40,7 +40,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry, parse_legs
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..errors import CertificationError, InputError
 from .cusps import Cusp, cusps
 from .paths import Arc, LegPath, Segment

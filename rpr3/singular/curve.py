@@ -49,7 +49,8 @@ from ..algebra.pair import GaussPair
 from ..algebra.sextic import _geometry_parts, _parts
 from ..certify.isolate import real_roots
 from ..core.convert import fraction_to_fmpq
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError
 

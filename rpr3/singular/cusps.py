@@ -63,7 +63,8 @@ from flint import acb, arb, ctx
 
 from ..certify.isolate import excludes_zero
 from ..certify.roots import round_ball
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
 from .curve import cayley_form

@@ -45,7 +45,8 @@ from flint import acb, arb, arb_mat, ctx, fmpq, fmpq_mpoly, fmpq_poly
 
 from ..certify.isolate import excludes_zero, real_roots, refine_root
 from ..certify.roots import round_ball
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError
 from .curve import singular_curve

@@ -62,7 +62,8 @@ from flint import acb, arb, arb_mat, ctx, fmpq, fmpq_mpoly, fmpq_poly
 
 from ..certify.isolate import excludes_zero, real_roots, refine_root
 from ..core.convert import qi_to_acb
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import QI, positive_rational
 from ..errors import CertificationError
 from .trig import Powers, TrigPoly

@@ -51,7 +51,8 @@ from typing import Any
 from flint import arb, arb_mat, ctx
 
 from ..core.convert import fmpq_to_fraction, fraction_to_fmpq
-from ..core.geometry import PAPER_GEOMETRY, Geometry, as_geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
 from .paths import LegPath, Piece
