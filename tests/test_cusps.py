@@ -73,7 +73,9 @@ def _gap(a: float, b: object) -> float:
     return abs(d)
 
 
-@pytest.fixture(scope="module", params=sorted(CASES))
+@pytest.fixture(
+    scope="module", params=[pytest.param(n, marks=pytest.mark.slow) if n == "own" else n for n in sorted(CASES)]
+)
 def case(request):
     name = request.param
     geometry, sa, n_cusps, n_shared = CASES[name]
