@@ -72,12 +72,12 @@ DESIGNS: dict[str, tuple[Geometry, tuple[int | Fraction, ...]]] = {
 }
 
 
-#: Every design the package knows by name: the paper's, the literature's and the ones above.
+#: Every design the package knows by name (the paper's, the literature's and the ones above).
 NAMED: dict[str, Geometry] = {**GEOMETRIES, **{name: g for name, (g, _) in DESIGNS.items()}}
 
 
 def as_geometry(value: object) -> Geometry:
-    """The one resolver of a design: a :class:`Geometry`, a name of :data:`NAMED`, a JSON file or its dict.
+    """The one resolver of a design: a :class:`~rpr3.core.geometry.Geometry`, a name of :data:`NAMED`, a file or a dict.
 
     A string is a name when it is one of :data:`NAMED`, else the path of a
     geometry JSON file (:func:`rpr3.core.geometry.load_geometry`).

@@ -74,7 +74,7 @@ class TrigPoly:
     ----------
     terms : mapping ``(j, k) -> QI`` or ``(j, k) -> (re, im)``
         The coefficients; zeros are dropped.  They are kept as pairs of ``fmpq``
-        (:attr:`terms`), so the exact algebra runs in FLINT.
+        (``terms``), so the exact algebra runs in FLINT.
     """
 
     __slots__ = ("_balls", "terms")
