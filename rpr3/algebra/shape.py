@@ -43,6 +43,7 @@ from flint import fmpq, fmpz
 from ..core.geometry import Geometry
 from ..errors import NotInShapePosition
 from .gausspoly import GaussPoly
+from .pair import GaussPair
 from .sextic import SexticParts, exact_sextic_parts, legs_to_fmpq
 
 __all__ = ["NotInShapePosition", "ShapeBasis", "shape_basis", "shape_basis_of", "split_spurious"]
@@ -196,12 +197,11 @@ def _over_d(numerators: list[GaussPoly], D: GaussPoly, E: GaussPoly) -> list[Gau
     # Gaussian-integer arithmetic modulo D: every rational factor below is a
     # unit, so it may be dropped as long as it is divided out at the end.
     ((d0, d1, d2), _), ((r0, r1), k_e) = _integral(D), _integral(E.rem(D))
-    mul = _gi_mul
     # (r0 + r1 t)(x + y t) = N modulo D, with x = r0 d2 - r1 d1, y = -r1 d2, N = r0 x + r1**2 d0.
-    x = _gi_sub(mul(r0, d2), mul(r1, d1))
-    y = _gi_neg(mul(r1, d2))
-    norm = _gi_add(mul(r0, x), mul(mul(r1, r1), d0))
-    if norm == (0, 0):
+    x = r0 * d2 - r1 * d1
+    y = -(r1 * d2)
+    norm = r0 * x + r1 * r1 * d0
+    if norm.re == 0 and norm.im == 0:
         return None
     conj_d = GaussPoly(D.re, -D.im)
     norm_d = D.re * D.re + D.im * D.im
@@ -210,20 +210,21 @@ def _over_d(numerators: list[GaussPoly], D: GaussPoly, E: GaussPoly) -> list[Gau
         G = G.rem(E)
         (g0, g1), k_g = _integral(G.rem(D))
         # d2 (g0 + g1 t)(x + y t) = v0 + v1 t modulo D (d2 t**2 = -d1 t - d0)
-        a, b, h = mul(g0, x), _gi_add(mul(g0, y), mul(g1, x)), mul(g1, y)
-        v0 = _gi_sub(mul(d2, a), mul(h, d0))
-        v1 = _gi_sub(mul(d2, b), mul(h, d1))
+        a, b, h = g0 * x, g0 * y + g1 * x, g1 * y
+        v0, v1 = d2 * a - h * d0, d2 * b - h * d1
         # With g0 + g1 t = k_g G and r0 + r1 t = k_e E modulo D:
         # d2 N k_g G = k_e (v0 + v1 t) E modulo D, so H is a multiple of D
         # and H / D = c G / D modulo E for the Gaussian integer c = d2 N k_g.
-        c = mul(mul(d2, norm), (k_g, 0))
-        H = (G.scale(*c) - E.scale(v0[0] * k_e, v0[1] * k_e) - E.shift(1).scale(v1[0] * k_e, v1[1] * k_e)) * conj_d
-        n = c[0] * c[0] + c[1] * c[1]
-        out.append(GaussPoly(H.re // norm_d, H.im // norm_d).scale(fmpq(c[0], n), fmpq(-c[1], n)))
+        c = d2 * norm * k_g
+        H = (
+            G.scale(c.re, c.im) - E.scale(v0.re * k_e, v0.im * k_e) - E.shift(1).scale(v1.re * k_e, v1.im * k_e)
+        ) * conj_d
+        n = c.re * c.re + c.im * c.im
+        out.append(GaussPoly(H.re // norm_d, H.im // norm_d).scale(fmpq(c.re, n), fmpq(-c.im, n)))
     return out
 
 
-def _integral(f: GaussPoly) -> tuple[list[tuple[fmpz, fmpz]], fmpz]:
+def _integral(f: GaussPoly) -> tuple[list[GaussPair], fmpz]:
     """``(coefficients of k f as Gaussian integers, k)`` for a positive integer ``k``; degree padded to one.
 
     Read off FLINT's numerators and common denominators: no gcd is taken.
@@ -231,7 +232,8 @@ def _integral(f: GaussPoly) -> tuple[list[tuple[fmpz, fmpz]], fmpz]:
     Examples
     --------
     >>> t = GaussPoly.gen()
-    >>> _integral(t.scale(fmpq(1, 2), fmpq(1, 3)) + 1)
+    >>> coeffs, k = _integral(t.scale(fmpq(1, 2), fmpq(1, 3)) + 1)
+    >>> [(c.re, c.im) for c in coeffs], k
     ([(6, 0), (3, 2)], 6)
     """
     dr, di = f.re.denom(), f.im.denom()
@@ -239,23 +241,7 @@ def _integral(f: GaussPoly) -> tuple[list[tuple[fmpz, fmpz]], fmpz]:
     zero = [fmpz(0)] * n
     re = ([c * di for c in f.re.numer().coeffs()] + zero)[:n]
     im = ([c * dr for c in f.im.numer().coeffs()] + zero)[:n]
-    return list(zip(re, im)), dr * di
-
-
-def _gi_mul(x: tuple, y: tuple) -> tuple:
-    return x[0] * y[0] - x[1] * y[1], x[0] * y[1] + x[1] * y[0]
-
-
-def _gi_add(x: tuple, y: tuple) -> tuple:
-    return x[0] + y[0], x[1] + y[1]
-
-
-def _gi_sub(x: tuple, y: tuple) -> tuple:
-    return x[0] - y[0], x[1] - y[1]
-
-
-def _gi_neg(x: tuple) -> tuple:
-    return -x[0], -x[1]
+    return [GaussPair(a, b) for a, b in zip(re, im)], dr * di
 
 
 def shape_basis_of(legs: Sequence[Any], geometry: Geometry) -> ShapeBasis:
