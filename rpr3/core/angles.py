@@ -12,10 +12,12 @@ import cmath
 import math
 from typing import TYPE_CHECKING, SupportsFloat
 
+from flint import arb
+
 if TYPE_CHECKING:  # pragma: no cover
     from flint import acb
 
-__all__ = ["degrees_of", "normalize_degrees", "angle_gap", "circle_alpha"]
+__all__ = ["degrees_of", "normalize_degrees", "angle_gap", "circle_alpha", "degrees_ball", "ball_degrees"]
 
 
 def normalize_degrees(angle: float) -> float:
@@ -54,3 +56,32 @@ def circle_alpha(t: acb) -> float:
     90.0
     """
     return normalize_degrees(-math.degrees(float(t.arg().mid())))
+
+
+def degrees_ball(angle: arb) -> arb:
+    """An angle ball (radians) in degrees, moved into ``(-180, 180]`` by a whole number of turns (exactly).
+
+    Examples
+    --------
+    >>> degrees_ball(7 * arb.pi() / 2).contains(-90)
+    True
+    """
+    deg = angle * 180 / arb.pi()
+    turns = math.floor((float(deg.mid()) + 180.0) / 360.0)
+    deg = deg - 360 * turns
+    if deg.upper() <= -180:  # the midpoint sat at the seam: move into the half-open range
+        deg += 360
+    return deg
+
+
+def ball_degrees(angle: arb) -> float:
+    """The midpoint of :func:`degrees_ball` as a float in the convention of :func:`normalize_degrees`.
+
+    For display and for reports whose error bound is given separately.
+
+    Examples
+    --------
+    >>> round(ball_degrees(-arb.pi() / 2), 9), ball_degrees(arb(0))
+    (-90.0, 0.0)
+    """
+    return normalize_degrees(float(degrees_ball(angle).mid()))

@@ -63,6 +63,7 @@ from flint import acb, arb, ctx
 
 from ..certify.isolate import excludes_zero
 from ..certify.roots import round_ball
+from ..core.angles import degrees_ball, normalize_degrees
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
@@ -72,7 +73,6 @@ from .pose import (
     PoseSystem,
     TorusRoot,
     alpha_roots,
-    degrees_ball,
     krawczyk,
     newton,
     pose_system,
@@ -328,8 +328,8 @@ def _cusp(system: PoseSystem, root: TorusRoot) -> Cusp | None:
         system.sa,
         b,
         c,
-        _normal(alpha),
-        _normal(theta),
+        normalize_degrees(alpha),
+        normalize_degrees(theta),
         3,
         math.nextafter(radius, math.inf),
         fine.theta,
@@ -367,7 +367,13 @@ def _shared(system: PoseSystem, root: TorusRoot) -> SharedOrientation | None:
     radius = max(e for _, e in values)
     (b, _), (c, _), (alpha, _), (theta, _), (theta2, _) = values
     return SharedOrientation(
-        system.sa, b, c, _normal(alpha), _normal(theta), _normal(theta2), math.nextafter(radius, math.inf)
+        system.sa,
+        b,
+        c,
+        normalize_degrees(alpha),
+        normalize_degrees(theta),
+        normalize_degrees(theta2),
+        math.nextafter(radius, math.inf),
     )
 
 
@@ -382,7 +388,3 @@ def _contains_mod_2pi(box: arb, angle: arb) -> bool:
     two_pi = 2 * arb.pi()
     turns = round((float(box.mid()) - float(angle.mid())) / float(two_pi.mid()))
     return bool(box.contains(angle + turns * two_pi))
-
-
-def _normal(angle: float) -> float:
-    return 180.0 if angle == -180.0 else angle + 0.0

@@ -45,6 +45,7 @@ from flint import acb, arb, arb_mat, ctx, fmpq, fmpq_mpoly, fmpq_poly
 
 from ..certify.isolate import excludes_zero, real_roots, refine_root
 from ..certify.roots import round_ball
+from ..core.angles import ball_degrees
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
@@ -221,8 +222,10 @@ def _krawczyk(f: Any, jac: Any, mid: list[arb], radius: float) -> list[arb] | No
         return None
     y = arb_mat([[y[i, j].mid() for j in range(n)] for i in range(n)])
     e = arb_mat([[int(i == j) for j in range(n)] for i in range(n)]) - y * arb_mat(jac(box))
-    k = arb_mat([[m] for m in mid]) - y * arb_mat([[v] for v in f(mid)]) + e * arb_mat(
-        [[b - m] for b, m in zip(box, mid)]
+    k = (
+        arb_mat([[m] for m in mid])
+        - y * arb_mat([[v] for v in f(mid)])
+        + e * arb_mat([[b - m] for b, m in zip(box, mid)])
     )
     inside = all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(n))
     return box if inside else None
@@ -357,13 +360,9 @@ def _same_posture(p: Sequence[arb], q: Sequence[arb]) -> bool:
 
 
 def _node(system: PoseSystem, ub: arb, uc: arb, kind: str, postures: Sequence[Sequence[arb]]) -> Node:
-    from .pose import degrees_ball
-
     sb, sc = ub.sqrt(), uc.sqrt()
     values = [(round_ball(v), float((v - (round_ball(v) or float(v.mid()))).abs_upper())) for v in (sb, sc)]
-    reported = tuple(
-        (float(degrees_ball(p[1]).mid()) + 0.0, float(degrees_ball(p[0]).mid()) + 0.0) for p in postures
-    )
+    reported = tuple((ball_degrees(p[1]), ball_degrees(p[0])) for p in postures)
     (b, eb), (c, ec) = values
     return Node(
         system.sa,
@@ -373,4 +372,3 @@ def _node(system: PoseSystem, ub: arb, uc: arb, kind: str, postures: Sequence[Se
         reported,
         math.nextafter(max(eb, ec), math.inf),
     )
-

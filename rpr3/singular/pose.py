@@ -78,7 +78,6 @@ __all__ = [
     "krawczyk",
     "newton",
     "angle_ball",
-    "degrees_ball",
     "PRECISIONS",
     "joints",
     "SquareSystem",
@@ -193,16 +192,6 @@ def angle_ball(chart_sign: int, t: arb) -> arb:
     """``theta_0 + 2 atan(t)``: the angle behind a chart value (``theta_0 = 0`` or ``pi`` for ``chart_sign`` 1, -1)."""
     base = 2 * t.atan()
     return base if chart_sign == 1 else base + arb.pi()
-
-
-def degrees_ball(angle: arb) -> arb:
-    """An angle ball in degrees, reduced into ``(-180, 180]`` by a whole number of turns (exactly)."""
-    deg = angle * 180 / arb.pi()
-    turns = math.floor((float(deg.mid()) + 180.0) / 360.0)
-    deg = deg - 360 * turns
-    if deg.upper() <= -180:  # the midpoint sat at the seam: move into the half-open range
-        deg += 360
-    return deg
 
 
 # --- Newton and Krawczyk --------------------------------------------------------------

@@ -50,13 +50,14 @@ from typing import Any
 
 from flint import arb, arb_mat, ctx
 
+from ..core.angles import ball_degrees
 from ..core.convert import fmpq_to_fraction, fraction_to_fmpq
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
 from .paths import LegPath, Piece
-from .pose import PoseSystem, degrees_ball, pose_system
+from .pose import PoseSystem, pose_system
 from .trig import Powers
 
 __all__ = ["Meeting", "CarriedPosture", "Track", "track_path", "track_loop", "MAX_SAMPLES"]
@@ -315,7 +316,7 @@ class _Carrier:
     def _record(self, out: CarriedPosture, s: float, x: Sequence[arb]) -> None:
         for j, p in enumerate(self.samples):
             if p == s:
-                out.samples[j] = (_degrees(x[1]), _degrees(x[0]))
+                out.samples[j] = (ball_degrees(x[1]), ball_degrees(x[0]))
 
     def _step(
         self, piece: Piece, x: list[arb], box: list[arb], lam: float, nxt: float, out: CarriedPosture
@@ -359,7 +360,9 @@ class _Carrier:
             )
         theta, alpha, where = fold
         b, c = piece.legs(where)
-        return Meeting(k + float(where.mid()), float(b.mid()), float(c.mid()), _degrees(theta), _degrees(alpha)), fold
+        return Meeting(
+            k + float(where.mid()), float(b.mid()), float(c.mid()), ball_degrees(theta), ball_degrees(alpha)
+        ), fold
 
 
 def _fold_point(system: PoseSystem, piece: Piece, x: list[arb], lam: float) -> tuple[arb, arb, arb] | None:
@@ -399,18 +402,16 @@ def _fold_point(system: PoseSystem, piece: Piece, x: list[arb], lam: float) -> t
             y = _mid(_mid(jac(m)).inv())
         except ZeroDivisionError:
             return None
-        k = arb_mat([[w] for w in m]) - y * arb_mat([[w] for w in f(m)]) + (
-            arb_mat([[int(i == j) for j in range(3)] for i in range(3)]) - y * jac(box)
-        ) * arb_mat([[b - w] for b, w in zip(box, m)])
+        k = (
+            arb_mat([[w] for w in m])
+            - y * arb_mat([[w] for w in f(m)])
+            + (arb_mat([[int(i == j) for j in range(3)] for i in range(3)]) - y * jac(box))
+            * arb_mat([[b - w] for b, w in zip(box, m)])
+        )
         if all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(3)):
             tight = 2.0 ** (-ctx.prec // 3)  # the Newton point is far closer to the fold than the proven box
             return arb(m[0], tight), arb(m[1], tight), arb(m[2], tight)
     return None
-
-
-def _degrees(angle: arb) -> float:
-    value = float(degrees_ball(angle).mid())
-    return 180.0 if value == -180.0 else value + 0.0
 
 
 # --- the public entry points ---------------------------------------------------------------------
@@ -502,7 +503,7 @@ def track_path(
         _pair_meetings(carried)
     if progress:
         progress(1.0)
-    start_postures = [(_degrees(x[1]), _degrees(x[0])) for x, _ in starts]
+    start_postures = [(ball_degrees(x[1]), ball_degrees(x[0])) for x, _ in starts]
     return Track(a, g, path, points, [path.point(s) for s in points], start_postures, carried)
 
 
