@@ -239,9 +239,9 @@ def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samp
     for cusp in cusps(connection.legs[0], geometry=connection.geometry):
         if lo_b <= cusp.sb <= hi_b and lo_c <= cusp.sc <= hi_c:
             left.plot([cusp.sb], [cusp.sc], marker="*", markersize=12, color="red", markeredgecolor="white")
+    left.set_aspect("equal", adjustable="box")
     left.set_xlim(lo_b, hi_b)
     left.set_ylim(lo_c, hi_c)
-    left.set_aspect("equal", adjustable="datalim")
     left.set_xlabel(r"$s_b$", fontsize=_FONT)
     left.set_ylabel(r"$s_c$", fontsize=_FONT)
     left.tick_params(labelsize=_TICKS)
