@@ -1,225 +1,707 @@
-"""Design sweeps on Dask: one exact feature per design of a family, in parallel.
+"""Design sweeps: features of every design of a family, in chunks, serially or on Dask, into a dataset.
 
-The family moves the platform joint ``c`` of a base design over a ``K x K``
-grid of a rectangle of the complex plane (rational grid points, so every
-design is exact).  Per design the sweep records, at a fixed ``s_a``:
+A sweep is a :class:`SweepSpec`: a :class:`~rpr3.numeric.family.Family` of
+designs, a :class:`LegGrid` (a fixed ``s_a`` and an ``n x n`` grid of exact
+rational legs ``(s_b, s_c)``), the features to compute and the chunk size.
+Per design, each feature named adds its columns (:data:`FEATURES`):
 
-* ``six_share``: the share of an ``n x n`` grid of legs ``(s_b, s_c)`` with
-  six real assembly modes, from :func:`rpr3.numeric.batch.count_batch`
-  (exact counts; flagged rows re-solved exactly);
-* ``max_modes``: the largest count on that grid;
-* ``cusps`` (only with ``with_cusps=True``, ~10 s a design): the number of
-  cusps, :func:`rpr3.singular.cusps.cusps`, or -1 when a candidate stayed
-  undecided.
+* ``shares``: ``legs_0`` ... ``legs_6`` and ``legs_continuum``, how many legs
+  of the grid have that many real postures (exact counts:
+  :func:`rpr3.numeric.batch.count_batch_resolved`, every row the kernel
+  flags decided by :func:`rpr3.certify.counting.exact_count` at its rational
+  legs), and ``share_0``, ``share_2``, ``share_4``, ``share_6`` (those counts
+  over ``n**2``);
+* ``max_modes``: the largest count on the grid (exact);
+* ``cusps``: the number of true cusps at ``s_a``
+  (:func:`rpr3.singular.cusps.cusps`, proven; null when a candidate stayed
+  undecided);
+* ``shared_orientations``: the number of points at ``s_a`` where a fold
+  posture and a regular one share an orientation
+  (``rpr3.singular.cusps.shared_orientations``);
+* ``nodes``: ``crunodes``, ``acnodes`` and ``nodes``, the real nodes of the
+  singular curve at ``s_a`` (``SingularCurve.nodes``);
+* ``curve_length``: ``curve_length_lo`` and ``curve_length_hi``, a certified
+  enclosure of the singular curve's length in the leg window
+  (``SingularCurve.length``).
 
-:func:`run_sweep` starts a ``dask.distributed.LocalCluster`` with ``workers``
-processes (one thread each) unless ``scheduler`` names a running one;
-``workers=0`` computes serially in this process (the reference the tests
-compare with).  Tasks are submitted with ``retries`` so a crashed worker's
-design is recomputed elsewhere.  A tqdm progress bar goes to standard error,
-only when it is a terminal unless ``progress`` says otherwise.
+A feature whose function the installed :mod:`rpr3.singular` does not provide
+is refused when the sweep is made (:func:`available_features`).  Every row
+also holds the design's index, its parameter values (exact strings) and
+indices, and its six joints (exact strings).
+
+**Chunks.**  Designs ``[k c, (k + 1) c)`` form chunk ``k`` (``c`` the chunk
+size, by default sized from :data:`FEATURES`' cost estimates to run for about
+:data:`CHUNK_SECONDS` seconds, and at most an eighth of the family).  A chunk
+is one task: a worker imports the compiled kernel once and keeps it for every
+chunk it is given.  :func:`sweep` runs the chunks serially (``workers=0``), on
+a ``dask.distributed.LocalCluster`` of ``workers`` processes, or on a running
+scheduler (``scheduler``); the results are written chunk by chunk into a
+Parquet dataset (:mod:`rpr3.numeric.dataset`) as they come, so an interrupted
+sweep resumed with ``resume=True`` computes only the missing chunks, and the
+dataset is the same as an uninterrupted run's.  The chunking depends on the
+sweep only, never on the workers.
+
+Examples
+--------
+>>> from rpr3.numeric.family import platform_c_family
+>>> spec = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 2), LegGrid(15, (14, 18), (15, 19), 3))
+>>> table = sweep(spec)
+>>> len(table), table.columns["c"][0], table.columns["max_modes"]
+(4, '12 + 15*I', [6, 6, 6, 6])
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import json
+import math
+import os
 import sys
-from collections.abc import Sequence
+import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TypeAlias
+from typing import Any
 
 import numpy as np
 
-from ..core.geometry import Geometry
-from .batch import count_batch
+from .._version import __version__
+from ..core.numbers import positive_rational
+from ..errors import CertificationError, InputError, Rpr3Error
+from .dataset import Dataset, arrow_table
+from .family import JOINTS, Family, platform_c_family
 
-__all__ = ["SweepResult", "design_grid", "design_feature", "run_sweep"]
+__all__ = [
+    "FEATURES",
+    "DEFAULT_FEATURES",
+    "CHUNK_SECONDS",
+    "MAX_LEGS",
+    "Feature",
+    "LegGrid",
+    "SweepSpec",
+    "SweepTable",
+    "SweepAborted",
+    "available_features",
+    "compute_chunk",
+    "sweep",
+    "SweepResult",
+    "run_sweep",
+]
 
-FIELDS = ("i", "j", "c_re", "c_im", "six_share", "max_modes", "cusps")
+#: The leg grid has at most this many points per axis (``n**2`` triples a design, 24 bytes each).
+MAX_LEGS = 1000
+#: A chunk is sized to run for about this long (seconds, from the cost estimates).
+CHUNK_SECONDS = 10.0
 
-#: A row value: ``i, j, max_modes`` ints, ``c_re, c_im`` rational strings,
-#: ``six_share`` a float, ``cusps`` an int or "" (not computed).
-Cell: TypeAlias = "int | float | str"
+
+class SweepAborted(Rpr3Error):
+    """The cluster failed (workers or scheduler lost); the chunks already written are kept."""
+
+
+@dataclass(frozen=True)
+class Feature:
+    """A per-design feature: its columns (name -> type) and a rough cost (seconds a design)."""
+
+    columns: Mapping[str, str]
+    cost: Callable[[int], float]
+    #: ``(module, attribute)`` of the :mod:`rpr3.singular` function it needs, if any.
+    needs: tuple[str, str] | None = None
+
+
+_SHARE_COLUMNS = {f"legs_{k}": "int" for k in range(7)} | {"legs_continuum": "int"}
+#: Every feature, by the name the command line uses.
+FEATURES: dict[str, Feature] = {
+    "shares": Feature(_SHARE_COLUMNS | {f"share_{k}": "float" for k in (0, 2, 4, 6)}, lambda n: 0.01 + 3e-6 * n * n),
+    "max_modes": Feature({"max_modes": "int"}, lambda n: 0.01 + 3e-6 * n * n),
+    "cusps": Feature({"cusps": "int"}, lambda n: 12.0, ("rpr3.singular.cusps", "cusps")),
+    "shared_orientations": Feature(
+        {"shared_orientations": "int"}, lambda n: 12.0, ("rpr3.singular.cusps", "shared_orientations")
+    ),
+    "nodes": Feature(
+        {"crunodes": "int", "acnodes": "int", "nodes": "int"}, lambda n: 5.0, ("rpr3.singular.curve", "SingularCurve.nodes")
+    ),
+    "curve_length": Feature(
+        {"curve_length_lo": "float", "curve_length_hi": "float"},
+        lambda n: 5.0,
+        ("rpr3.singular.curve", "SingularCurve.length"),
+    ),
+}
+#: The features of a sweep that names none.
+DEFAULT_FEATURES = ("shares", "max_modes")
+
+
+def available_features() -> tuple[str, ...]:
+    """The features whose functions the installed package provides.
+
+    Examples
+    --------
+    >>> {"shares", "max_modes", "cusps"} <= set(available_features())
+    True
+    """
+    import importlib
+
+    out = []
+    for name, feature in FEATURES.items():
+        if feature.needs is not None:
+            module, attribute = feature.needs
+            target: Any = importlib.import_module(module)
+            for part in attribute.split("."):
+                target = getattr(target, part, None)
+            if target is None:
+                continue
+        out.append(name)
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class LegGrid:
+    """A fixed ``s_a`` and the ``n x n`` grid of exact legs ``s_b, s_c`` over two ranges, ends included.
+
+    Examples
+    --------
+    >>> grid = LegGrid(15, (14, 18), ("15", "19"), 3)
+    >>> grid.exact()[:2], grid.floats().shape
+    ([(Fraction(15, 1), Fraction(14, 1), Fraction(15, 1)), (Fraction(15, 1), Fraction(16, 1), Fraction(15, 1))], (9, 3))
+    """
+
+    sa: Fraction
+    sb_range: tuple[Fraction, Fraction]
+    sc_range: tuple[Fraction, Fraction]
+    n: int
+
+    def __init__(self, sa: object, sb_range: Sequence[object], sc_range: Sequence[object], n: int) -> None:
+        object.__setattr__(self, "sa", positive_rational(sa, "--sa"))
+        for name, given in (("sb_range", sb_range), ("sc_range", sc_range)):
+            option = "--" + name.replace("_", "-")
+            if len(given) != 2:
+                raise InputError(f"{option} needs two values LO HI")
+            lo, hi = (positive_rational(v, option) for v in given)
+            if not lo < hi:
+                raise InputError(f"{option} must be increasing, got {lo} {hi}")
+            object.__setattr__(self, name, (lo, hi))
+        if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_LEGS:
+            raise InputError(f"--n must be an integer from 2 to {MAX_LEGS}, got {n!r:.40}")
+        object.__setattr__(self, "n", n)
+
+    def _axis(self, lo: Fraction, hi: Fraction) -> list[Fraction]:
+        return [lo + (hi - lo) * Fraction(k, self.n - 1) for k in range(self.n)]
+
+    def exact(self) -> list[tuple[Fraction, Fraction, Fraction]]:
+        """The ``n**2`` triples ``(s_a, s_b, s_c)``, ``s_b`` varying fastest."""
+        sb, sc = self._axis(*self.sb_range), self._axis(*self.sc_range)
+        return [(self.sa, b, c) for c in sc for b in sb]
+
+    def floats(self) -> np.ndarray:
+        """:meth:`exact` rounded to doubles, shape ``(n**2, 3)``."""
+        return np.array([[float(x) for x in row] for row in self.exact()])
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "sa": str(self.sa),
+            "sb_range": [str(x) for x in self.sb_range],
+            "sc_range": [str(x) for x in self.sc_range],
+            "n": self.n,
+        }
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """What a sweep computes: the family, the leg grid, the features, the chunk size.
+
+    ``chunk_size`` ``None`` sizes chunks from the cost estimates (see the
+    module docstring).
+
+    Raises
+    ------
+    InputError
+        For an unknown or unavailable feature, a column name used twice, or a
+        chunk size out of range.
+    """
+
+    family: Family
+    legs: LegGrid
+    features: tuple[str, ...] = DEFAULT_FEATURES
+    chunk_size: int = 0
+
+    def __init__(
+        self, family: Family, legs: LegGrid, features: Sequence[str] = DEFAULT_FEATURES, chunk_size: int | None = None
+    ) -> None:
+        features = tuple(dict.fromkeys(features))
+        unknown = [f for f in features if f not in FEATURES]
+        if unknown or not features:
+            raise InputError(f"--features: unknown feature(s) {', '.join(unknown) or '(none)'}; known: {', '.join(FEATURES)}")
+        missing = [f for f in features if f not in available_features()]
+        if missing:
+            needs = ", ".join(".".join(FEATURES[f].needs or ()) for f in missing)
+            raise InputError(f"--features {', '.join(missing)}: this version of rpr3 has no {needs}")
+        object.__setattr__(self, "family", family)
+        object.__setattr__(self, "legs", legs)
+        object.__setattr__(self, "features", features)
+        if chunk_size is None:
+            seconds = sum(FEATURES[f].cost(legs.n) for f in features)
+            chunk_size = max(1, min(int(CHUNK_SECONDS / seconds), -(-len(family) // 8)))
+        if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or not 1 <= chunk_size <= len(family):
+            raise InputError(f"--chunk-size must be an integer from 1 to {len(family)}, got {chunk_size!r:.40}")
+        object.__setattr__(self, "chunk_size", chunk_size)
+        names = list(self.column_types())
+        if len(set(names)) != len(names):
+            clash = sorted({n for n in names if names.count(n) > 1})
+            raise InputError(f"the parameter name(s) {', '.join(clash)} clash with a column of the sweep")
+
+    @property
+    def chunks(self) -> int:
+        """The number of chunks."""
+        return -(-len(self.family) // self.chunk_size)
+
+    def column_types(self) -> dict[str, str]:
+        """Every column of the table, in order, with its type."""
+        out = {"design": "int"}
+        for name in self.family.names:
+            out[name] = "str"
+        for name in self.family.names:
+            out[f"{name}_index"] = "int"
+        out |= dict.fromkeys(JOINTS, "str")
+        for f in self.features:
+            out |= FEATURES[f].columns
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """The sweep as JSON data (exact strings), stored with its results."""
+        return {
+            "rpr3": __version__,
+            "family": self.family.to_dict(),
+            "legs": self.legs.to_dict(),
+            "features": list(self.features),
+            "chunk_size": self.chunk_size,
+            "designs": len(self.family),
+        }
+
+
+def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> np.ndarray:
+    """Exact counts on the leg grid: the kernel's, and ``exact_count`` at the rational legs where it is unsure."""
+    from ..certify.counting import exact_count
+    from .batch import CONTINUUM, count_batch_resolved
+
+    count, flagged = count_batch_resolved(floats, geometry, workers=1, exact=False)
+    for i in np.flatnonzero(flagged):
+        value = exact_count(exact[i], geometry)
+        count[i] = CONTINUUM if value is None else value
+    return count
+
+
+def _proven(fn: Callable[[], Any]) -> Any:
+    """``fn()``, or ``None`` when its proof stayed undecided (a null in the table)."""
+    try:
+        return fn()
+    except CertificationError:
+        return None
+
+
+def _interval(value: Any) -> tuple[float, float]:
+    """The float ends of an enclosure: a ``flint.arb`` or a pair ``(lo, hi)``."""
+    if hasattr(value, "lower") and hasattr(value, "upper"):
+        return float(value.lower()), float(value.upper())
+    lo, hi = value
+    return float(lo), float(hi)
+
+
+def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> dict[str, Any]:
+    row: dict[str, Any] = {}
+    features = set(spec.features)
+    sa = spec.legs.sa
+    if features & {"shares", "max_modes"}:
+        count = _counts(spec, geometry, exact, floats)
+        if "shares" in features:
+            histogram = np.bincount(count[count >= 0], minlength=7)
+            row |= {f"legs_{k}": int(histogram[k]) for k in range(7)}
+            row["legs_continuum"] = int(np.sum(count < 0))
+            row |= {f"share_{k}": int(histogram[k]) / len(count) for k in (0, 2, 4, 6)}
+        if "max_modes" in features:
+            row["max_modes"] = int(count.max())
+    if "cusps" in features:
+        from ..singular.cusps import cusps
+
+        row["cusps"] = _proven(lambda: len(cusps(sa, geometry=geometry)))
+    if "shared_orientations" in features:
+        from ..singular import cusps as cusp_module
+
+        row["shared_orientations"] = _proven(lambda: len(cusp_module.shared_orientations(sa, geometry=geometry)))
+    if features & {"nodes", "curve_length"}:
+        from ..singular.curve import singular_curve
+
+        curve = singular_curve(sa, geometry=geometry)
+        if "nodes" in features:
+            nodes = _proven(curve.nodes)
+            kinds = [node.kind for node in nodes] if nodes is not None else None
+            row["crunodes"] = None if kinds is None else kinds.count("crunode")
+            row["acnodes"] = None if kinds is None else kinds.count("acnode")
+            row["nodes"] = None if kinds is None else len(kinds)
+        if "curve_length" in features:
+            window = _proven(lambda: _interval(curve.length(spec.legs.sb_range, spec.legs.sc_range)))
+            row["curve_length_lo"], row["curve_length_hi"] = (None, None) if window is None else window
+    return row
+
+
+def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
+    """The rows of chunk ``chunk``, as columns (what one task computes).
+
+    Examples
+    --------
+    >>> from rpr3.numeric.family import platform_c_family
+    >>> spec = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 2), LegGrid(15, (14, 18), (15, 19), 3),
+    ...                  ["max_modes"], chunk_size=3)
+    >>> compute_chunk(spec, 1)["design"], spec.chunks
+    ([3], 2)
+    """
+    exact = spec.legs.exact()
+    floats = spec.legs.floats()
+    columns: dict[str, list] = {name: [] for name in spec.column_types()}
+    start = chunk * spec.chunk_size
+    for design in spec.family.designs(start, start + spec.chunk_size):
+        row: dict[str, Any] = {"design": design.index}
+        row |= {name: str(v) for name, v in zip(spec.family.names, design.values)}
+        row |= {f"{name}_index": k for name, k in zip(spec.family.names, design.indices)}
+        row |= {j: str(getattr(design.geometry, j)) for j in JOINTS}
+        row |= _design_features(spec, design.geometry, exact, floats)
+        for name in columns:
+            columns[name].append(row[name])
+    return columns
+
+
+@dataclass(frozen=True)
+class SweepTable:
+    """A sweep's rows as columns (name -> list, in design order), with the sweep's description."""
+
+    description: dict[str, Any]
+    columns: dict[str, list]
+
+    def __len__(self) -> int:
+        return len(self.columns.get("design", ()))
+
+    def to_csv(self) -> str:
+        """CSV text: a first line ``# rpr3 sweep`` and the description as JSON, then the header and rows."""
+        out = io.StringIO()
+        out.write("# rpr3 sweep " + json.dumps(self.description, sort_keys=True) + "\n")
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(self.columns)
+        writer.writerows(zip(*self.columns.values()))
+        return out.getvalue()
+
+    def to_arrow(self) -> Any:
+        """The table as a ``pyarrow.Table`` (needs pyarrow), the description in its metadata."""
+        from .dataset import require_pyarrow
+
+        require_pyarrow()
+        types = {name: _arrow_kind(values) for name, values in self.columns.items()}
+        return arrow_table(self.columns, types, self.description)
+
+    def grid(self, column: str) -> np.ndarray:
+        """``column`` of a two-parameter family as an array ``[j, i]`` (``i`` the first parameter's index).
+
+        Nulls become NaN.
+        """
+        names = [p for p in self.description["family"]["parameters"]]
+        if len(names) != 2:
+            raise InputError(f"a grid needs a family of two parameters, this one has {len(names)}")
+        rows, cols = (self.columns[f"{n}_index"] for n in names[::-1])
+        out = np.full((max(rows) + 1, max(cols) + 1), np.nan)
+        for j, i, v in zip(rows, cols, self.columns[column]):
+            out[j, i] = np.nan if v is None else float(v)
+        return out
+
+    def axis(self, parameter: str) -> np.ndarray:
+        """The values of ``parameter`` by its index, as floats."""
+        pairs = dict(zip(self.columns[f"{parameter}_index"], self.columns[parameter]))
+        return np.array([float(Fraction(pairs[k])) for k in sorted(pairs)])
+
+
+def _arrow_kind(values: list) -> str:
+    kinds = {type(v) for v in values if v is not None}
+    for kind, name in ((str, "str"), (float, "float"), (bool, "bool")):
+        if kind in kinds:
+            return name
+    return "int"
+
+
+def read_sweep(path: str) -> SweepTable:
+    """The :class:`SweepTable` of a dataset folder written by :func:`sweep`."""
+    from .dataset import read_dataset
+
+    description, columns = read_dataset(path)
+    return SweepTable(description, columns)
+
+
+def _scheduler_error(address: str, timeout: float, err: BaseException) -> InputError:
+    return InputError(f"--scheduler {address!r:.80}: no scheduler answered within {timeout:g} s ({type(err).__name__})")
+
+
+def sweep(
+    spec: SweepSpec,
+    out: str | None = None,
+    *,
+    workers: int = 0,
+    scheduler: str | None = None,
+    resume: bool = False,
+    progress: bool | None = None,
+    retries: int = 2,
+    connect_timeout: float = 10.0,
+    worker_timeout: float = 60.0,
+    argv: Sequence[str] | None = None,
+    on_chunk: Callable[[int], None] | None = None,
+) -> SweepTable:
+    """Run ``spec``; with ``out``, into the Parquet dataset folder ``out`` as chunks finish.
+
+    Parameters
+    ----------
+    workers : int
+        Local worker processes (one thread each) of a ``LocalCluster``; 0
+        computes in this process.  Ignored with ``scheduler``.
+    scheduler : str, optional
+        The address of a running Dask scheduler (``tcp://host:8786``).
+    resume : bool
+        Keep the chunks already in ``out`` and compute only the others.
+    progress : bool, optional
+        A tqdm bar on standard error; by default only when it is a terminal.
+    retries : int
+        Times a chunk whose worker died is tried again elsewhere.
+    connect_timeout, worker_timeout : float
+        Seconds to reach the scheduler; seconds to wait while the cluster has
+        no worker before giving up with :class:`SweepAborted`.
+    argv : sequence of str, optional
+        The command line, logged in the dataset's manifest.
+    on_chunk : callable, optional
+        Called with each chunk number once its rows are stored.
+
+    Returns
+    -------
+    SweepTable
+        Every design's row (read back from ``out`` when given).
+
+    Raises
+    ------
+    SweepAborted
+        When the workers or the scheduler are lost; the chunks already
+        written stay, and ``resume=True`` finishes the sweep.
+    """
+    store = None
+    if out is not None:
+        store = Dataset(out, json.loads(json.dumps(spec.to_dict())), spec.column_types())
+        store.check(resume)
+    client_factory = None
+    if workers or scheduler is not None:
+        client_factory = _client_factory(workers, scheduler, connect_timeout)
+    done = store.open(argv or ["rpr3.numeric.sweep.sweep"]) if store is not None else set()
+    todo = [k for k in range(spec.chunks) if k not in done]
+    parts: dict[int, dict[str, list]] = {}
+
+    def keep(chunk: int, columns: dict[str, list]) -> None:
+        if store is not None:
+            store.write(chunk, columns)
+        else:
+            parts[chunk] = columns
+        bar.update(len(columns["design"]))
+        if on_chunk is not None:
+            on_chunk(chunk)
+
+    from tqdm import tqdm
+
+    show = sys.stderr.isatty() if progress is None else progress
+    designs = sum(min(spec.chunk_size, len(spec.family) - k * spec.chunk_size) for k in todo)
+    bar = tqdm(total=designs, desc="designs", unit="design", file=sys.stderr, disable=not show)
+    try:
+        if client_factory is None:
+            for k in todo:
+                keep(k, compute_chunk(spec, k))
+        else:
+            _on_dask(spec, todo, client_factory, retries, worker_timeout, keep)
+    finally:
+        bar.close()
+    if store is not None:
+        return read_sweep(store.path)
+    names = spec.column_types()
+    columns = {name: [v for k in sorted(parts) for v in parts[k][name]] for name in names}
+    return SweepTable(json.loads(json.dumps(spec.to_dict())), columns)
+
+
+def _client_factory(workers: int, scheduler: str | None, timeout: float) -> Callable[[], Any]:
+    """A function that opens the Dask client (and the local cluster), checked up front."""
+    try:
+        import distributed
+    except ImportError:
+        raise InputError(
+            "--workers and --scheduler need dask.distributed: pip install 'rpr3-gauss[sweep]' (or --workers 0)"
+        ) from None
+    if scheduler is None:
+        limit = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+        if isinstance(workers, bool) or not isinstance(workers, int) or not 0 <= workers <= limit:
+            raise InputError(f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}")
+
+        def local() -> Any:
+            import logging
+
+            cluster = distributed.LocalCluster(
+                n_workers=workers,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                silence_logs=logging.CRITICAL,
+            )
+            client = distributed.Client(cluster)
+            return client, cluster
+
+        return local
+    client = _connect(distributed, scheduler, timeout)
+
+    def remote() -> Any:
+        return client, None
+
+    return remote
+
+
+def _connect(distributed: Any, address: str, timeout: float) -> Any:
+    """A client of the scheduler at ``address``, or :class:`InputError` within ``timeout`` seconds."""
+    import logging
+
+    # The client logs a failed connection at length before raising: the one error line is ours.
+    logger = logging.getLogger("distributed")
+    level = logger.level
+    logger.setLevel(logging.CRITICAL)
+    try:
+        return distributed.Client(address, timeout=timeout, set_as_default=False)
+    except Exception as err:  # a bad address (ValueError, TypeError) or no answer (OSError, TimeoutError)
+        raise _scheduler_error(address, timeout, err) from None
+    finally:
+        logger.setLevel(level)
+
+
+def _on_dask(
+    spec: SweepSpec,
+    todo: list[int],
+    client_factory: Callable[[], Any],
+    retries: int,
+    worker_timeout: float,
+    keep: Callable[[int, dict[str, list]], None],
+) -> None:
+    import distributed
+
+    client, cluster = client_factory()
+    try:
+        futures = {
+            client.submit(compute_chunk, spec, k, retries=retries, pure=False, key=f"rpr3-sweep-chunk-{k}-{os.getpid()}-{time.time_ns()}"): k
+            for k in todo
+        }
+        pending = set(futures)
+        idle_since: float | None = None
+        while pending:
+            try:
+                finished, pending = distributed.wait(pending, timeout=2, return_when="FIRST_COMPLETED")
+            except distributed.TimeoutError:
+                finished = set()
+            except OSError as err:  # the connection closed (CommClosedError is one)
+                raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
+            for future in finished:
+                try:
+                    columns = future.result()
+                except distributed.KilledWorker:
+                    raise SweepAborted(
+                        f"chunk {futures[future]} was on {retries + 1} workers that died; the chunks written are kept"
+                    ) from None
+                except (OSError, distributed.client.FutureCancelledError) as err:
+                    raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
+                keep(futures[future], columns)
+            if finished:
+                idle_since = None
+                continue
+            try:
+                alive = bool(client.nthreads())
+            except OSError as err:
+                raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
+            if alive:
+                idle_since = None
+            elif idle_since is None:
+                idle_since = time.monotonic()
+            elif time.monotonic() - idle_since > worker_timeout:
+                raise SweepAborted(f"the cluster has had no worker for {worker_timeout:g} s")
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 @dataclass(frozen=True)
 class SweepResult:
-    """One row per design, in grid order (``i`` along the real axis, ``j`` along the imaginary one)."""
+    """The table of :func:`run_sweep`: one row per design of the ``k x k`` family of the platform joint ``c``.
 
-    rows: list[dict[str, Cell]]
+    Rows have ``i, j`` (the indices of ``Re c`` and ``Im c``), ``c_re, c_im``
+    (exact strings), ``six_share``, ``max_modes`` and ``cusps`` (``""`` when
+    not computed).
+    """
+
+    rows: list[dict[str, Any]]
     k: int
 
     def to_csv(self) -> str:
-        """The table as CSV text (header ``FIELDS``)."""
+        """The table as CSV text (header ``i,j,c_re,c_im,six_share,max_modes,cusps``)."""
         out = io.StringIO()
-        writer = csv.DictWriter(out, fieldnames=FIELDS, lineterminator="\n")
+        writer = csv.DictWriter(out, fieldnames=list(self.rows[0]), lineterminator="\n")
         writer.writeheader()
-        for row in self.rows:
-            writer.writerow({k: row[k] for k in FIELDS})
+        writer.writerows(self.rows)
         return out.getvalue()
 
     def grid(self, field: str) -> np.ndarray:
-        """``field`` as a ``K x K`` array indexed ``[j, i]`` (rows: imaginary part)."""
+        """``field`` as a ``k x k`` array indexed ``[j, i]`` (rows: imaginary part)."""
         out = np.zeros((self.k, self.k))
         for row in self.rows:
             out[int(row["j"]), int(row["i"])] = float(row[field])
         return out
 
 
-def design_grid(
-    re_range: tuple[object, object], im_range: tuple[object, object], k: int
-) -> list[tuple[int, int, Fraction, Fraction]]:
-    """``(i, j, re, im)`` of the ``k x k`` rational grid over the rectangle, corners included.
-
-    Examples
-    --------
-    >>> [(i, j, str(a), str(b)) for i, j, a, b in design_grid((0, 1), (2, 3), 2)][:2]
-    [(0, 0, '0', '2'), (1, 0, '1', '2')]
-    """
-    if k < 2:
-        raise ValueError("k must be at least 2")
-    lo_r, hi_r, lo_i, hi_i = (Fraction(str(v)) for v in (*re_range, *im_range))
-    return [
-        (i, j, lo_r + (hi_r - lo_r) * i / (k - 1), lo_i + (hi_i - lo_i) * j / (k - 1))
-        for j in range(k)
-        for i in range(k)
-    ]
-
-
-def design_feature(
-    base: Geometry,
-    point: tuple[int, int, Fraction, Fraction],
-    sa: float,
-    sb_range: tuple[float, float],
-    sc_range: tuple[float, float],
-    n: int,
-    with_cusps: bool = False,
-) -> dict[str, Cell]:
-    """The row of one design: ``base`` with its platform joint ``c`` moved to ``point``.
-
-    Examples
-    --------
-    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> row = design_feature(SIX_MODE_GEOMETRY, (0, 0, Fraction(13), Fraction(16)), 15, (14, 18), (15, 19), 3)
-    >>> row["max_modes"] >= 2, 0 <= row["six_share"] <= 1
-    (True, True)
-    """
-    i, j, re, im = point
-    geometry = Geometry(
-        A=base.A,
-        B=base.B,
-        C=base.C,
-        a=base.a,
-        b=base.b,
-        c=f"{re}{'+' if im >= 0 else '-'}{abs(im)}*I",
-    )
-    sb = np.linspace(*sb_range, n)
-    sc = np.linspace(*sc_range, n)
-    B, C = np.meshgrid(sb, sc)
-    legs = np.column_stack([np.full(B.size, float(sa)), B.ravel(), C.ravel()])
-    counts = count_batch(legs, geometry, workers=1)
-    row: dict[str, Cell] = {
-        "i": i,
-        "j": j,
-        "c_re": str(re),
-        "c_im": str(im),
-        "six_share": round(float(np.mean(counts == 6)), 12),
-        "max_modes": int(counts.max()),
-        "cusps": "",
-    }
-    if with_cusps:
-        from ..errors import CertificationError
-        from ..singular.cusps import cusps
-
-        try:
-            row["cusps"] = len(cusps(Fraction(str(sa)), geometry))
-        except CertificationError:
-            row["cusps"] = -1
-    return row
-
-
 def run_sweep(
-    base: Geometry,
+    base: Any,
     re_range: tuple[object, object],
     im_range: tuple[object, object],
     k: int,
     *,
-    sa: float,
-    sb_range: tuple[float, float],
-    sc_range: tuple[float, float],
+    sa: object,
+    sb_range: tuple[object, object],
+    sc_range: tuple[object, object],
     n: int,
     with_cusps: bool = False,
-    workers: int = 2,
+    workers: int = 0,
     scheduler: str | None = None,
     progress: bool | None = None,
-    retries: int = 2,
 ) -> SweepResult:
-    """Compute :func:`design_feature` over the ``k x k`` family, on Dask (see the module docstring).
+    """The shorthand sweep: the platform joint ``c`` of ``base`` over a ``k x k`` grid of a rectangle.
 
     Examples
     --------
     >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> res = run_sweep(SIX_MODE_GEOMETRY, (12, 14), (15, 17), 2, sa=15, sb_range=(14, 18),
-    ...                 sc_range=(15, 19), n=3, workers=0)
+    >>> res = run_sweep(SIX_MODE_GEOMETRY, (12, 14), (15, 17), 2, sa=15, sb_range=(14, 18), sc_range=(15, 19), n=3)
     >>> len(res.rows), res.to_csv().splitlines()[0]
     (4, 'i,j,c_re,c_im,six_share,max_modes,cusps')
     """
-    points = design_grid(re_range, im_range, k)
-    show = sys.stderr.isatty() if progress is None else progress
-    from tqdm import tqdm
-
-    bar = tqdm(total=len(points), desc="designs", file=sys.stderr, disable=not show)
-    args = (sa, (sb_range[0], sb_range[1]), (sc_range[0], sc_range[1]), n, with_cusps)
-    try:
-        if workers == 0 and scheduler is None:
-            rows = []
-            for p in points:
-                rows.append(design_feature(base, p, *args))
-                bar.update()
-            return SweepResult(rows, k)
-        rows = _on_dask(base, points, args, workers, scheduler, retries, bar)
-    finally:
-        bar.close()
-    return SweepResult(sorted(rows, key=lambda r: (r["j"], r["i"])), k)
-
-
-def _on_dask(
-    base: Geometry,
-    points: Sequence[tuple],
-    args: tuple,
-    workers: int,
-    scheduler: str | None,
-    retries: int,
-    bar: object,
-) -> list[dict[str, Cell]]:
-    from dask.distributed import Client, LocalCluster, as_completed
-
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(
-            n_workers=workers,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            silence_logs=40,
+    features = ["shares", "max_modes"] + (["cusps"] if with_cusps else [])
+    spec = SweepSpec(platform_c_family(base, re_range, im_range, k), LegGrid(sa, sb_range, sc_range, n), features)
+    table = sweep(spec, workers=workers, scheduler=scheduler, progress=progress).columns
+    rows = [
+        {
+            "i": i,
+            "j": j,
+            "c_re": re,
+            "c_im": im,
+            "six_share": round(share, 12),
+            "max_modes": modes,
+            "cusps": "" if not with_cusps else (-1 if c is None else c),
+        }
+        for i, j, re, im, share, modes, c in zip(
+            table["re_index"],
+            table["im_index"],
+            table["re"],
+            table["im"],
+            table["share_6"],
+            table["max_modes"],
+            table["cusps"] if with_cusps else [None] * len(table["design"]),
         )
-    try:
-        with Client(cluster if cluster is not None else scheduler) as client:
-            futures = client.map(
-                design_feature,
-                [base] * len(points),
-                points,
-                *[[a] * len(points) for a in args],
-                retries=retries,
-                pure=True,
-            )
-            rows = []
-            for future in as_completed(futures):
-                rows.append(future.result())
-                bar.update()  # type: ignore[attr-defined]
-            return rows
-    finally:
-        if cluster is not None:
-            cluster.close()
+    ]
+    return SweepResult(rows, k)
