@@ -25,7 +25,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from .._version import __version__
-from ..errors import CertificationError, InputError
+from ..errors import CertificationError, InputError, Rpr3Error
 from . import exact, maps, singular, sweep
 from .common import OutputError, Parser, UsageError, clean
 
@@ -87,6 +87,8 @@ def _run(argv: Sequence[str] | None) -> int:
         return _fail(str(err), args.subparser.format_usage(), 2)
     except CertificationError as err:
         return _fail(f"the numeric root step failed: {err}", None, 1)
+    except Rpr3Error as err:  # a run that could not finish (a lost cluster): one line
+        return _fail(str(err), None, 1)
     return 0
 
 
