@@ -1,37 +1,139 @@
-"""Dask design sweeps (rpr3.numeric.sweep) equal the serial computation."""
+"""Design sweeps (rpr3.numeric.sweep): features against an independent computation, chunks, workers."""
 
-import csv
-import io
+from fractions import Fraction
 
+import numpy as np
 import pytest
 
+import rpr3
 from rpr3.core.designs import SIX_MODE_GEOMETRY
-from rpr3.numeric.batch import count_batch
-from rpr3.numeric.sweep import design_grid, run_sweep
+from rpr3.errors import CertificationError, InputError
+from rpr3.numeric.family import family_from_dict, platform_c_family
+from rpr3.numeric.sweep import (
+    FEATURES,
+    LegGrid,
+    SweepSpec,
+    available_features,
+    compute_chunk,
+    run_sweep,
+    sweep,
+)
 
-KW = {"sa": 15, "sb_range": (12.0, 20.0), "sc_range": (12.0, 20.0), "n": 12}
+LEGS = LegGrid(15, (14, 18), ("29/2", "39/2"), 4)
+
+
+def small_family():
+    return platform_c_family("six-mode", (12, 14), (15, 17), 2)
+
+
+def test_counts_agree_with_the_certified_solve():
+    """Every leg of every design, counted by rpr3.solve (the certified single solve), gives the same histogram."""
+    table = sweep(SweepSpec(small_family(), LEGS, ["shares", "max_modes"]))
+    for d, design in enumerate(small_family().designs()):
+        counts = [len(rpr3.solve(list(legs), design.geometry).postures) for legs in LEGS.exact()]
+        for k in range(7):
+            assert table.columns[f"legs_{k}"][d] == counts.count(k)
+        assert table.columns["legs_continuum"][d] == 0
+        assert table.columns["share_6"][d] == counts.count(6) / 16
+        assert table.columns["max_modes"][d] == max(counts)
+        assert table.columns["c"][d] == str(design.geometry.c)
+    assert table.columns["design"] == [0, 1, 2, 3] and table.columns["re"] == ["12", "14", "12", "14"]
+
+
+def test_the_legs_are_exact_rationals():
+    exact = LEGS.exact()
+    assert len(exact) == 16 and exact[1] == (15, Fraction(46, 3), Fraction(29, 2)) and exact[-1] == (15, 18, Fraction(39, 2))
+    assert np.array_equal(LEGS.floats(), [[float(x) for x in row] for row in exact])
+
+
+def test_scaling_a_family_and_its_legs_changes_no_feature():
+    base = {"parameters": {"x": {"values": ["12", "13"]}}, "joints": {"c": {"x": "1"}}}
+    one = family_from_dict({"base": "six-mode", **base})
+    three = family_from_dict({
+        "base": SIX_MODE_GEOMETRY.scaled(3).to_dict(),
+        "parameters": {"x": {"values": ["12", "13"]}},
+        "joints": {"c": {"constant": str(SIX_MODE_GEOMETRY.c * 3), "x": "3"}},
+    })
+    a = sweep(SweepSpec(one, LEGS)).columns
+    b = sweep(SweepSpec(three, LegGrid(45, (42, 54), ("87/2", "117/2"), 4))).columns
+    for name in FEATURES["shares"].columns | FEATURES["max_modes"].columns:
+        assert a[name] == b[name], name
+
+
+def test_chunks_cover_the_family_once_and_depend_on_the_sweep_only():
+    spec = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 3), LEGS, ["max_modes"], chunk_size=4)
+    assert spec.chunks == 3
+    designs = [d for k in range(spec.chunks) for d in compute_chunk(spec, k)["design"]]
+    assert designs == list(range(9))
+    # the default size: about CHUNK_SECONDS of estimated work, at most an eighth of the family
+    auto = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 20), LEGS)
+    assert auto.chunk_size == 50 and auto.chunks == 8
+    slow = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 20), LEGS, ["cusps"])
+    assert slow.chunk_size == 1
+
+
+def test_refusals():
+    with pytest.raises(InputError, match="unknown feature"):
+        SweepSpec(small_family(), LEGS, ["everything"])
+    with pytest.raises(InputError, match="chunk-size"):
+        SweepSpec(small_family(), LEGS, chunk_size=5)
+    clash = family_from_dict({"base": "paper", "parameters": {"cusps": {"values": [1, 2]}}, "joints": {"c": {"cusps": "1"}}})
+    with pytest.raises(InputError, match="clash"):
+        SweepSpec(clash, LEGS, ["cusps"])
+    for bad in ((0, (1, 2), (1, 2), 3), (1, (2, 1), (1, 2), 3), (1, (1, 2), (1, 2), 1), (1, (1, 2), (1, 2), 10**6)):
+        with pytest.raises(InputError):
+            LegGrid(*bad)
+
+
+def test_a_feature_without_its_function_is_refused(monkeypatch):
+    monkeypatch.setitem(FEATURES, "nodes", FEATURES["nodes"].__class__(FEATURES["nodes"].columns, FEATURES["nodes"].cost, ("rpr3.singular.curve", "no_such_function")))
+    assert "nodes" not in available_features()
+    with pytest.raises(InputError, match="has no rpr3.singular.curve.no_such_function"):
+        SweepSpec(small_family(), LEGS, ["nodes"])
+
+
+def test_an_undecided_proof_is_a_null(monkeypatch):
+    import rpr3.singular.cusps
+
+    def undecided(sa, geometry):
+        raise CertificationError("a candidate stayed undecided")
+
+    monkeypatch.setattr(rpr3.singular.cusps, "cusps", undecided)
+    table = sweep(SweepSpec(small_family(), LEGS, ["cusps"]))
+    assert table.columns["cusps"] == [None] * 4
 
 
 @pytest.mark.slow
-def test_two_worker_cluster_equals_serial():
-    serial = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, workers=0, **KW)
-    parallel = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, workers=2, progress=False, **KW)
-    assert serial.to_csv() == parallel.to_csv()
-    rows = list(csv.DictReader(io.StringIO(serial.to_csv())))
-    assert len(rows) == 9 and {r["c_re"] for r in rows} == {"11", "13", "15"}
+def test_cusps_are_the_proven_list():
+    from rpr3.singular.cusps import cusps
+
+    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["13"]}}, "joints": {"c": {"x": "1"}}})
+    table = sweep(SweepSpec(fam, LEGS, ["cusps"]))
+    assert table.columns["cusps"] == [len(cusps(15, geometry=SIX_MODE_GEOMETRY))]
 
 
-def test_the_centre_design_is_the_six_mode_design():
-    # (13, 16) is the six-mode design's own c: its row must agree with a direct count
-    res = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, workers=0, **KW)
+@pytest.mark.slow
+def test_two_local_workers_give_the_serial_table():
+    spec = SweepSpec(platform_c_family("six-mode", (11, 15), (14, 18), 3), LegGrid(15, (12, 20), (12, 20), 12), chunk_size=2)
+    serial = sweep(spec)
+    parallel = sweep(spec, workers=2, progress=False)
+    assert parallel.columns == serial.columns and parallel.to_csv() == serial.to_csv()
+
+
+def test_the_shorthand_table_of_the_platform_joint():
+    # (13, 16) is the six-mode design's own c: its row agrees with a direct count
+    res = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, sa=15, sb_range=(12, 20), sc_range=(12, 20), n=12)
     row = next(r for r in res.rows if r["c_re"] == "13" and r["c_im"] == "16")
-    import numpy as np
-
     B, C = np.meshgrid(np.linspace(12.0, 20.0, 12), np.linspace(12.0, 20.0, 12))
-    counts = count_batch(
-        np.column_stack([np.full(B.size, 15.0), B.ravel(), C.ravel()]), SIX_MODE_GEOMETRY
-    )
-    assert row["six_share"] == round(float(np.mean(counts == 6)), 12) and row["max_modes"] == int(
-        counts.max()
-    )
-    assert len(design_grid((0, 1), (0, 1), 4)) == 16
+    counts = rpr3.count_batch(np.column_stack([np.full(B.size, 15.0), B.ravel(), C.ravel()]), SIX_MODE_GEOMETRY)
+    assert row["six_share"] == round(float(np.mean(counts == 6)), 12) and row["max_modes"] == int(counts.max())
+    assert res.grid("max_modes").shape == (3, 3) and res.to_csv().startswith("i,j,c_re,c_im,six_share,max_modes,cusps\n")
+
+
+def test_the_table_as_csv_and_arrow():
+    table = sweep(SweepSpec(small_family(), LEGS, ["max_modes"]))
+    text = table.to_csv().splitlines()
+    assert text[0].startswith("# rpr3 sweep {") and text[1].split(",")[:3] == ["design", "re", "im"]
+    arrow = table.to_arrow()
+    assert arrow.column("max_modes").to_pylist() == table.columns["max_modes"]
+    assert table.grid("max_modes").shape == (2, 2) and list(table.axis("im")) == [15.0, 17.0]

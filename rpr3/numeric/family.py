@@ -214,8 +214,6 @@ def _real(value: object, where: str) -> Fraction:
 
 
 def _number(value: object, where: str) -> QI:
-    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
-        raise InputError(f'{where}: expected a number or a string such as "3/2", got {type(value).__name__}')
     try:
         return gaussian(value)
     except InputError as err:

@@ -244,7 +244,7 @@ class SweepSpec:
         if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or not 1 <= chunk_size <= len(family):
             raise InputError(f"--chunk-size must be an integer from 1 to {len(family)}, got {chunk_size!r:.40}")
         object.__setattr__(self, "chunk_size", chunk_size)
-        names = list(self.column_types())
+        names = [name for name, _ in self._columns()]
         if len(set(names)) != len(names):
             clash = sorted({n for n in names if names.count(n) > 1})
             raise InputError(f"the parameter name(s) {', '.join(clash)} clash with a column of the sweep")
@@ -254,17 +254,15 @@ class SweepSpec:
         """The number of chunks."""
         return -(-len(self.family) // self.chunk_size)
 
+    def _columns(self) -> list[tuple[str, str]]:
+        names = self.family.names
+        out = [("design", "int"), *((n, "str") for n in names), *((f"{n}_index", "int") for n in names)]
+        out += [(j, "str") for j in JOINTS]
+        return out + [column for f in self.features for column in FEATURES[f].columns.items()]
+
     def column_types(self) -> dict[str, str]:
         """Every column of the table, in order, with its type."""
-        out = {"design": "int"}
-        for name in self.family.names:
-            out[name] = "str"
-        for name in self.family.names:
-            out[f"{name}_index"] = "int"
-        out |= dict.fromkeys(JOINTS, "str")
-        for f in self.features:
-            out |= FEATURES[f].columns
-        return out
+        return dict(self._columns())
 
     def to_dict(self) -> dict[str, Any]:
         """The sweep as JSON data (exact strings), stored with its results."""

@@ -12,7 +12,7 @@ Examples
 >>> schema("solve")["properties"]["schema_version"]["const"] == SCHEMA_VERSION
 True
 >>> sorted(COMMANDS)
-['basis', 'count', 'map', 'solve']
+['basis', 'count', 'map', 'solve', 'sweep']
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ __all__ = ["SCHEMA_VERSION", "COMMANDS", "schema"]
 #: The version of the JSON output of every command (the ``"schema_version"`` field).
 SCHEMA_VERSION = 1
 #: The subcommands with a ``--json`` output, each with a schema.
-COMMANDS = ("solve", "basis", "count", "map")
+COMMANDS = ("solve", "basis", "count", "map", "sweep")
 
 
 @cache
@@ -52,7 +52,7 @@ def schema(command: str) -> dict[str, Any]:
     >>> schema("help")
     Traceback (most recent call last):
         ...
-    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map
+    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, sweep
     """
     if command not in COMMANDS:
         raise InputError(f"no JSON schema for {command!r:.40}; known: {', '.join(COMMANDS)}")
