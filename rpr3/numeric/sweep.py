@@ -566,7 +566,7 @@ def _connect(distributed: Any, address: str, timeout: float) -> Any:
     level = logger.level
     logger.setLevel(logging.CRITICAL)
     try:
-        return distributed.Client(address, timeout=timeout, set_as_default=False)
+        return distributed.Client(address, timeout=timeout)
     except Exception as err:  # a bad address (ValueError, TypeError) or no answer (OSError, TimeoutError)
         raise _scheduler_error(address, timeout, err) from None
     finally:
