@@ -137,3 +137,44 @@ def test_the_table_as_csv_and_arrow():
     arrow = table.to_arrow()
     assert arrow.column("max_modes").to_pylist() == table.columns["max_modes"]
     assert table.grid("max_modes").shape == (2, 2) and list(table.axis("im")) == [15.0, 17.0]
+
+
+def test_mode_change_tries_every_other_posture(monkeypatch):
+    """The feature's plumbing, with connect replaced by a recorder: found when some other posture is reached."""
+    import sys
+    import types
+
+    calls = []
+
+    def connect(legs, *, start, end, geometry):
+        calls.append((start, end))
+        return types.SimpleNamespace(found=end == 3)
+
+    monkeypatch.setitem(sys.modules, "rpr3.singular.connect", types.SimpleNamespace(connect=connect))
+    import rpr3.singular
+
+    monkeypatch.setattr(rpr3.singular, "connect", sys.modules["rpr3.singular.connect"], raising=False)
+    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["13"]}}, "joints": {"c": {"x": "1"}}})
+    with pytest.raises(InputError, match="needs a start"):
+        SweepSpec(fam, LEGS, ["mode_change"])
+    table = sweep(SweepSpec(fam, LEGS, ["mode_change"], start=((15, 16, 17), 1)))
+    assert table.columns["mode_change_found"] == [True] and calls == [(1, 0), (1, 2), (1, 3)]
+    calls.clear()
+    table = sweep(SweepSpec(fam, LEGS, ["mode_change"], start=((15, 16, 17), 5)))
+    assert table.columns["mode_change_found"] == [True] and calls == [(5, 0), (5, 1), (5, 2), (5, 3)]
+    calls.clear()
+    table = sweep(SweepSpec(fam, LEGS, ["mode_change"], start=((15, 30, 30), 3)))  # two real postures only
+    assert table.columns["mode_change_found"] == [None] and calls == []
+    assert SweepSpec(fam, LEGS, ["mode_change"], start=((15, 16, 17), 5)).to_dict()["start"] == {"legs": ["15", "16", "17"], "posture": 5}
+
+
+@pytest.mark.slow
+@pytest.mark.skipif("mode_change" not in available_features(), reason="rpr3.singular.connect is not in this version")
+def test_mode_change_finds_the_connection_of_the_general_design():
+    from rpr3.singular.connect import connect
+
+    fam = family_from_dict({"base": "general", "parameters": {"x": {"values": ["1"]}}, "joints": {"c": {"constant": "0", "x": "1+2*I"}}})
+    table = sweep(SweepSpec(fam, LegGrid(3, (7, 8), (7, 8), 2), ["mode_change"], start=((3, "7.1", "8.0"), 1)))
+    from rpr3.core.designs import GENERAL_GEOMETRY
+
+    assert table.columns["mode_change_found"] == [connect((3, "7.1", "8.0"), start=1, end=3, geometry=GENERAL_GEOMETRY).found]

@@ -110,7 +110,12 @@ def _sweep(args: argparse.Namespace) -> None:
     if args.cusps:
         features.append("cusps")
     chunk = None if args.chunk_size is None else _integer(args.chunk_size, "--chunk-size", 1, len(family))
-    spec = SweepSpec(family, legs, features, chunk)
+    start = None
+    if args.start_legs is not None or args.start_posture is not None:
+        if args.start_legs is None:
+            raise InputError("--start-posture needs --start-legs")
+        start = (args.start_legs, _integer(args.start_posture or "0", "--start-posture", 0, 5))
+    spec = SweepSpec(family, legs, features, chunk, start)
     family.check()
     as_csv = args.out.lower().endswith(".csv")
     if as_csv:
@@ -168,6 +173,7 @@ def _sweep(args: argparse.Namespace) -> None:
                 "family": family.to_dict(),
                 "legs": legs.to_dict(),
                 "features": list(spec.features),
+                "start": spec.to_dict().get("start"),
                 "out": args.out,
                 "format": "csv" if as_csv else "parquet",
                 "designs": len(table),
@@ -222,10 +228,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--features",
         metavar="LIST",
-        help="comma-separated: shares, max_modes, cusps, shared_orientations, nodes, curve_length "
-        "(default: shares,max_modes)",
+        help="comma-separated: shares, max_modes, cusps, shared_orientations, nodes, curve_length, "
+        "mode_change (default: shares,max_modes)",
     )
-    p.add_argument("--cusps", action="store_true", help="add cusps to the features (~10 s a design)")
+    p.add_argument("--cusps", action="store_true", help="add cusps to the features")
+    p.add_argument("--start-legs", nargs=3, metavar=("S_A", "S_B", "S_C"), help="mode_change: the legs it starts from")
+    p.add_argument("--start-posture", metavar="K", help="mode_change: the posture it starts from, as solve lists them (default 0)")
     p.add_argument(
         "--out",
         "--csv",

@@ -22,7 +22,13 @@ Per design, each feature named adds its columns (:data:`FEATURES`):
   singular curve at ``s_a`` (``SingularCurve.nodes``);
 * ``curve_length``: ``curve_length_lo`` and ``curve_length_hi``, a certified
   enclosure of the singular curve's length in the leg window
-  (``SingularCurve.length``).
+  (``SingularCurve.length``);
+* ``mode_change``: ``mode_change_found``, whether a proven non-singular
+  path of legs carries the posture ``start`` of the legs ``start_legs`` (see
+  :class:`SweepSpec`) to another of their postures
+  (``rpr3.singular.connect.connect``, tried for every other posture); false
+  means that none of the paths it tries does, not that none exists; null when
+  the design has no posture ``start`` there or the legs are singular.
 
 A feature whose function the installed :mod:`rpr3.singular` does not provide
 is refused when the sweep is made (:func:`available_features`).  Every row
@@ -67,6 +73,7 @@ from typing import Any
 import numpy as np
 
 from .._version import __version__
+from ..core.geometry import parse_legs
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError, Rpr3Error
 from .dataset import Dataset, arrow_table
@@ -126,6 +133,7 @@ FEATURES: dict[str, Feature] = {
         lambda n: 5.0,
         ("rpr3.singular.curve", "SingularCurve.length"),
     ),
+    "mode_change": Feature({"mode_change_found": "bool"}, lambda n: 20.0, ("rpr3.singular.connect", "connect")),
 }
 #: The features of a sweep that names none.
 DEFAULT_FEATURES = ("shares", "max_modes")
@@ -145,7 +153,10 @@ def available_features() -> tuple[str, ...]:
     for name, feature in FEATURES.items():
         if feature.needs is not None:
             module, attribute = feature.needs
-            target: Any = importlib.import_module(module)
+            try:
+                target: Any = importlib.import_module(module)
+            except ImportError:
+                continue
             for part in attribute.split("."):
                 target = getattr(target, part, None)
             if target is None:
@@ -210,7 +221,9 @@ class SweepSpec:
     """What a sweep computes: the family, the leg grid, the features, the chunk size.
 
     ``chunk_size`` ``None`` sizes chunks from the cost estimates (see the
-    module docstring).
+    module docstring).  ``start`` is ``(legs, posture)``, the start of the
+    ``mode_change`` feature: three leg lengths and a posture index in the
+    order of :func:`rpr3.certify.postures.solve`.
 
     Raises
     ------
@@ -223,9 +236,15 @@ class SweepSpec:
     legs: LegGrid
     features: tuple[str, ...] = DEFAULT_FEATURES
     chunk_size: int = 0
+    start: tuple[tuple[Fraction, Fraction, Fraction], int] | None = None
 
     def __init__(
-        self, family: Family, legs: LegGrid, features: Sequence[str] = DEFAULT_FEATURES, chunk_size: int | None = None
+        self,
+        family: Family,
+        legs: LegGrid,
+        features: Sequence[str] = DEFAULT_FEATURES,
+        chunk_size: int | None = None,
+        start: tuple[Sequence[object], int] | None = None,
     ) -> None:
         features = tuple(dict.fromkeys(features))
         unknown = [f for f in features if f not in FEATURES]
@@ -238,6 +257,13 @@ class SweepSpec:
         object.__setattr__(self, "family", family)
         object.__setattr__(self, "legs", legs)
         object.__setattr__(self, "features", features)
+        if ("mode_change" in features) != (start is not None):
+            raise InputError("the mode_change feature needs a start (legs and posture), and a start needs that feature")
+        if start is not None:
+            posture = start[1]
+            if isinstance(posture, bool) or not isinstance(posture, int) or not 0 <= posture < 6:
+                raise InputError(f"the start posture must be an integer from 0 to 5, got {posture!r:.40}")
+            object.__setattr__(self, "start", (parse_legs(start[0]), posture))
         if chunk_size is None:
             seconds = sum(FEATURES[f].cost(legs.n) for f in features)
             chunk_size = max(1, min(int(CHUNK_SECONDS / seconds), -(-len(family) // 8)))
@@ -273,7 +299,7 @@ class SweepSpec:
             "features": list(self.features),
             "chunk_size": self.chunk_size,
             "designs": len(self.family),
-        }
+        } | ({} if self.start is None else {"start": {"legs": [str(x) for x in self.start[0]], "posture": self.start[1]}})
 
 
 def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> np.ndarray:
@@ -338,7 +364,24 @@ def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.nda
         if "curve_length" in features:
             window = _proven(lambda: _interval(curve.length(spec.legs.sb_range, spec.legs.sc_range)))
             row["curve_length_lo"], row["curve_length_hi"] = (None, None) if window is None else window
+    if "mode_change" in features and spec.start is not None:
+        row["mode_change_found"] = _mode_change(spec.start, geometry)
     return row
+
+
+def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometry: Any) -> bool | None:
+    """Whether ``connect`` finds a path from the start posture to any other; ``None`` if it cannot start."""
+    from ..certify.postures import solve
+    from ..singular.connect import connect
+
+    legs, posture = start
+    count = len(solve(legs, geometry).postures)
+    if posture >= count:
+        return None
+    try:
+        return any(connect(legs, start=posture, end=e, geometry=geometry).found for e in range(count) if e != posture)
+    except (InputError, CertificationError):  # singular start legs, or a proof left undecided
+        return None
 
 
 def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
