@@ -16,7 +16,7 @@ FAMILY = {
     "name": "two joints move",
     "base": "six-mode",
     "parameters": {"s": {"range": ["-1/2", "1/2"], "steps": 3}, "t": {"values": ["0", "2", "7/3"]}},
-    "joints": {"c": {"s": "1", "t": "I"}, "B": {"constant": "16", "s": "-2+I", "t": "1/3"}},
+    "joints": {"c": {"constant": "13+16*I", "s": "1", "t": "I"}, "B": {"constant": "16", "s": "-2+I", "t": "1/3"}},
 }
 
 
@@ -31,7 +31,6 @@ def test_designs_are_the_affine_joints_exactly():
         s, t = s_values[d.index % 3], t_values[d.index // 3]
         assert d.values == (s, t) and d.indices == (d.index % 3, d.index // 3)
         g = d.geometry
-        # c's constant defaults to the base's own c; B's is given
         assert g.c == QI(13, 16) + s + QI(0, 1) * t
         assert g.B == QI(16) + QI(-2, 1) * s + QI(Fraction(1, 3)) * t
         assert (g.A, g.C, g.a, g.b) == (SIX_MODE_GEOMETRY.A, SIX_MODE_GEOMETRY.C, SIX_MODE_GEOMETRY.a, SIX_MODE_GEOMETRY.b)
@@ -55,8 +54,13 @@ def test_a_file_round_trips(tmp_path):
     fam = load_family(str(path))
     assert family_from_dict(json.loads(json.dumps(fam.to_dict()))) == fam
     # a JSON float is read by its decimal text
-    path.write_text(json.dumps({**FAMILY, "parameters": {"s": {"values": [0.1, 0.25]}}, "joints": {"c": {"s": 1}}}))
+    path.write_text(json.dumps({**FAMILY, "parameters": {"s": {"values": [0.1, 0.25]}}, "joints": {"c": {"s": "I"}}}))
     assert load_family(str(path)).parameters[0].values == (Fraction(1, 10), Fraction(1, 4))
+
+
+def test_a_joint_left_out_is_the_base_s_and_a_constant_left_out_is_zero():
+    fam = family_from_dict({"base": "six-mode", "parameters": {"s": {"values": ["5", "6"]}}, "joints": {"b": {"s": "3"}}})
+    assert [d.geometry for d in fam.designs()] == [SIX_MODE_GEOMETRY.__class__(0, 16, "10*I", 0, 15, "13+16*I"), SIX_MODE_GEOMETRY.__class__(0, 16, "10*I", 0, 18, "13+16*I")]
 
 
 def test_an_explicit_base_geometry():
@@ -100,7 +104,7 @@ def test_bad_families_are_refused(change, message):
 
 def test_coinciding_joints_are_named():
     # c = s moves onto a = 0 at s = 0
-    fam = family_from_dict({"base": "six-mode", "parameters": {"s": {"values": [1, 0]}}, "joints": {"c": {"constant": 0, "s": 1}}})
+    fam = family_from_dict({"base": "six-mode", "parameters": {"s": {"values": [1, 0]}}, "joints": {"c": {"s": 1}}})
     fam.design(0)
     with pytest.raises(InputError, match=r"design 1 \(s = 0\): two platform joints coincide"):
         fam.check()
@@ -142,7 +146,7 @@ def test_scaling_the_family_scales_every_design(coefficients, factor):
     (p, q), (r, s) = coefficients
     if (p, q) == (0, 0):
         p = Fraction(1)
-    data = {"base": "six-mode", "parameters": {"u": {"values": [1, 2]}}, "joints": {"c": {"constant": "30+30*I", "u": str(QI(p, q))}, "B": {"u": str(QI(r, s))}}}
+    data = {"base": "six-mode", "parameters": {"u": {"values": [1, 2]}}, "joints": {"c": {"constant": "30+30*I", "u": str(QI(p, q))}, "B": {"constant": "16", "u": str(QI(r, s))}}}
     scaled = {
         "base": SIX_MODE_GEOMETRY.scaled(factor).to_dict(),
         "parameters": data["parameters"],

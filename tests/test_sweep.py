@@ -47,12 +47,12 @@ def test_the_legs_are_exact_rationals():
 
 
 def test_scaling_a_family_and_its_legs_changes_no_feature():
-    base = {"parameters": {"x": {"values": ["12", "13"]}}, "joints": {"c": {"x": "1"}}}
+    base = {"parameters": {"x": {"values": ["12", "13"]}}, "joints": {"c": {"constant": "16*I", "x": "1"}}}
     one = family_from_dict({"base": "six-mode", **base})
     three = family_from_dict({
         "base": SIX_MODE_GEOMETRY.scaled(3).to_dict(),
         "parameters": {"x": {"values": ["12", "13"]}},
-        "joints": {"c": {"constant": str(SIX_MODE_GEOMETRY.c * 3), "x": "3"}},
+        "joints": {"c": {"constant": "48*I", "x": "3"}},
     })
     a = sweep(SweepSpec(one, LEGS)).columns
     b = sweep(SweepSpec(three, LegGrid(45, (42, 54), ("87/2", "117/2"), 4))).columns
@@ -107,7 +107,7 @@ def test_an_undecided_proof_is_a_null(monkeypatch):
 def test_cusps_are_the_proven_list():
     from rpr3.singular.cusps import cusps
 
-    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["13"]}}, "joints": {"c": {"x": "1"}}})
+    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["17"]}}, "joints": {"b": {"constant": "0", "x": "1"}}})
     table = sweep(SweepSpec(fam, LEGS, ["cusps"]))
     assert table.columns["cusps"] == [len(cusps(15, geometry=SIX_MODE_GEOMETRY))]
 
@@ -154,7 +154,7 @@ def test_mode_change_tries_every_other_posture(monkeypatch):
     import rpr3.singular
 
     monkeypatch.setattr(rpr3.singular, "connect", sys.modules["rpr3.singular.connect"], raising=False)
-    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["13"]}}, "joints": {"c": {"x": "1"}}})
+    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["17"]}}, "joints": {"b": {"constant": "0", "x": "1"}}})
     with pytest.raises(InputError, match="needs a start"):
         SweepSpec(fam, LEGS, ["mode_change"])
     table = sweep(SweepSpec(fam, LEGS, ["mode_change"], start=((15, 16, 17), 1)))

@@ -149,7 +149,7 @@ def test_csv_and_figure(capsys, tmp_path):
 
 
 def test_a_family_file(capsys, tmp_path):
-    family = {"base": "six-mode", "parameters": {"t": {"values": ["0", "1/2", "1"]}}, "joints": {"b": {"t": "1"}}}
+    family = {"base": "six-mode", "parameters": {"t": {"values": ["0", "1/2", "1"]}}, "joints": {"b": {"constant": "17", "t": "1"}}}
     path = tmp_path / "family.json"
     path.write_text(json.dumps(family))
     code, out, err = run(capsys, "--family", str(path), *LEGS, "--out", str(tmp_path / "t.csv"), "--workers", "0")

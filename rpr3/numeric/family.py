@@ -23,9 +23,9 @@ joint of the base::
   ends included, or a list of distinct exact ``values``.  Every value is an
   exact rational.
 * ``joints``: for each joint that moves, ``constant + sum(coefficient *
-  parameter)``; ``constant`` defaults to the base's joint, coefficients are
-  Gaussian rationals (``"I"``, ``"3/2-2*I"``), a parameter left out has
-  coefficient 0.  Every parameter must move some joint.
+  parameter)`` (a joint not listed is the base's); the constant and the
+  coefficients are Gaussian rationals (``"I"``, ``"3/2-2*I"``), each 0 when
+  left out.  Every parameter must move some joint.
 
 Numbers are read by the package's grammar (:func:`rpr3.core.numbers.gaussian`);
 JSON numbers are read through their decimal text, so ``0.1`` is ``1/10``.
@@ -301,7 +301,7 @@ def family_from_dict(data: object) -> Family:
     joints: list[tuple[str, QI, tuple[QI, ...]]] = []
     for joint, spec in _object(top["joints"], "joints", JOINTS).items():
         block = _object(spec, f"joint {joint}", ("constant", *names))
-        constant = _number(block["constant"], f"joint {joint}: constant") if "constant" in block else getattr(base, joint)
+        constant = _number(block.get("constant", 0), f"joint {joint}: constant")
         coefficients = tuple(_number(block[n], f"joint {joint}: {n}") if n in block else QI(0) for n in names)
         joints.append((joint, constant, coefficients))
     for k, n in enumerate(names):

@@ -42,8 +42,7 @@ def _plane_figure(
         finite = values[np.isfinite(values)]
         lo, hi = (int(finite.min()), int(finite.max())) if finite.size else (0, 1)
         levels = list(range(lo, hi + 1))
-        cmap = ListedColormap([_viridis((k - lo) / max(1, hi - lo)) for k in levels])
-        cmap.set_bad("white")
+        cmap = ListedColormap([_viridis((k - lo) / max(1, hi - lo)) for k in levels]).with_extremes(bad="white")
         kw = {"cmap": cmap, "norm": BoundaryNorm([k - 0.5 for k in levels] + [hi + 0.5], cmap.N)}
         ticks = levels if len(levels) <= 12 else None
     image = ax.imshow(
