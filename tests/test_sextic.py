@@ -1,6 +1,8 @@
 """The closed-form sextic: an element of the ideal, self-inversive, with the stated coefficients."""
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 import sympy
 from geometry_strategies import geometry_and_legs
@@ -13,6 +15,7 @@ from rpr3.algebra.groebner import reduced_basis
 from rpr3.algebra.selfinversive import self_inversive_factor
 from rpr3.algebra.sextic import (
     LEG_MONOMIALS,
+    _parts,
     congruence_rotation,
     leading_coefficient,
     sextic_parts,
@@ -22,7 +25,7 @@ from rpr3.algebra.sextic import (
 from rpr3.core.designs import GENERAL_GEOMETRY, GENERAL_LEGS
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry
 from rpr3.core.ideal import VARIABLES, position_ideal
-from rpr3.core.numbers import QI
+from rpr3.core.numbers import QI, qi_to_sympy
 
 T = VARIABLES[-1]
 
@@ -57,6 +60,26 @@ def test_tensor_gives_the_numeric_coefficients() -> None:
     mono = np.array([np.prod(u ** np.array(e)) for e in LEG_MONOMIALS])
     exact = [complex(float(a), float(b)) for a, b in sextic_parts(GENERAL_LEGS, GENERAL_GEOMETRY).sextic.coeffs()]
     assert np.allclose(mono @ T6, exact, rtol=1e-12)
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.lists(st.fractions(min_value=-20, max_value=20, max_denominator=7), min_size=4, max_size=4))
+def test_tensor_entries_are_the_exact_coefficients_correctly_rounded(xs) -> None:
+    """Each entry is the coefficient of ``t**k u**m`` of S expanded symbolically (sympy), rounded once."""
+    geometry = Geometry(0, 16, QI(0, 10), 0, QI(xs[0] + 17, xs[1]), QI(xs[2] + 13, abs(xs[3]) + 16))
+    t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
+    p = tuple(qi_to_sympy(z) for z in (geometry.p_ab, geometry.p_ac))
+    d = tuple(qi_to_sympy(z) for z in (geometry.d_ab, geometry.d_ac))
+    conj = sympy.conjugate
+    S = _parts(t, p, d, tuple(conj(z) for z in p), tuple(conj(z) for z in d), ua, ub, uc)[0]
+    T = sextic_tensor(geometry)
+    row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
+    seen = 0
+    for (k, *legs), c in Poly(sympy.expand(S), t, ua, ub, uc).terms():
+        re, im = (Fraction(int(x.p), int(x.q)) for x in c.as_real_imag())
+        assert T[row[tuple(legs)], k] == complex(float(re), float(im))
+        seen += 1
+    assert seen == np.count_nonzero(T)
 
 
 @settings(max_examples=12, deadline=None)

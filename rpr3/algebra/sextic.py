@@ -319,6 +319,15 @@ def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
     True
     """
     import numpy as np  # only the batch route builds the tensor, once per geometry: the solve path stays light
+
+    t0 = congruence_rotation(geometry) if reduced else None
+    if t0 is None:
+        # the exact pieces (python-flint) rounded once each: no symbolic expansion, ~1000x faster
+        out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
+        for m, piece in enumerate(sextic_pieces(geometry)):
+            for k, (a, b) in enumerate(piece.coeffs()):
+                out[m, k] = complex(float(a), float(b))
+        return out
     import sympy
 
     t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
@@ -327,13 +336,11 @@ def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
     d = tuple(qi_to_sympy(z) for z in (g.d_ab, g.d_ac))
     S = _parts(t, p, d, tuple(sympy.conjugate(z) for z in p), tuple(sympy.conjugate(z) for z in d), ua, ub, uc)[0]
     poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
-    t0 = congruence_rotation(geometry) if reduced else None
-    if t0 is not None:
-        root = qi_to_sympy(t0)
-        quotient, remainder = sympy.div(poly, sympy.Poly((t - root) ** 2, t, ua, ub, uc))
-        if not remainder.is_zero:  # cannot happen (see congruence_rotation); never round it away
-            raise ArithmeticError("S is not divisible by (t - t0)**2")
-        poly = quotient * root
+    root = qi_to_sympy(t0)
+    quotient, remainder = sympy.div(poly, sympy.Poly((t - root) ** 2, t, ua, ub, uc))
+    if not remainder.is_zero:  # cannot happen (see congruence_rotation); never round it away
+        raise ArithmeticError("S is not divisible by (t - t0)**2")
+    poly = quotient * root
     out = np.zeros((len(LEG_MONOMIALS), poly.degree(t) + 1), dtype=complex)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
     for (k, *legs), coeff in poly.terms():
