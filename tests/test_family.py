@@ -1,5 +1,6 @@
 """Families of designs (rpr3.numeric.family): exact affine joints, the file grammar, its refusals."""
 
+import itertools
 import json
 from fractions import Fraction
 
@@ -32,7 +33,7 @@ def test_designs_are_the_affine_joints_exactly():
         assert d.values == (s, t) and d.indices == (d.index % 3, d.index // 3)
         g = d.geometry
         assert g.c == QI(13, 16) + s + QI(0, 1) * t
-        assert g.B == QI(16) + QI(-2, 1) * s + QI(Fraction(1, 3)) * t
+        assert QI(16) + QI(-2, 1) * s + QI(Fraction(1, 3)) * t == g.B
         assert (g.A, g.C, g.a, g.b) == (SIX_MODE_GEOMETRY.A, SIX_MODE_GEOMETRY.C, SIX_MODE_GEOMETRY.a, SIX_MODE_GEOMETRY.b)
     assert list(fam.designs(4, 6)) == designs[4:6]
 
@@ -136,7 +137,7 @@ exact = st.fractions(min_value=-20, max_value=20, max_denominator=12)
 def test_a_range_is_equally_spaced_and_exact(lo, width, steps):
     values = Parameter.from_range("x", lo, lo + width, steps).values
     assert values[0] == lo and values[-1] == lo + width and len(values) == steps
-    assert len({b - a for a, b in zip(values, values[1:])}) == 1
+    assert len({b - a for a, b in itertools.pairwise(values)}) == 1
 
 
 @settings(max_examples=40, deadline=None)

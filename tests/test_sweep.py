@@ -88,7 +88,7 @@ def test_refusals():
 def test_a_feature_without_its_function_is_refused(monkeypatch):
     monkeypatch.setitem(FEATURES, "nodes", FEATURES["nodes"].__class__(FEATURES["nodes"].columns, FEATURES["nodes"].cost, ("rpr3.singular.curve", "no_such_function")))
     assert "nodes" not in available_features()
-    with pytest.raises(InputError, match="has no rpr3.singular.curve.no_such_function"):
+    with pytest.raises(InputError, match=r"has no rpr3\.singular\.curve\.no_such_function"):
         SweepSpec(small_family(), LEGS, ["nodes"])
 
 

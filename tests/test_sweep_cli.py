@@ -152,7 +152,7 @@ def test_a_family_file(capsys, tmp_path):
     family = {"base": "six-mode", "parameters": {"t": {"values": ["0", "1/2", "1"]}}, "joints": {"b": {"constant": "17", "t": "1"}}}
     path = tmp_path / "family.json"
     path.write_text(json.dumps(family))
-    code, out, err = run(capsys, "--family", str(path), *LEGS, "--out", str(tmp_path / "t.csv"), "--workers", "0")
+    code, _, err = run(capsys, "--family", str(path), *LEGS, "--out", str(tmp_path / "t.csv"), "--workers", "0")
     assert code == 0, err
     rows = list(csv.DictReader((tmp_path / "t.csv").read_text().splitlines()[1:]))
     assert [r["b"] for r in rows] == ["17", "35/2", "18"] and [r["t"] for r in rows] == ["0", "1/2", "1"]
@@ -224,7 +224,7 @@ def test_losing_every_worker_is_one_line_and_keeps_the_chunks(cluster, tmp_path)
         time.sleep(0.2)
     for p in procs[1:]:
         p.kill()
-    stdout, stderr = proc.communicate(timeout=120)
+    _, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 1, stderr
     assert stderr.count("error:") == 1 and "Traceback" not in stderr
     assert "no worker for 5 s" in stderr and "finish with --resume" in stderr

@@ -158,7 +158,9 @@ def _sweep(args: argparse.Namespace) -> None:
         from ..plot.style import save_svg
         from ..plot.sweep import table_figure
 
-        _write_atomic(args.svg, save_svg(table_figure(table), io.BytesIO()).getvalue())
+        figure = io.BytesIO()
+        save_svg(table_figure(table), figure)
+        _write_atomic(args.svg, figure.getvalue())
     computed = len(chunks_before)
     undecided = {
         name: sum(v is None for v in table.columns[name])
@@ -211,7 +213,10 @@ def _write_atomic(path: str, data: bytes) -> None:
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``sweep`` subcommand."""
-    text = "features of every design of a family (a family file, or the platform joint c over a rectangle), into a Parquet dataset, serially or on Dask"
+    text = (
+        "features of every design of a family (a family file, or the platform joint c over a rectangle), "
+        "into a Parquet dataset, serially or on Dask"
+    )
     p = subparsers.add_parser("sweep", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
     fam = p.add_argument_group("the family (a file, or the shorthand --re --im --k)")
@@ -233,7 +238,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--cusps", action="store_true", help="add cusps to the features")
     p.add_argument("--start-legs", nargs=3, metavar=("S_A", "S_B", "S_C"), help="mode_change: the legs it starts from")
-    p.add_argument("--start-posture", metavar="K", help="mode_change: the posture it starts from, as solve lists them (default 0)")
+    p.add_argument("--start-posture", metavar="K", help="mode_change: the start posture, in solve's order (default 0)")
     p.add_argument(
         "--out",
         "--csv",
@@ -245,7 +250,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--resume", action="store_true", help="keep the chunks already in the dataset OUT")
     p.add_argument("--svg", metavar="F.svg", help="the design-plane figure of a two-parameter family")
     run = p.add_argument_group("where it runs")
-    run.add_argument("--workers", metavar="W", help="local worker processes, 0 (serial) to the machine's cores (default: up to 2)")
+    run.add_argument(
+        "--workers", metavar="W", help="local worker processes, 0 (serial) to the machine's cores (default: up to 2)"
+    )
     run.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (tcp://host:8786) instead")
     run.add_argument("--chunk-size", metavar="C", help="designs per task (default: about 10 s of work)")
     run.add_argument("--connect-timeout", default="10", metavar="S", help="seconds to reach the scheduler (default 10)")

@@ -135,7 +135,8 @@ class Dataset:
         if not resume:
             raise InputError(f"--out {path!r} already holds a sweep: add --resume to finish it, or choose a new folder")
         if manifest["sweep"] != self.description:
-            differ = sorted(k for k in {*manifest["sweep"], *self.description} if manifest["sweep"].get(k) != self.description.get(k))
+            old = manifest["sweep"]
+            differ = sorted(k for k in {*old, *self.description} if old.get(k) != self.description.get(k))
             raise InputError(f"--resume: {path!r} holds a different sweep (it differs in {', '.join(differ)})")
 
     def open(self, argv: Sequence[str]) -> set[int]:

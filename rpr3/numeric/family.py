@@ -107,7 +107,7 @@ class Parameter:
         a, b = (_real(v, f"parameter {name!r}: range") for v in (lo, hi))
         if not a < b:
             raise InputError(f"parameter {name!r}: range must be increasing, got {a} {b}")
-        if isinstance(steps, bool) or not isinstance(steps, int) or not 2 <= steps <= MAX_DESIGNS:
+        if type(steps) is not int or not 2 <= steps <= MAX_DESIGNS:
             raise InputError(f"parameter {name!r}: steps must be an integer from 2 to {MAX_DESIGNS}, got {steps!r:.40}")
         return cls(name, tuple(a + (b - a) * Fraction(k, steps - 1) for k in range(steps)), (a, b, steps))
 
@@ -363,5 +363,8 @@ def platform_c_family(base: str | Geometry, re_range: Sequence[object], im_range
     if k * k > MAX_DESIGNS:
         raise InputError(f"--k {k}: {k * k} designs, more than the {MAX_DESIGNS} allowed")
     geometry, name = (base, None) if isinstance(base, Geometry) else _base(base)
-    parameters = (Parameter.from_range("re", *re_range, k), Parameter.from_range("im", *im_range, k))
+    parameters = (
+        Parameter.from_range("re", re_range[0], re_range[1], k),
+        Parameter.from_range("im", im_range[0], im_range[1], k),
+    )
     return Family(geometry, parameters, (("c", QI(0), (QI(1), QI(0, 1))),), "", name)

@@ -59,9 +59,9 @@ Examples
 from __future__ import annotations
 
 import csv
+import importlib
 import io
 import json
-import math
 import os
 import sys
 import time
@@ -126,7 +126,9 @@ FEATURES: dict[str, Feature] = {
         {"shared_orientations": "int"}, lambda n: 12.0, ("rpr3.singular.cusps", "shared_orientations")
     ),
     "nodes": Feature(
-        {"crunodes": "int", "acnodes": "int", "nodes": "int"}, lambda n: 5.0, ("rpr3.singular.curve", "SingularCurve.nodes")
+        {"crunodes": "int", "acnodes": "int", "nodes": "int"},
+        lambda n: 5.0,
+        ("rpr3.singular.curve", "SingularCurve.nodes"),
     ),
     "curve_length": Feature(
         {"curve_length_lo": "float", "curve_length_hi": "float"},
@@ -147,8 +149,6 @@ def available_features() -> tuple[str, ...]:
     >>> {"shares", "max_modes", "cusps"} <= set(available_features())
     True
     """
-    import importlib
-
     out = []
     for name, feature in FEATURES.items():
         if feature.needs is not None:
@@ -191,7 +191,7 @@ class LegGrid:
             if not lo < hi:
                 raise InputError(f"{option} must be increasing, got {lo} {hi}")
             object.__setattr__(self, name, (lo, hi))
-        if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_LEGS:
+        if type(n) is not int or not 2 <= n <= MAX_LEGS:
             raise InputError(f"--n must be an integer from 2 to {MAX_LEGS}, got {n!r:.40}")
         object.__setattr__(self, "n", n)
 
@@ -249,7 +249,8 @@ class SweepSpec:
         features = tuple(dict.fromkeys(features))
         unknown = [f for f in features if f not in FEATURES]
         if unknown or not features:
-            raise InputError(f"--features: unknown feature(s) {', '.join(unknown) or '(none)'}; known: {', '.join(FEATURES)}")
+            named = ", ".join(unknown) or "(none)"
+            raise InputError(f"--features: unknown feature(s) {named}; known: {', '.join(FEATURES)}")
         missing = [f for f in features if f not in available_features()]
         if missing:
             needs = ", ".join(".".join(FEATURES[f].needs or ()) for f in missing)
@@ -261,13 +262,13 @@ class SweepSpec:
             raise InputError("the mode_change feature needs a start (legs and posture), and a start needs that feature")
         if start is not None:
             posture = start[1]
-            if isinstance(posture, bool) or not isinstance(posture, int) or not 0 <= posture < 6:
+            if type(posture) is not int or not 0 <= posture < 6:
                 raise InputError(f"the start posture must be an integer from 0 to 5, got {posture!r:.40}")
             object.__setattr__(self, "start", (parse_legs(start[0]), posture))
         if chunk_size is None:
             seconds = sum(FEATURES[f].cost(legs.n) for f in features)
             chunk_size = max(1, min(int(CHUNK_SECONDS / seconds), -(-len(family) // 8)))
-        if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or not 1 <= chunk_size <= len(family):
+        if type(chunk_size) is not int or not 1 <= chunk_size <= len(family):
             raise InputError(f"--chunk-size must be an integer from 1 to {len(family)}, got {chunk_size!r:.40}")
         object.__setattr__(self, "chunk_size", chunk_size)
         names = [name for name, _ in self._columns()]
@@ -290,6 +291,11 @@ class SweepSpec:
         """Every column of the table, in order, with its type."""
         return dict(self._columns())
 
+    def _start_dict(self) -> dict[str, Any]:
+        if self.start is None:
+            return {}
+        return {"start": {"legs": [str(x) for x in self.start[0]], "posture": self.start[1]}}
+
     def to_dict(self) -> dict[str, Any]:
         """The sweep as JSON data (exact strings), stored with its results."""
         return {
@@ -299,7 +305,7 @@ class SweepSpec:
             "features": list(self.features),
             "chunk_size": self.chunk_size,
             "designs": len(self.family),
-        } | ({} if self.start is None else {"start": {"legs": [str(x) for x in self.start[0]], "posture": self.start[1]}})
+        } | self._start_dict()
 
 
 def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> np.ndarray:
@@ -348,13 +354,12 @@ def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.nda
 
         row["cusps"] = _proven(lambda: len(cusps(sa, geometry=geometry)))
     if "shared_orientations" in features:
-        from ..singular import cusps as cusp_module
-
+        cusp_module = importlib.import_module("rpr3.singular.cusps")
         row["shared_orientations"] = _proven(lambda: len(cusp_module.shared_orientations(sa, geometry=geometry)))
     if features & {"nodes", "curve_length"}:
         from ..singular.curve import singular_curve
 
-        curve = singular_curve(sa, geometry=geometry)
+        curve: Any = singular_curve(sa, geometry=geometry)
         if "nodes" in features:
             nodes = _proven(curve.nodes)
             kinds = [node.kind for node in nodes] if nodes is not None else None
@@ -372,8 +377,8 @@ def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.nda
 def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometry: Any) -> bool | None:
     """Whether ``connect`` finds a path from the start posture to any other; ``None`` if it cannot start."""
     from ..certify.postures import solve
-    from ..singular.connect import connect
 
+    connect = importlib.import_module("rpr3.singular.connect").connect
     legs, posture = start
     count = len(solve(legs, geometry).postures)
     if posture >= count:
@@ -442,7 +447,7 @@ class SweepTable:
 
         Nulls become NaN.
         """
-        names = [p for p in self.description["family"]["parameters"]]
+        names = list(self.description["family"]["parameters"])
         if len(names) != 2:
             raise InputError(f"a grid needs a family of two parameters, this one has {len(names)}")
         rows, cols = (self.columns[f"{n}_index"] for n in names[::-1])
@@ -575,8 +580,10 @@ def _client_factory(workers: int, scheduler: str | None, timeout: float) -> Call
         ) from None
     if scheduler is None:
         limit = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-        if isinstance(workers, bool) or not isinstance(workers, int) or not 0 <= workers <= limit:
-            raise InputError(f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}")
+        if type(workers) is not int or not 0 <= workers <= limit:
+            raise InputError(
+                f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}"
+            )
 
         def local() -> Any:
             import logging
@@ -628,8 +635,9 @@ def _on_dask(
 
     client, cluster = client_factory()
     try:
+        run = f"{os.getpid()}-{time.time_ns()}"  # task keys unique to this run on a shared scheduler
         futures = {
-            client.submit(compute_chunk, spec, k, retries=retries, pure=False, key=f"rpr3-sweep-chunk-{k}-{os.getpid()}-{time.time_ns()}"): k
+            client.submit(compute_chunk, spec, k, retries=retries, pure=False, key=f"rpr3-sweep-{run}-{k}"): k
             for k in todo
         }
         pending = set(futures)
