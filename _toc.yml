@@ -11,6 +11,7 @@ chapters:
   - file: book/errata
   - file: book/beyond
   - file: book/singularities
+  - file: book/atlas
   - file: book/explorer
   - file: book/concordance
   - file: book/reproducibility

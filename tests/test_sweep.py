@@ -136,6 +136,7 @@ def test_the_table_as_csv_and_arrow():
     assert text[0].startswith("# rpr3 sweep {") and text[1].split(",")[:3] == ["design", "re", "im"]
     arrow = table.to_arrow()
     assert arrow.column("max_modes").to_pylist() == table.columns["max_modes"]
+    assert str(arrow.schema.field("max_modes").type) == "int64" and str(arrow.schema.field("re").type) == "string"
     assert table.grid("max_modes").shape == (2, 2) and list(table.axis("im")) == [15.0, 17.0]
 
 

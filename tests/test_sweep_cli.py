@@ -229,3 +229,15 @@ def test_losing_every_worker_is_one_line_and_keeps_the_chunks(cluster, tmp_path)
     assert stderr.count("error:") == 1 and "Traceback" not in stderr
     assert "no worker for 5 s" in stderr and "finish with --resume" in stderr
     assert 1 <= len(parts(out)) < 16
+
+
+def test_without_dask_or_pyarrow_the_message_names_the_extra(capsys, tmp_path, monkeypatch):
+    """dask and pyarrow are the optional `sweep` extra: a serial run into a CSV file needs neither."""
+    for name in ("distributed", "pyarrow", "pyarrow.parquet"):
+        monkeypatch.setitem(sys.modules, name, None)  # import fails as if not installed
+    code, _, err = run(capsys, *args_with(tmp_path, workers=["1"], out=[str(tmp_path / "t.csv")]))
+    assert code == 2 and "--workers and --scheduler need dask.distributed: pip install 'rpr3-gauss[sweep]'" in err
+    code, _, err = run(capsys, *args_with(tmp_path))
+    assert code == 2 and "a Parquet dataset needs pyarrow: pip install 'rpr3-gauss[sweep]'" in err
+    code, _, err = run(capsys, *args_with(tmp_path, out=[str(tmp_path / "t.csv")]))
+    assert code == 0, err

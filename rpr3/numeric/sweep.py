@@ -90,6 +90,7 @@ __all__ = [
     "SweepTable",
     "SweepAborted",
     "available_features",
+    "read_sweep",
     "compute_chunk",
     "sweep",
     "SweepResult",
@@ -282,10 +283,7 @@ class SweepSpec:
         return -(-len(self.family) // self.chunk_size)
 
     def _columns(self) -> list[tuple[str, str]]:
-        names = self.family.names
-        out = [("design", "int"), *((n, "str") for n in names), *((f"{n}_index", "int") for n in names)]
-        out += [(j, "str") for j in JOINTS]
-        return out + [column for f in self.features for column in FEATURES[f].columns.items()]
+        return _columns(self.family.names, self.features)
 
     def column_types(self) -> dict[str, str]:
         """Every column of the table, in order, with its type."""
@@ -306,6 +304,13 @@ class SweepSpec:
             "chunk_size": self.chunk_size,
             "designs": len(self.family),
         } | self._start_dict()
+
+
+def _columns(names: Sequence[str], features: Sequence[str]) -> list[tuple[str, str]]:
+    """``(column, type)`` of a sweep with these parameters and features, in order (names may repeat)."""
+    out = [("design", "int"), *((n, "str") for n in names), *((f"{n}_index", "int") for n in names)]
+    out += [(j, "str") for j in JOINTS]
+    return out + [column for f in features for column in FEATURES[f].columns.items()]
 
 
 def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> np.ndarray:
@@ -434,13 +439,22 @@ class SweepTable:
         writer.writerows(zip(*self.columns.values()))
         return out.getvalue()
 
+    def types(self) -> dict[str, str]:
+        """Each column's type, as the sweep's description defines it."""
+        return dict(_columns(list(self.description["family"]["parameters"]), self.description["features"]))
+
     def to_arrow(self) -> Any:
         """The table as a ``pyarrow.Table`` (needs pyarrow), the description in its metadata."""
         from .dataset import require_pyarrow
 
         require_pyarrow()
-        types = {name: _arrow_kind(values) for name, values in self.columns.items()}
-        return arrow_table(self.columns, types, self.description)
+        return arrow_table(self.columns, self.types(), self.description)
+
+    def to_parquet(self, path: str) -> None:
+        """Write the table as one Parquet file (needs pyarrow), the description in its metadata."""
+        from .dataset import require_pyarrow
+
+        require_pyarrow().write_table(self.to_arrow(), path)
 
     def grid(self, column: str) -> np.ndarray:
         """``column`` of a two-parameter family as an array ``[j, i]`` (``i`` the first parameter's index).
@@ -460,14 +474,6 @@ class SweepTable:
         """The values of ``parameter`` by its index, as floats."""
         pairs = dict(zip(self.columns[f"{parameter}_index"], self.columns[parameter]))
         return np.array([float(Fraction(pairs[k])) for k in sorted(pairs)])
-
-
-def _arrow_kind(values: list) -> str:
-    kinds = {type(v) for v in values if v is not None}
-    for kind, name in ((str, "str"), (float, "float"), (bool, "bool")):
-        if kind in kinds:
-            return name
-    return "int"
 
 
 def read_sweep(path: str) -> SweepTable:
