@@ -599,6 +599,8 @@ def _client_factory(workers: int, scheduler: str | None, timeout: float) -> Call
                 threads_per_worker=1,
                 processes=True,
                 dashboard_address=None,
+                # the scheduler's HTTP server on a free port: the default one may be another cluster's
+                scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                 silence_logs=logging.CRITICAL,
             )
             client = distributed.Client(cluster)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from fractions import Fraction
+from itertools import pairwise
 
 import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
@@ -38,12 +39,12 @@ def _plane_figure(
     kw: dict = {"cmap": "viridis"}
     ticks = None
     if discrete:
-        # integer counts: one flat colour per value, the colour bar labelled by the values themselves
-        finite = values[np.isfinite(values)]
-        lo, hi = (int(finite.min()), int(finite.max())) if finite.size else (0, 1)
-        levels = list(range(lo, hi + 1))
+        # integer counts: one flat colour per value that occurs, the colour bar labelled by the values
+        levels = sorted({int(v) for v in values[np.isfinite(values)]}) or [0]
+        lo, hi = levels[0], levels[-1]
         cmap = ListedColormap([_viridis((k - lo) / max(1, hi - lo)) for k in levels]).with_extremes(bad="white")
-        kw = {"cmap": cmap, "norm": BoundaryNorm([k - 0.5 for k in levels] + [hi + 0.5], cmap.N)}
+        edges = [lo - 0.5, *((a + b) / 2 for a, b in pairwise(levels)), hi + 0.5]
+        kw = {"cmap": cmap, "norm": BoundaryNorm(edges, cmap.N)}
         ticks = levels if len(levels) <= 12 else None
     image = ax.imshow(
         values,
