@@ -10,6 +10,7 @@ from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.errors import CertificationError, InputError
 from rpr3.numeric.family import family_from_dict, platform_c_family
 from rpr3.numeric.sweep import (
+    CHUNK_SECONDS,
     FEATURES,
     LegGrid,
     SweepSpec,
@@ -68,8 +69,8 @@ def test_chunks_cover_the_family_once_and_depend_on_the_sweep_only():
     # the default size: about CHUNK_SECONDS of estimated work, at most an eighth of the family
     auto = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 20), LEGS)
     assert auto.chunk_size == 50 and auto.chunks == 8
-    slow = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 20), LEGS, ["cusps"])
-    assert slow.chunk_size == 1
+    slow = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 20), LEGS, ["cusps", "nodes"])
+    assert slow.chunk_size == int(CHUNK_SECONDS / (FEATURES["cusps"].cost(4) + FEATURES["nodes"].cost(4))) < 50
 
 
 def test_refusals():
@@ -175,7 +176,22 @@ def test_mode_change_finds_the_connection_of_the_general_design():
     from rpr3.singular.connect import connect
 
     fam = family_from_dict({"base": "general", "parameters": {"x": {"values": ["1"]}}, "joints": {"c": {"constant": "0", "x": "1+2*I"}}})
-    table = sweep(SweepSpec(fam, LegGrid(3, (7, 8), (7, 8), 2), ["mode_change"], start=((3, "7.1", "8.0"), 1)))
+    table = sweep(SweepSpec(fam, LegGrid(3, (7, 8), (7, 8), 2), ["mode_change"], start=((3, "4347/625", "9847/1250"), 1)))
     from rpr3.core.designs import GENERAL_GEOMETRY
 
-    assert table.columns["mode_change_found"] == [connect((3, "7.1", "8.0"), start=1, end=3, geometry=GENERAL_GEOMETRY).found]
+    assert table.columns["mode_change_found"] == [connect((3, "4347/625", "9847/1250"), start=1, end=3, geometry=GENERAL_GEOMETRY).found] == [True]
+
+
+@pytest.mark.slow
+def test_nodes_and_shared_orientations_are_the_proven_lists():
+    from rpr3.singular.cusps import shared_orientations
+    from rpr3.singular.nodes import nodes
+
+    fam = family_from_dict({"base": "six-mode", "parameters": {"x": {"values": ["17", "18"]}}, "joints": {"b": {"x": "1"}}})
+    table = sweep(SweepSpec(fam, LEGS, ["nodes", "shared_orientations"]))
+    for d, design in enumerate(fam.designs()):
+        kinds = [n.kind for n in nodes(15, geometry=design.geometry)]
+        assert (table.columns["crunodes"][d], table.columns["acnodes"][d]) == (kinds.count("crunode"), kinds.count("acnode"))
+        assert table.columns["nodes"][d] == len(kinds)
+        assert table.columns["shared_orientations"][d] == len(shared_orientations(15, geometry=design.geometry))
+    assert table.columns["crunodes"][0] == 6  # the six-mode design's six crunodes at s_a = 15

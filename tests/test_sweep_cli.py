@@ -72,7 +72,7 @@ BAD = {
     "no family": ({"re": None, "im": None, "k": None}, "give --family FILE, or all of"),
     "half shorthand": ({"im": None}, "give --family FILE, or all of"),
     "family and shorthand": ({"family": ["f.json"]}, "--family names the whole family: drop"),
-    "unknown geometry": ({"geometry": ["nowhere"]}, "cannot read geometry file"),
+    "unknown geometry": ({"geometry": ["nowhere"]}, "unknown geometry .nowhere."),
     "coinciding joints": ({"re": ["0", "1"], "im": ["0", "1"]}, r"design 0 \(re = 0, im = 0\): two platform joints coincide"),
     # the features
     "unknown feature": ({"features": ["shares,everything"]}, "unknown feature"),

@@ -30,8 +30,7 @@ import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from ..core.designs import DESIGNS
-from ..core.geometry import GEOMETRIES
+from ..core.designs import NAMED
 from ..core.numbers import positive_rational
 from ..errors import InputError
 from .common import GEOMETRY_HELP, emit, emit_json, geometry_option
@@ -75,7 +74,7 @@ def _family(args: argparse.Namespace) -> Family:
     if len(shorthand) != 3:
         raise InputError("give --family FILE, or all of --re LO HI, --im LO HI and --k K")
     k = _integer(args.k, "--k", 2, math.isqrt(MAX_DESIGNS))
-    named = args.geometry is None or args.geometry in (*GEOMETRIES, *DESIGNS)
+    named = args.geometry is None or args.geometry in NAMED
     base = (args.geometry or "paper") if named else geometry_option(args.geometry)
     return platform_c_family(base, args.re, args.im, k)
 

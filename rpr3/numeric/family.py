@@ -15,7 +15,7 @@ joint of the base::
     }
 
 * ``base``: a design name (``paper``, ``six-mode``, ...; see
-  :func:`rpr3.core.designs.geometry_named`) or a geometry object
+  :data:`rpr3.core.designs.NAMED`) or a geometry object
   ``{"base": {"A", "B", "C"}, "platform": {"a", "b", "c"}}``.
 * ``parameters``: one to three, each named by an identifier (lower-case
   letters, digits, ``_``; not a joint or a column name) and given either a
@@ -55,8 +55,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from ..core.designs import DESIGNS, geometry_named
-from ..core.geometry import GEOMETRIES, Geometry, geometry_from_dict
+from ..core.designs import NAMED
+from ..core.geometry import Geometry, geometry_from_dict
 from ..core.numbers import MAX_DIGITS, QI, gaussian
 from ..errors import InputError
 
@@ -257,9 +257,9 @@ def _parameter(name: object, spec: object) -> Parameter:
 
 def _base(spec: object) -> tuple[Geometry, str | None]:
     if isinstance(spec, str):
-        if spec not in (*GEOMETRIES, *DESIGNS):
-            raise InputError(f"base: unknown design {spec!r:.40}; known: {', '.join([*GEOMETRIES, *DESIGNS])}")
-        return geometry_named(spec), spec
+        if spec not in NAMED:
+            raise InputError(f"base: unknown design {spec!r:.40}; known: {', '.join(NAMED)}")
+        return NAMED[spec], spec
     try:
         return geometry_from_dict(spec), None
     except InputError as err:

@@ -12,14 +12,14 @@ Per design, each feature named adds its columns (:data:`FEATURES`):
   legs), and ``share_0``, ``share_2``, ``share_4``, ``share_6`` (those counts
   over ``n**2``);
 * ``max_modes``: the largest count on the grid (exact);
-* ``cusps``: the number of true cusps at ``s_a``
-  (:func:`rpr3.singular.cusps.cusps`, proven; null when a candidate stayed
-  undecided);
+* ``cusps``: the number of cusps at ``s_a`` (:func:`rpr3.singular.cusps.cusps`,
+  proven and complete);
 * ``shared_orientations``: the number of points at ``s_a`` where a fold
   posture and a regular one share an orientation
-  (``rpr3.singular.cusps.shared_orientations``);
-* ``nodes``: ``crunodes``, ``acnodes`` and ``nodes``, the real nodes of the
-  singular curve at ``s_a`` (``SingularCurve.nodes``);
+  (:func:`rpr3.singular.cusps.shared_orientations`);
+* ``nodes``: ``crunodes``, ``acnodes`` and ``nodes``, the nodes of the
+  singular curve at ``s_a`` (:func:`rpr3.singular.nodes.nodes`, proven:
+  two real singular postures with the same legs, or a complex pair);
 * ``curve_length``: ``curve_length_lo`` and ``curve_length_hi``, a certified
   enclosure of the singular curve's length in the leg window
   (``SingularCurve.length``);
@@ -29,6 +29,9 @@ Per design, each feature named adds its columns (:data:`FEATURES`):
   (``rpr3.singular.connect.connect``, tried for every other posture); false
   means that none of the paths it tries does, not that none exists; null when
   the design has no posture ``start`` there or the legs are singular.
+
+A proven feature is null for a design where its proof stayed undecided, or
+where it is not defined (a design singular at every posture).
 
 A feature whose function the installed :mod:`rpr3.singular` does not provide
 is refused when the sweep is made (:func:`available_features`).  Every row
@@ -122,14 +125,12 @@ _SHARE_COLUMNS = {f"legs_{k}": "int" for k in range(7)} | {"legs_continuum": "in
 FEATURES: dict[str, Feature] = {
     "shares": Feature(_SHARE_COLUMNS | {f"share_{k}": "float" for k in (0, 2, 4, 6)}, lambda n: 0.01 + 3e-6 * n * n),
     "max_modes": Feature({"max_modes": "int"}, lambda n: 0.01 + 3e-6 * n * n),
-    "cusps": Feature({"cusps": "int"}, lambda n: 12.0, ("rpr3.singular.cusps", "cusps")),
+    "cusps": Feature({"cusps": "int"}, lambda n: 1.0, ("rpr3.singular.cusps", "cusps")),
     "shared_orientations": Feature(
-        {"shared_orientations": "int"}, lambda n: 12.0, ("rpr3.singular.cusps", "shared_orientations")
+        {"shared_orientations": "int"}, lambda n: 1.0, ("rpr3.singular.cusps", "shared_orientations")
     ),
     "nodes": Feature(
-        {"crunodes": "int", "acnodes": "int", "nodes": "int"},
-        lambda n: 5.0,
-        ("rpr3.singular.curve", "SingularCurve.nodes"),
+        {"crunodes": "int", "acnodes": "int", "nodes": "int"}, lambda n: 2.0, ("rpr3.singular.nodes", "nodes")
     ),
     "curve_length": Feature(
         {"curve_length_lo": "float", "curve_length_hi": "float"},
@@ -326,10 +327,10 @@ def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> 
 
 
 def _proven(fn: Callable[[], Any]) -> Any:
-    """``fn()``, or ``None`` when its proof stayed undecided (a null in the table)."""
+    """``fn()``, or ``None`` (a null in the table) when its proof stayed undecided or it is undefined."""
     try:
         return fn()
-    except CertificationError:
+    except (CertificationError, InputError):  # InputError: a design singular at every posture, say
         return None
 
 
@@ -359,21 +360,22 @@ def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.nda
 
         row["cusps"] = _proven(lambda: len(cusps(sa, geometry=geometry)))
     if "shared_orientations" in features:
-        cusp_module = importlib.import_module("rpr3.singular.cusps")
-        row["shared_orientations"] = _proven(lambda: len(cusp_module.shared_orientations(sa, geometry=geometry)))
-    if features & {"nodes", "curve_length"}:
+        from ..singular.cusps import shared_orientations
+
+        row["shared_orientations"] = _proven(lambda: len(shared_orientations(sa, geometry=geometry)))
+    if "nodes" in features:
+        from ..singular.nodes import nodes
+
+        kinds = _proven(lambda: [node.kind for node in nodes(sa, geometry=geometry)])
+        row["crunodes"] = None if kinds is None else kinds.count("crunode")
+        row["acnodes"] = None if kinds is None else kinds.count("acnode")
+        row["nodes"] = None if kinds is None else len(kinds)
+    if "curve_length" in features:
         from ..singular.curve import singular_curve
 
         curve: Any = singular_curve(sa, geometry=geometry)
-        if "nodes" in features:
-            nodes = _proven(curve.nodes)
-            kinds = [node.kind for node in nodes] if nodes is not None else None
-            row["crunodes"] = None if kinds is None else kinds.count("crunode")
-            row["acnodes"] = None if kinds is None else kinds.count("acnode")
-            row["nodes"] = None if kinds is None else len(kinds)
-        if "curve_length" in features:
-            window = _proven(lambda: _interval(curve.length(spec.legs.sb_range, spec.legs.sc_range)))
-            row["curve_length_lo"], row["curve_length_hi"] = (None, None) if window is None else window
+        window = _proven(lambda: _interval(curve.length(spec.legs.sb_range, spec.legs.sc_range)))
+        row["curve_length_lo"], row["curve_length_hi"] = (None, None) if window is None else window
     if "mode_change" in features and spec.start is not None:
         row["mode_change_found"] = _mode_change(spec.start, geometry)
     return row
@@ -382,8 +384,8 @@ def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.nda
 def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometry: Any) -> bool | None:
     """Whether ``connect`` finds a path from the start posture to any other; ``None`` if it cannot start."""
     from ..certify.postures import solve
+    from ..singular.connect import connect
 
-    connect = importlib.import_module("rpr3.singular.connect").connect
     legs, posture = start
     count = len(solve(legs, geometry).postures)
     if posture >= count:

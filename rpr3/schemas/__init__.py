@@ -12,7 +12,7 @@ Examples
 >>> schema("solve")["properties"]["schema_version"]["const"] == SCHEMA_VERSION
 True
 >>> sorted(COMMANDS)
-['basis', 'count', 'map', 'solve', 'sweep']
+['basis', 'connect', 'count', 'cusps', 'map', 'singular', 'solve', 'sweep', 'track']
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ __all__ = ["SCHEMA_VERSION", "COMMANDS", "schema"]
 #: The version of the JSON output of every command (the ``"schema_version"`` field).
 SCHEMA_VERSION = 1
 #: The subcommands with a ``--json`` output, each with a schema.
-COMMANDS = ("solve", "basis", "count", "map", "sweep")
+COMMANDS = ("solve", "basis", "count", "map", "cusps", "track", "connect", "singular", "sweep")
 
 
 @cache
@@ -49,10 +49,10 @@ def schema(command: str) -> dict[str, Any]:
     --------
     >>> schema("count")["$schema"]
     'https://json-schema.org/draft/2020-12/schema'
-    >>> schema("help")
+    >>> schema("help")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
         ...
-    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, sweep
+    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, cusps, track, connect, ...
     """
     if command not in COMMANDS:
         raise InputError(f"no JSON schema for {command!r:.40}; known: {', '.join(COMMANDS)}")
