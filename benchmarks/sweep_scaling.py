@@ -86,7 +86,10 @@ def main() -> None:
         "",
         "| run | min (s) | median (s) | speed-up (min) | speed-up (median) |",
         "| --- | ---: | ---: | ---: | ---: |",
-        *(f"| {r['config']} | {r['min_s']} | {r['median_s']} | {r['speedup_min']} | {r['speedup_median']} |" for r in rows),
+        *(
+            f"| {r['config']} | {r['min_s']} | {r['median_s']} | {r['speedup_min']} | {r['speedup_median']} |"
+            for r in rows
+        ),
         "",
     ]
     (HERE / "sweep_results.md").write_text("\n".join(lines))

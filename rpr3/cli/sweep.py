@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 from ..core.designs import NAMED
 from ..core.numbers import positive_rational
 from ..errors import InputError
-from .common import GEOMETRY_HELP, emit, emit_json, geometry_option
+from .common import GEOMETRY_HELP, emit, emit_json, geometry_option, integer_option, output_file, write_file
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..numeric.family import Family
@@ -42,16 +42,6 @@ __all__ = ["register", "COMMANDS"]
 
 #: The longest timeout accepted (seconds).
 MAX_TIMEOUT = 3600
-
-
-def _integer(text: str, option: str, lo: int, hi: int) -> int:
-    """``text`` as an integer in ``[lo, hi]``, written in the digits 0-9."""
-    if not (text.isascii() and text.isdigit() and len(text) <= 9):
-        raise InputError(f"{option} must be an integer written in the digits 0-9, got {text!r:.40}")
-    value = int(text)
-    if not lo <= value <= hi:
-        raise InputError(f"{option} must be an integer from {lo} to {hi}, got {value}")
-    return value
 
 
 def _seconds(text: str, option: str) -> float:
@@ -73,60 +63,43 @@ def _family(args: argparse.Namespace) -> Family:
         return load_family(args.family)
     if len(shorthand) != 3:
         raise InputError("give --family FILE, or all of --re LO HI, --im LO HI and --k K")
-    k = _integer(args.k, "--k", 2, math.isqrt(MAX_DESIGNS))
+    k = integer_option(args.k, "--k", 2, math.isqrt(MAX_DESIGNS))
     named = args.geometry is None or args.geometry in NAMED
     base = (args.geometry or "paper") if named else geometry_option(args.geometry)
     return platform_c_family(base, args.re, args.im, k)
 
 
-def _csv_target(path: str) -> None:
-    """Refuse a CSV path that cannot be written, before any work."""
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise InputError(f"--out: folder {folder!r} does not exist (it is not created)")
-    if os.path.lexists(path) and not os.path.isfile(path):
-        raise InputError(f"--out {path!r} exists and is not a regular file")
-    if not os.access(folder, os.W_OK | os.X_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
-        raise InputError(f"--out {path!r} is not writable")
-
-
-def _svg_target(path: str, parameters: int) -> None:
-    if parameters != 2:
-        raise InputError(f"--svg draws a family of two parameters, this one has {parameters}")
-    if not path.lower().endswith(".svg"):
-        raise InputError(f"--svg {path!r}: the file name must end in .svg")
-    _csv_target(path)
-
-
 def _sweep(args: argparse.Namespace) -> None:
     """Run ``sweep``: check everything, then compute chunk by chunk and write."""
-    from ..numeric.sweep import FEATURES, LegGrid, SweepAborted, SweepSpec, sweep
+    from ..numeric.sweep import FEATURES, MAX_LEGS, LegGrid, SweepAborted, SweepSpec, sweep
 
     family = _family(args)
-    n = _integer(args.n, "--n", 2, 10**6)
+    n = integer_option(args.n, "--n", 2, MAX_LEGS)
     legs = LegGrid(args.sa, args.sb_range, args.sc_range, n)
     features = [f.strip() for f in args.features.split(",")] if args.features else ["shares", "max_modes"]
     if args.cusps:
         features.append("cusps")
-    chunk = None if args.chunk_size is None else _integer(args.chunk_size, "--chunk-size", 1, len(family))
+    chunk = None if args.chunk_size is None else integer_option(args.chunk_size, "--chunk-size", 1, len(family))
     start = None
     if args.start_legs is not None or args.start_posture is not None:
         if args.start_legs is None:
             raise InputError("--start-posture needs --start-legs")
-        start = (args.start_legs, _integer(args.start_posture or "0", "--start-posture", 0, 5))
+        start = (args.start_legs, integer_option(args.start_posture or "0", "--start-posture", 0, 5))
     spec = SweepSpec(family, legs, features, chunk, start)
     family.check()
     as_csv = args.out.lower().endswith(".csv")
     if as_csv:
         if args.resume:
             raise InputError("--resume needs a dataset folder for --out, not a CSV file")
-        _csv_target(args.out)
+        output_file(args.out, "--out", (".csv",))
     if args.svg:
-        _svg_target(args.svg, len(family.parameters))
+        if len(family.parameters) != 2:
+            raise InputError(f"--svg draws a family of two parameters, this one has {len(family.parameters)}")
+        output_file(args.svg, "--svg", (".svg",))
         if not any(kind in ("int", "float") for f in spec.features for kind in FEATURES[f].columns.values()):
             raise InputError("--svg needs a numeric feature")
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-    workers = min(cores, 2) if args.workers is None else _integer(args.workers, "--workers", 0, cores)
+    workers = min(cores, 2) if args.workers is None else integer_option(args.workers, "--workers", 0, cores)
     if args.scheduler is not None and args.workers is not None:
         raise InputError("--scheduler uses that cluster's workers: drop --workers")
     connect_timeout = _seconds(args.connect_timeout, "--connect-timeout")
@@ -152,14 +125,14 @@ def _sweep(args: argparse.Namespace) -> None:
     except SweepAborted as err:
         raise SweepAborted(f"{err}; {len(chunks_before)} chunk(s) written this run, finish with --resume") from None
     if as_csv:
-        _write_atomic(args.out, table.to_csv().encode())
+        write_file(args.out, table.to_csv())
     if args.svg:
         from ..plot.style import save_svg
         from ..plot.sweep import table_figure
 
         figure = io.BytesIO()
         save_svg(table_figure(table), figure)
-        _write_atomic(args.svg, figure.getvalue())
+        write_file(args.svg, figure.getvalue())
     computed = len(chunks_before)
     undecided = {
         name: sum(v is None for v in table.columns[name])
@@ -193,21 +166,6 @@ def _sweep(args: argparse.Namespace) -> None:
     resumed = f" ({spec.chunks - computed} already there)" if computed < spec.chunks else ""
     doubts = "; undecided: " + ", ".join(f"{k} {v}" for k, v in undecided.items()) if undecided else ""
     emit(f"wrote {args.out}: {len(table)} designs in {spec.chunks} chunk(s){resumed}{doubts}")
-
-
-def _write_atomic(path: str, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in its folder (no partial file on a signal)."""
-    folder, name = os.path.split(os.path.abspath(path))
-    temporary = os.path.join(folder, f".{name}.{os.getpid()}.tmp")
-    try:
-        with open(temporary, "wb") as fh:
-            fh.write(data)
-        os.replace(temporary, path)
-    except OSError as err:
-        raise InputError(f"cannot write {path!r}: {err.strerror or err}") from None
-    finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

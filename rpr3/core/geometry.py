@@ -26,6 +26,7 @@ __all__ = [
     "geometry_from_dict",
     "load_geometry",
     "parse_legs",
+    "read_json",
 ]
 
 _BASE_KEYS = ("A", "B", "C")
@@ -199,16 +200,42 @@ def load_geometry(path: str) -> Geometry:
 
 def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:
     """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`)."""
-    if len(raw) > MAX_GEOMETRY_FILE_BYTES:
-        raise InputError(f"{source} is larger than {MAX_GEOMETRY_FILE_BYTES} bytes")
+    return geometry_from_dict(read_json(raw, source, MAX_GEOMETRY_FILE_BYTES))
+
+
+def read_json(raw: bytes | str, source: str, limit: int, *, unique_keys: bool = False) -> Any:
+    """JSON text from outside, bounded: at most ``limit`` bytes, no NaN or infinities, no huge integers.
+
+    Floats stay their decimal text (for :func:`rpr3.core.numbers.gaussian`);
+    ``unique_keys`` refuses an object with a key twice.
+
+    Examples
+    --------
+    >>> read_json('{"x": 0.1}', "example", 100)
+    {'x': '0.1'}
+    """
+    if len(raw) > limit:
+        raise InputError(f"{source} is larger than {limit} bytes")
     try:
         text = raw.decode("utf-8") if isinstance(raw, bytes) else raw
-        data = json.loads(text, parse_int=_bounded_int, parse_float=str, parse_constant=_no_constant)
+        return json.loads(
+            text,
+            parse_int=_bounded_int,
+            parse_float=str,
+            parse_constant=_no_constant,
+            object_pairs_hook=_unique if unique_keys else None,
+        )
     except (UnicodeDecodeError, json.JSONDecodeError, InputError) as err:
         raise InputError(f"{source} is not valid JSON: {_one_line(err)}") from None
     except RecursionError:
         raise InputError(f"{source} is nested too deeply") from None
-    return geometry_from_dict(data)
+
+
+def _unique(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    keys = [k for k, _ in pairs]
+    if len(set(keys)) != len(keys):
+        raise InputError(f"key {next(k for k in keys if keys.count(k) > 1)!r:.40} appears twice")
+    return dict(pairs)
 
 
 def _one_line(err: Exception) -> str:

@@ -47,7 +47,6 @@ Examples
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from collections.abc import Iterator, Mapping, Sequence
@@ -56,8 +55,8 @@ from fractions import Fraction
 from typing import Any
 
 from ..core.designs import NAMED
-from ..core.geometry import Geometry, geometry_from_dict
-from ..core.numbers import MAX_DIGITS, QI, gaussian
+from ..core.geometry import Geometry, geometry_from_dict, read_json
+from ..core.numbers import QI, gaussian
 from ..errors import InputError
 
 __all__ = [
@@ -310,23 +309,6 @@ def family_from_dict(data: object) -> Family:
     return Family(base, parameters, tuple(joints), name, base_name)
 
 
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    keys = [k for k, _ in pairs]
-    if len(set(keys)) != len(keys):
-        raise InputError(f"key {next(k for k in keys if keys.count(k) > 1)!r:.40} appears twice")
-    return dict(pairs)
-
-
-def _bounded_int(text: str) -> int:
-    if len(text) > MAX_DIGITS:
-        raise InputError(f"number too long ({len(text)} digits)")
-    return int(text)
-
-
-def _no_constant(name: str) -> object:
-    raise InputError(f"{name} is not a number")
-
-
 def load_family(path: str) -> Family:
     """Read a family file (at most :data:`MAX_FAMILY_FILE_BYTES`; see :func:`family_from_dict`)."""
     try:
@@ -334,20 +316,7 @@ def load_family(path: str) -> Family:
             raw = fh.read(MAX_FAMILY_FILE_BYTES + 1)
     except OSError as err:
         raise InputError(f"cannot read family file {path!r}: {err.strerror or err}") from None
-    if len(raw) > MAX_FAMILY_FILE_BYTES:
-        raise InputError(f"family file {path!r} is larger than {MAX_FAMILY_FILE_BYTES} bytes")
-    try:
-        data = json.loads(
-            raw.decode("utf-8"),
-            parse_int=_bounded_int,
-            parse_float=str,
-            parse_constant=_no_constant,
-            object_pairs_hook=_no_duplicates,
-        )
-    except (UnicodeDecodeError, json.JSONDecodeError, InputError) as err:
-        raise InputError(f"family file {path!r} is not valid JSON: {str(err)[:200]}") from None
-    except RecursionError:
-        raise InputError(f"family file {path!r} is nested too deeply") from None
+    data = read_json(raw, f"family file {path!r}", MAX_FAMILY_FILE_BYTES, unique_keys=True)
     return family_from_dict(data)
 
 
