@@ -84,7 +84,7 @@ BAD = {
     "svg folder": ({"svg": ["/nonexistent/f.svg"]}, "does not exist"),
     # where it runs
     "scheduler and workers": ({"scheduler": ["tcp://127.0.0.1:1"]}, "--scheduler uses that cluster's workers"),
-    "garbage scheduler": ({"scheduler": ["garbage"], "workers": None, "connect_timeout": ["2"]}, "--scheduler 'garbage': no scheduler answered within 2 s"),
+    "garbage scheduler": ({"scheduler": ["garbage"], "workers": None, "connect_timeout": ["2"]}, "--scheduler 'garbage': not an address such as tcp://host:8786 \\(missing port number"),
 }
 
 

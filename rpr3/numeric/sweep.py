@@ -487,6 +487,8 @@ def read_sweep(path: str) -> SweepTable:
 
 
 def _scheduler_error(address: str, timeout: float, err: BaseException) -> InputError:
+    if isinstance(err, (ValueError, TypeError)):
+        return InputError(f"--scheduler {address!r:.80}: not an address such as tcp://host:8786 ({str(err):.80})")
     return InputError(f"--scheduler {address!r:.80}: no scheduler answered within {timeout:g} s ({type(err).__name__})")
 
 
