@@ -174,7 +174,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "features of every design of a family (a family file, or the platform joint c over a rectangle), "
         "into a Parquet dataset, serially or on Dask"
     )
-    p = subparsers.add_parser("sweep", help=text, description=text[0].upper() + text[1:] + ".")
+    epilog = (
+        "Bounds: at most 100000 designs and 1000 legs per axis (24 MB of legs a design in each worker). "
+        "Progress on standard error when it is a terminal; SIGINT exits 130 and keeps the finished chunks "
+        "(no partial file); --resume finishes the run. Exit 1 when the cluster is lost."
+    )
+    p = subparsers.add_parser("sweep", help=text, description=text[0].upper() + text[1:] + ".", epilog=epilog)
     p.set_defaults(subparser=p)
     fam = p.add_argument_group("the family (a file, or the shorthand --re --im --k)")
     fam.add_argument("--family", metavar="FILE", help="a family file (JSON; see rpr3.numeric.family)")

@@ -202,12 +202,19 @@ class LegGrid:
 
     def exact(self) -> list[tuple[Fraction, Fraction, Fraction]]:
         """The ``n**2`` triples ``(s_a, s_b, s_c)``, ``s_b`` varying fastest."""
-        sb, sc = self._axis(*self.sb_range), self._axis(*self.sc_range)
-        return [(self.sa, b, c) for c in sc for b in sb]
+        return [self.exact_at(i) for i in range(self.n * self.n)]
+
+    def exact_at(self, i: int) -> tuple[Fraction, Fraction, Fraction]:
+        """Triple number ``i`` of :meth:`exact` (without building the others)."""
+        row, col = divmod(i, self.n)
+        (b0, b1), (c0, c1) = self.sb_range, self.sc_range
+        return (self.sa, b0 + (b1 - b0) * Fraction(col, self.n - 1), c0 + (c1 - c0) * Fraction(row, self.n - 1))
 
     def floats(self) -> np.ndarray:
-        """:meth:`exact` rounded to doubles, shape ``(n**2, 3)``."""
-        return np.array([[float(x) for x in row] for row in self.exact()])
+        """:meth:`exact` rounded to doubles (each correctly), shape ``(n**2, 3)``."""
+        sb, sc = (np.array([float(x) for x in self._axis(*r)]) for r in (self.sb_range, self.sc_range))
+        B, C = np.meshgrid(sb, sc)
+        return np.column_stack([np.full(B.size, float(self.sa)), B.ravel(), C.ravel()])
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -314,14 +321,14 @@ def _columns(names: Sequence[str], features: Sequence[str]) -> list[tuple[str, s
     return out + [column for f in features for column in FEATURES[f].columns.items()]
 
 
-def _counts(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> np.ndarray:
+def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:
     """Exact counts on the leg grid: the kernel's, and ``exact_count`` at the rational legs where it is unsure."""
     from ..certify.counting import exact_count
     from .batch import CONTINUUM, count_batch_resolved
 
     count, flagged = count_batch_resolved(floats, geometry, workers=1, exact=False)
     for i in np.flatnonzero(flagged):
-        value = exact_count(exact[i], geometry)
+        value = exact_count(spec.legs.exact_at(int(i)), geometry)
         count[i] = CONTINUUM if value is None else value
     return count
 
@@ -342,12 +349,12 @@ def _interval(value: Any) -> tuple[float, float]:
     return float(lo), float(hi)
 
 
-def _design_features(spec: SweepSpec, geometry: Any, exact: list, floats: np.ndarray) -> dict[str, Any]:
+def _design_features(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> dict[str, Any]:
     row: dict[str, Any] = {}
     features = set(spec.features)
     sa = spec.legs.sa
     if features & {"shares", "max_modes"}:
-        count = _counts(spec, geometry, exact, floats)
+        count = _counts(spec, geometry, floats)
         if "shares" in features:
             histogram = np.bincount(count[count >= 0], minlength=7)
             row |= {f"legs_{k}": int(histogram[k]) for k in range(7)}
@@ -407,7 +414,6 @@ def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
     >>> compute_chunk(spec, 1)["design"], spec.chunks
     ([3], 2)
     """
-    exact = spec.legs.exact()
     floats = spec.legs.floats()
     columns: dict[str, list] = {name: [] for name in spec.column_types()}
     start = chunk * spec.chunk_size
@@ -416,7 +422,7 @@ def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
         row |= {name: str(v) for name, v in zip(spec.family.names, design.values)}
         row |= {f"{name}_index": k for name, k in zip(spec.family.names, design.indices)}
         row |= {j: str(getattr(design.geometry, j)) for j in JOINTS}
-        row |= _design_features(spec, design.geometry, exact, floats)
+        row |= _design_features(spec, design.geometry, floats)
         for name in columns:
             columns[name].append(row[name])
     return columns
@@ -488,7 +494,7 @@ def read_sweep(path: str) -> SweepTable:
 
 def _scheduler_error(address: str, timeout: float, err: BaseException) -> InputError:
     if isinstance(err, (ValueError, TypeError)):
-        return InputError(f"--scheduler {address!r:.80}: not an address such as tcp://host:8786 ({str(err):.80})")
+        return InputError(f"--scheduler {address!r:.80}: not an address such as tcp://host:8786 ({err!s:.80})")
     return InputError(f"--scheduler {address!r:.80}: no scheduler answered within {timeout:g} s ({type(err).__name__})")
 
 
