@@ -140,7 +140,7 @@ class Family:
     parameters: tuple[Parameter, ...]
     joints: tuple[tuple[str, QI, tuple[QI, ...]], ...]
     name: str = ""
-    #: How the base was given: a design name, or ``None`` for an explicit geometry.
+    #: How the base was given, a design name or ``None`` for an explicit geometry.
     base_name: str | None = None
 
     def __len__(self) -> int:
