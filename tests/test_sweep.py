@@ -16,7 +16,6 @@ from rpr3.numeric.sweep import (
     SweepSpec,
     available_features,
     compute_chunk,
-    run_sweep,
     sweep,
 )
 
@@ -119,16 +118,6 @@ def test_two_local_workers_give_the_serial_table():
     serial = sweep(spec)
     parallel = sweep(spec, workers=2, progress=False)
     assert parallel.columns == serial.columns and parallel.to_csv() == serial.to_csv()
-
-
-def test_the_shorthand_table_of_the_platform_joint():
-    # (13, 16) is the six-mode design's own c: its row agrees with a direct count
-    res = run_sweep(SIX_MODE_GEOMETRY, (11, 15), (14, 18), 3, sa=15, sb_range=(12, 20), sc_range=(12, 20), n=12)
-    row = next(r for r in res.rows if r["c_re"] == "13" and r["c_im"] == "16")
-    B, C = np.meshgrid(np.linspace(12.0, 20.0, 12), np.linspace(12.0, 20.0, 12))
-    counts = rpr3.count_batch(np.column_stack([np.full(B.size, 15.0), B.ravel(), C.ravel()]), SIX_MODE_GEOMETRY)
-    assert row["six_share"] == round(float(np.mean(counts == 6)), 12) and row["max_modes"] == int(counts.max())
-    assert res.grid("max_modes").shape == (3, 3) and res.to_csv().startswith("i,j,c_re,c_im,six_share,max_modes,cusps\n")
 
 
 def test_the_table_as_csv_and_arrow():

@@ -80,7 +80,7 @@ from ..core.geometry import parse_legs
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError, Rpr3Error
 from .dataset import Dataset, arrow_table
-from .family import JOINTS, Family, platform_c_family
+from .family import JOINTS, Family
 
 __all__ = [
     "FEATURES",
@@ -96,8 +96,6 @@ __all__ = [
     "read_sweep",
     "compute_chunk",
     "sweep",
-    "SweepResult",
-    "run_sweep",
 ]
 
 #: The leg grid has at most this many points per axis (``n**2`` triples a design, 24 bytes each).
@@ -694,81 +692,3 @@ def _on_dask(
         client.close()
         if cluster is not None:
             cluster.close()
-
-
-@dataclass(frozen=True)
-class SweepResult:
-    """The table of :func:`run_sweep`: one row per design of the ``k x k`` family of the platform joint ``c``.
-
-    Rows have ``i, j`` (the indices of ``Re c`` and ``Im c``), ``c_re, c_im``
-    (exact strings), ``six_share``, ``max_modes`` and ``cusps`` (``""`` when
-    not computed).
-    """
-
-    rows: list[dict[str, Any]]
-    k: int
-
-    def to_csv(self) -> str:
-        """The table as CSV text (header ``i,j,c_re,c_im,six_share,max_modes,cusps``)."""
-        out = io.StringIO()
-        writer = csv.DictWriter(out, fieldnames=list(self.rows[0]), lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(self.rows)
-        return out.getvalue()
-
-    def grid(self, field: str) -> np.ndarray:
-        """``field`` as a ``k x k`` array indexed ``[j, i]`` (rows: imaginary part)."""
-        out = np.zeros((self.k, self.k))
-        for row in self.rows:
-            out[int(row["j"]), int(row["i"])] = float(row[field])
-        return out
-
-
-def run_sweep(
-    base: Any,
-    re_range: tuple[object, object],
-    im_range: tuple[object, object],
-    k: int,
-    *,
-    sa: object,
-    sb_range: tuple[object, object],
-    sc_range: tuple[object, object],
-    n: int,
-    with_cusps: bool = False,
-    workers: int = 0,
-    scheduler: str | None = None,
-    progress: bool | None = None,
-) -> SweepResult:
-    """The shorthand sweep: the platform joint ``c`` of ``base`` over a ``k x k`` grid of a rectangle.
-
-    Examples
-    --------
-    >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> res = run_sweep(SIX_MODE_GEOMETRY, (12, 14), (15, 17), 2, sa=15, sb_range=(14, 18), sc_range=(15, 19), n=3)
-    >>> len(res.rows), res.to_csv().splitlines()[0]
-    (4, 'i,j,c_re,c_im,six_share,max_modes,cusps')
-    """
-    features = ["shares", "max_modes"] + (["cusps"] if with_cusps else [])
-    spec = SweepSpec(platform_c_family(base, re_range, im_range, k), LegGrid(sa, sb_range, sc_range, n), features)
-    table = sweep(spec, workers=workers, scheduler=scheduler, progress=progress).columns
-    rows = [
-        {
-            "i": i,
-            "j": j,
-            "c_re": re,
-            "c_im": im,
-            "six_share": round(share, 12),
-            "max_modes": modes,
-            "cusps": "" if not with_cusps else (-1 if c is None else c),
-        }
-        for i, j, re, im, share, modes, c in zip(
-            table["re_index"],
-            table["im_index"],
-            table["re"],
-            table["im"],
-            table["share_6"],
-            table["max_modes"],
-            table["cusps"] if with_cusps else [None] * len(table["design"]),
-        )
-    ]
-    return SweepResult(rows, k)

@@ -10,9 +10,9 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
-from ..numeric.sweep import FEATURES, SweepResult, SweepTable
+from ..numeric.sweep import FEATURES, SweepTable
 
-__all__ = ["sweep_figure", "table_figure"]
+__all__ = ["table_figure"]
 
 
 def _edges(values: np.ndarray) -> tuple[float, float]:
@@ -72,30 +72,6 @@ def _viridis(x: float) -> tuple[float, float, float, float]:
     from matplotlib import colormaps
 
     return colormaps["viridis"](x)
-
-
-def sweep_figure(result: SweepResult, field: str = "six_share", *, label: str | None = None) -> Figure:
-    """``field`` of :func:`rpr3.numeric.sweep.run_sweep` over the plane of the platform joint ``c``.
-
-    Save with :func:`rpr3.plot.style.save_svg`.
-
-    Examples
-    --------
-    >>> rows = [{"i": i, "j": j, "c_re": str(i), "c_im": str(j), "six_share": 0.5, "max_modes": 6, "cusps": ""}
-    ...         for j in range(2) for i in range(2)]
-    >>> sweep_figure(SweepResult(rows, 2)).axes[0].images[0].get_array().shape
-    (2, 2)
-    """
-    re = np.array(sorted({float(Fraction(r["c_re"])) for r in result.rows}))
-    im = np.array(sorted({float(Fraction(r["c_im"])) for r in result.rows}))
-    return _plane_figure(
-        result.grid(field),
-        re,
-        im,
-        label=label or field.replace("_", " "),
-        xlabel=r"$\mathrm{Re}\, c$",
-        ylabel=r"$\mathrm{Im}\, c$",
-    )
 
 
 def table_figure(
