@@ -27,6 +27,7 @@ skip otherwise).
 from __future__ import annotations
 
 import functools
+import json
 import http.server
 import os
 import re
@@ -368,68 +369,243 @@ def test_built_files_reference_nothing_external():
     assert not problems, "external references in the built book:\n  " + "\n  ".join(problems)
 
 
-# Leg triples the explorer is checked on: (design, legs). They avoid singular
-# configurations, and give 2 and 4 (paper's design) and 2, 4, 6 (six-mode).
+# Leg triples the explorer is checked on: (design, legs, kind), legs as the
+# exact strings typed. Generic triples of every named design; exactly singular
+# ones (rational legs on the singular curve of the paper's design, found with
+# rpr3.singular.curve.singular_polynomial, and the singular design's own);
+# near-singular ones (a leg moved by 1e-6 off those); cusp-near ones (legs
+# within 1e-6 of points of `rpr3 cusps --sa 15 --geometry six-mode`); and the
+# non-separating design's legs, where two postures share one orientation.
 EXPLORER_CASES = [
-    ("paper", (2.0, 3.5, 2.5)),
-    ("paper", (3.5, 6.0, 7.5)),
-    ("paper", (4.0, 5.0, 6.0)),
-    ("six-mode", (15.0, 16.0, 17.0)),
-    ("six-mode", (12.0, 20.0, 25.0)),
-    ("six-mode", (10.0, 14.5, 18.0)),
+    ("paper", ("2", "7/2", "5/2"), "generic"),
+    ("paper", ("7/2", "6", "15/2"), "generic"),
+    ("paper", ("4", "5", "6"), "generic"),
+    ("paper", ("3.3", "4.71", "2.05"), "generic"),
+    ("gsr", ("14.98", "15.38", "12"), "generic"),
+    ("gsr", ("13", "15", "14"), "generic"),
+    ("six-mode", ("15", "16", "17"), "generic"),
+    ("six-mode", ("12", "20", "25"), "generic"),
+    ("six-mode", ("10", "14.5", "18"), "generic"),
+    ("singular", ("5", "7", "6"), "generic"),
+    ("non-separating", ("3", "5", "5.5"), "generic"),
+    ("non-separating", ("4", "5", "6"), "generic"),
+    ("general", ("5/2", "3", "7/2"), "generic"),
+    ("general", ("3", "3", "3"), "generic"),
+    ("paper", ("5", "4", "3"), "exactly singular"),
+    ("paper", ("1.76", "1.4", "4.8"), "exactly singular"),
+    ("paper", ("0.9", "2.1", "4.1"), "exactly singular"),
+    ("paper", ("1.25", "3.25", "5.25"), "exactly singular"),
+    ("paper", ("2.5", "2.5", "2.5"), "exactly singular"),
+    ("paper", ("0.55", "3.05", "4.55"), "exactly singular"),
+    ("paper", ("3", "6", "5"), "exactly singular"),
+    ("paper", ("7/2", "11/2", "25/2"), "exactly singular"),
+    ("paper", ("2.46", "5.34", "3.74"), "exactly singular"),
+    ("paper", ("0.95", "9.05", "11.05"), "exactly singular"),
+    ("singular", ("4", "7", "6"), "exactly singular"),
+    ("paper", ("5", "4", "3.000001"), "near-singular"),
+    ("paper", ("5", "4", "2.999999"), "near-singular"),
+    ("paper", ("0.9", "2.1", "4.100001"), "near-singular"),
+    ("paper", ("1.25", "3.250001", "5.25"), "near-singular"),
+    ("paper", ("2.5", "2.5", "2.500001"), "near-singular"),
+    ("paper", ("3", "6", "4.999999"), "near-singular"),
+    ("singular", ("4", "7", "6.000001"), "near-singular"),
+    ("singular", ("4", "7", "5.999999"), "near-singular"),
+    ("six-mode", ("15", "0.921755", "4.014566"), "cusp-near"),
+    ("six-mode", ("15", "0.972877", "4.024711"), "cusp-near"),
+    ("six-mode", ("15", "14.002962", "6.195133"), "cusp-near"),
+    ("six-mode", ("15", "14.003172", "6.488048"), "cusp-near"),
+    ("six-mode", ("15", "15.914661", "29.348405"), "cusp-near"),
+    ("six-mode", ("15", "15.934213", "27.771634"), "cusp-near"),
+    ("six-mode", ("15", "18.021333", "26.39551"), "cusp-near"),
+    ("six-mode", ("15", "25.080348", "22.507972"), "cusp-near"),
+    ("six-mode", ("15", "30.368847", "26.409292"), "cusp-near"),
+    ("six-mode", ("15", "31.402506", "15.931728"), "cusp-near"),
+    ("non-separating", ("3", "5", "5"), "one orientation, two postures"),
 ]
+#: What the explorer promises for every angle (degrees) and joint.
+EXPLORER_TOLERANCE = 1e-9
+COMPARISON = ROOT / "_build" / "explorer-comparison.json"
 
-_SET_EXPLORER = """
-([design, legs]) => {
-  const select = document.getElementById('rpr3-design');
-  if (select.value !== design) {
-    select.value = design;
-    select.dispatchEvent(new Event('change'));
-  }
-  ['a', 'b', 'c'].forEach((k, i) => {
-    const s = document.getElementById('rpr3-leg-' + k);
-    s.value = String(legs[i]);
-    s.dispatchEvent(new Event('input'));
-  });
-  return window.rpr3Explorer.state;
+
+def _angle_gap(a: float, b: float) -> float:
+    d = abs(a - b) % 360.0
+    return min(d, 360.0 - d)
+
+
+def _posture_gap(p: dict, q) -> float:
+    angles = max(_angle_gap(p[k], getattr(q, k)) for k in ("alpha", "theta_a", "theta_b", "theta_c"))
+    joints = max(abs(complex(*z) - w) for z, w in zip(p["platform"], q.platform))
+    return max(angles, joints)
+
+
+def _explorer_page(browser, server, width=WIDE):
+    page_path = "book/explorer.html"
+    if not (HTML / page_path).is_file():
+        pytest.fail(f"{page_path} missing: run `make book` first")
+    context = browser.new_context(viewport={"width": width, "height": 900})
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    errors: list[str] = []
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    page.goto(f"{server}/{page_path}", wait_until="load")
+    page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
+    return context, page, errors
+
+
+def test_explorer_matches_rpr3(server, browser):
+    """window.rpr3Explorer.solve agrees with rpr3.certify.postures.solve on every case.
+
+    Counts, multiplicities and singular flags exactly; angles and platform
+    joints to EXPLORER_TOLERANCE. The worst difference and the number of
+    mismatches are written to _build/explorer-comparison.json.
+    """
+    from rpr3.certify.postures import solve
+    from rpr3.display.explorer import EXPLORER_DESIGNS
+
+    assert len(EXPLORER_CASES) >= 40
+    assert {d for d, _, _ in EXPLORER_CASES} == set(EXPLORER_DESIGNS)
+    context, page, errors = _explorer_page(browser, server)
+    problems, worst, rows = [], 0.0, []
+    try:
+        for design, legs, kind in EXPLORER_CASES:
+            got = page.evaluate("([d, legs]) => window.rpr3Explorer.solve(d, legs)", [design, list(legs)])
+            want = solve(list(legs), EXPLORER_DESIGNS[design][1])
+            tag = f"{design} {legs} ({kind})"
+            # The page decides in exact arithmetic, or, where the orientation does not
+            # separate two real postures, takes the table rpr3 wrote for the design's legs.
+            in_table = [list(legs)] == [e["legs"] for e in page.evaluate(
+                "(d) => window.RPR3_DESIGNS.designs[d].table", design)]
+            if got["source"] != ("table" if in_table else "exact"):
+                problems.append(f"{tag}: answer from {got['source']}")
+            if kind.startswith("one orientation") and got["source"] != "table":
+                problems.append(f"{tag}: two postures share one orientation, yet the page decided in the closed form")
+            if got["count"] != len(want.postures):
+                problems.append(f"{tag}: {got['count']} postures, rpr3 {len(want.postures)}")
+                rows.append({"design": design, "legs": legs, "kind": kind, "count_mismatch": True})
+                continue
+            if got["singular"] != want.singular:
+                problems.append(f"{tag}: singular {got['singular']}, rpr3 {want.singular}")
+            if got["source"] == "exact" and got["complex_solutions"] != len(want.variety):
+                problems.append(f"{tag}: {got['complex_solutions']} complex solutions, rpr3 {len(want.variety)}")
+            left = list(got["postures"])
+            gap = 0.0
+            for q in want.postures:
+                best = min(left, key=lambda p: _posture_gap(p, q))
+                left.remove(best)
+                g = _posture_gap(best, q)
+                gap = max(gap, g)
+                if best["multiplicity"] != q.multiplicity or best["singular"] != q.singular:
+                    problems.append(f"{tag}: multiplicity {best['multiplicity']}, rpr3 {q.multiplicity}")
+            if gap > EXPLORER_TOLERANCE:
+                problems.append(f"{tag}: postures differ by {gap:.3g}")
+            if got["source"] == "exact" and not got["accuracy"] <= 1e-11:
+                problems.append(f"{tag}: claimed accuracy {got['accuracy']}")
+            worst = max(worst, gap)
+            rows.append({"design": design, "legs": legs, "kind": kind, "count": got["count"],
+                         "worst_difference": gap, "near": got["near"], "source": got["source"]})
+    finally:
+        context.close()
+    COMPARISON.parent.mkdir(parents=True, exist_ok=True)
+    COMPARISON.write_text(json.dumps({"triples": len(EXPLORER_CASES), "worst_difference": worst,
+                                      "count_mismatches": sum(r.get("count_mismatch", False) for r in rows),
+                                      "cases": rows}, indent=1), encoding="utf-8")
+    problems += [f"JavaScript error: {e}" for e in errors]
+    assert not problems, "\n".join(problems)
+
+
+_TYPE_LEG = """
+([id, text]) => {
+  const box = document.getElementById(id);
+  box.value = text;
+  box.dispatchEvent(new Event('input'));
+  return new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(() => res({
+    invalid: box.getAttribute('aria-invalid'),
+    message: document.getElementById('rpr3-message').hidden ? '' : document.getElementById('rpr3-message').textContent,
+    legs: window.rpr3Explorer.state.legs,
+    count: window.rpr3Explorer.state.result.count,
+    summary: document.getElementById('rpr3-summary').textContent,
+  }))));
 }
 """
 
 
-def test_explorer_matches_rpr3(server, browser):
-    """The explorer page, driven through its sliders, agrees with rpr3.solve."""
-    page_path = "book/explorer.html"
-    if not (HTML / page_path).is_file():
-        pytest.fail(f"{page_path} missing: run `make book` first")
-    import rpr3
-    from rpr3.display.explorer import EXPLORER_DESIGNS
-
-    context = browser.new_context(viewport={"width": WIDE, "height": 900})
-    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
-    page = context.new_page()
-    page.set_default_timeout(TIMEOUT_MS)
-    problems = []
+def test_explorer_inputs_are_validated(server, browser):
+    """Typed legs are read exactly or refused with a visible message, never replaced."""
+    context, page, errors = _explorer_page(browser, server)
     try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
-        for design, legs in EXPLORER_CASES:
-            state = page.evaluate(_SET_EXPLORER, [design, list(legs)])
-            assert state["design"] == design and state["legs"] == list(legs)
-            solution = rpr3.solve([str(s) for s in legs], EXPLORER_DESIGNS[design][1])
-            want = [complex(r) for r in solution.roots if abs(abs(complex(r)) - 1) < 1e-7]
-            got = [complex(*t) for t in state["circleRoots"]]
-            # pair each of rpr3's roots with the page's nearest one
-            got = [min(got, key=lambda z, w=w: abs(z - w)) for w in want] if len(got) == len(want) else got
-            if state["count"] != len(solution.postures):
-                problems.append(f"{design} {legs}: {state['count']} postures, rpr3 {len(solution.postures)}")
-            if len(got) != len(want) or any(abs(a - b) > 1e-9 for a, b in zip(got, want)):
-                problems.append(f"{design} {legs}: circle roots {got} != rpr3 {want}")
-            alphas = sorted(p.alpha for p in solution.postures)
-            if len(alphas) == len(state["alphas"]) and any(
-                    abs(a - b) > 1e-7 for a, b in zip(sorted(state["alphas"]), alphas)):
-                problems.append(f"{design} {legs}: alpha {state['alphas']} != rpr3 {alphas}")
-            if (design, legs) == EXPLORER_CASES[-3]:
-                _shot(page, page_path.replace(".html", "-six-modes.html"), WIDE)
+        page.select_option("#rpr3-design", "paper")
+        start = page.evaluate("() => window.rpr3Explorer.state.legs")
+        for text, reason in [("", "empty"), ("abc", "not a rational"), ("-3", "must be positive"),
+                             ("0", "must be positive"), ("1/0", "zero denominator"), ("1e99", "exponent")]:
+            out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", text])
+            assert out["invalid"] == "true", (text, out)
+            assert reason in out["message"], (text, out)
+            assert out["legs"] == start, (text, out)
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "5"])
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-b-text", "4"])
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-c-text", "3"])
+        assert out["message"] == "" and out["legs"] == ["5", "4", "3"], out
+        assert out["count"] == 1 and "multiplicity 4" in out["summary"], out
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "1e9"])
+        assert out["legs"][0] == "1000000000" and out["count"] == 0, out
+        assert float(page.get_attribute("#rpr3-leg-a", "max")) >= 1e9
+        with pytest.raises(Exception, match="must be positive"):
+            page.evaluate("() => window.rpr3Explorer.solve('paper', ['-1', '2', '3'])")
+        with pytest.raises(Exception, match="unknown design"):
+            page.evaluate("() => window.rpr3Explorer.solve('nope', ['1', '2', '3'])")
+        names = page.evaluate("() => Array.from(document.querySelectorAll('#rpr3-design option'), o => o.value)")
+        from rpr3.core.designs import DESIGNS
+        from rpr3.core.geometry import GEOMETRIES
+
+        assert sorted(names) == sorted([*GEOMETRIES, *DESIGNS])
     finally:
         context.close()
-    assert not problems, "\n".join(problems)
+    assert not errors, errors
+
+
+def _luminance(rgb: str) -> float:
+    parts = [float(v) for v in re.findall(r"[\d.]+", rgb)[:3]]
+
+    def channel(c: float) -> float:
+        c /= 255
+        return c / 12.92 if c <= 0.03928 else ((c + 0.055) / 1.055) ** 2.4
+
+    r, g, b = (channel(c) for c in parts)
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+def _contrast(a: str, b: str) -> float:
+    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
+_EXPLORER_COLOURS = """
+() => {
+  const svg = document.querySelector('#rpr3-circle svg');
+  const bg = getComputedStyle(document.body).backgroundColor;
+  const colour = (sel, prop) => { const e = document.querySelector(sel); return e ? getComputedStyle(e)[prop] : null; };
+  return {
+    background: bg,
+    circle: colour('#rpr3-circle .rpr3-unit-circle', 'stroke'),
+    root: colour('#rpr3-circle .rpr3-root-real', 'fill'),
+    joint: colour('#rpr3-postures .rpr3-base-joint', 'fill'),
+    leg: colour('#rpr3-postures .rpr3-leg', 'stroke'),
+  };
+}
+"""
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_explorer_drawings_contrast(server, browser, theme):
+    """The unit circle, the roots, the legs and the base joints stand out in both themes (contrast >= 3)."""
+    context, page, errors = _explorer_page(browser, server)
+    try:
+        page.evaluate("(t) => document.documentElement.setAttribute('data-theme', t)", theme)
+        colours = page.evaluate(_EXPLORER_COLOURS)
+    finally:
+        context.close()
+    bg = colours.pop("background")
+    low = {k: round(_contrast(v, bg), 2) for k, v in colours.items() if v and _contrast(v, bg) < 3}
+    assert all(colours.values()), colours
+    assert not low, f"{theme} theme, contrast against {bg}: {low}"

@@ -1,64 +1,142 @@
-"""Data for the book's offline explorer page: the closed-form eliminant of each design.
+"""Data for the book's offline explorer page: every named design, exactly.
 
-The explorer (``book/explorer.md``, script ``book/_static/explorer.js``) runs
-in the reader's browser with no server: for legs set by sliders it evaluates
-the coefficients of the eliminant ``S(t)``, ``t = cisbar_alpha``, from
-:func:`~rpr3.algebra.sextic.sextic_tensor` (a polynomial in ``t`` and the
-squared legs, monomials :data:`~rpr3.algebra.sextic.LEG_MONOMIALS`), finds its
-roots, keeps those on the unit circle and recovers each posture by the
-linear back-substitution for ``O_a``. This module writes what the script
-needs, for every design it offers, as a small JavaScript file (a JSON object
-assigned to ``window.RPR3_DESIGNS``, so that it loads from ``file://`` too).
+The explorer (``book/explorer.md``) solves the forward position problem in
+the reader's browser with no server: ``book/_static/explorer-exact.js``
+redoes the closed form of :mod:`rpr3.algebra.sextic` and
+:mod:`rpr3.algebra.shape` in exact rational arithmetic from a design's six
+joints, and ``book/_static/explorer.js`` draws the result. This module
+writes what the scripts need, for every design the command line knows by
+name (:data:`rpr3.core.geometry.GEOMETRIES` and
+:data:`rpr3.core.designs.DESIGNS`), as a small JavaScript file (a JSON
+object assigned to ``window.RPR3_DESIGNS``, so that it loads from
+``file://`` too): the joints as exact rational strings, starting legs, a
+slider range, and, for the starting legs where ``cisbar_alpha`` does not
+separate the solutions (the closed form does not apply and the browser
+cannot decide), the answer of :func:`rpr3.certify.postures.solve`.
 
 Examples
 --------
 >>> data = explorer_data()
 >>> sorted(data["designs"]) == sorted(EXPLORER_DESIGNS)
 True
->>> len(data["leg_monomials"]), len(data["designs"]["paper"]["tensor"][0])
-(10, 7)
+>>> data["designs"]["paper"]["base"], data["designs"]["paper"]["legs"]
+([['0', '0'], ['6', '0'], ['0', '8']], ['2', '7/2', '5/2'])
+>>> [entry["legs"] for entry in data["designs"]["non-separating"]["table"]]
+[['3', '5', '5']]
 """
 
 from __future__ import annotations
 
 import json
+import math
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from ..algebra.sextic import LEG_MONOMIALS, sextic_tensor
-from ..core.designs import SIX_MODE_GEOMETRY, SIX_MODE_LEGS
-from ..core.geometry import PAPER_GEOMETRY, Geometry
+from ..certify.postures import solve
+from ..core.designs import DESIGNS
+from ..core.geometry import GEOMETRIES, Geometry
+from ..core.numbers import QI
 
-__all__ = ["EXPLORER_DESIGNS", "explorer_data", "explorer_script", "write_explorer_script"]
+__all__ = ["EXPLORER_DESIGNS", "explorer_data", "explorer_script", "write_explorer_script", "posture_record"]
 
-#: The designs the explorer offers; each has a label, a geometry, starting legs and a slider range.
-EXPLORER_DESIGNS: dict[str, tuple[str, Geometry, tuple[float, float, float], tuple[float, float]]] = {
-    "paper": ("the paper's (similar right triangles)", PAPER_GEOMETRY, (2.0, 3.5, 2.5), (0.5, 12.0)),
-    "six-mode": ("six assembly modes", SIX_MODE_GEOMETRY, tuple(float(s) for s in SIX_MODE_LEGS), (2.0, 32.0)),  # type: ignore[dict-item]
+#: Labels of the designs, by the name the command line knows them.
+_LABELS = {
+    "paper": "the paper's (similar right triangles)",
+    "gsr": "Gosselin, Sefrioui and Richard (1992)",
+    "six-mode": "six assembly modes",
+    "singular": "a singular posture",
+    "non-separating": "two postures with one orientation",
+    "general": "a general design",
+}
+#: Starting legs of the designs that :data:`rpr3.core.designs.DESIGNS` gives none.
+_START_LEGS: dict[str, tuple[Fraction, Fraction, Fraction]] = {
+    "paper": (Fraction(2), Fraction(7, 2), Fraction(5, 2)),
+    "gsr": (Fraction(1498, 100), Fraction(1538, 100), Fraction(12)),
 }
 
 
-def _pair(z: Any) -> list[float]:
-    w = complex(z)
-    return [float(w.real), float(w.imag)]
+def _designs() -> dict[str, tuple[str, Geometry, tuple[Fraction, ...]]]:
+    out: dict[str, tuple[str, Geometry, tuple[Fraction, ...]]] = {}
+    for name, geometry in GEOMETRIES.items():
+        out[name] = (_LABELS[name], geometry, _START_LEGS[name])
+    for name, (geometry, legs) in DESIGNS.items():
+        out[name] = (_LABELS[name], geometry, tuple(Fraction(s) for s in legs))
+    return out
+
+
+#: Every design the explorer offers, ``name -> (label, geometry, starting legs)``.
+EXPLORER_DESIGNS: dict[str, tuple[str, Geometry, tuple[Fraction, ...]]] = _designs()
+
+
+def _rational(x: Fraction) -> str:
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def _pair(z: QI) -> list[str]:
+    return [_rational(z.re), _rational(z.im)]
+
+
+def _range(geometry: Geometry, legs: tuple[Fraction, ...]) -> list[float]:
+    """A slider range that holds the starting legs and every leg the joints make likely.
+
+    From a tenth of the shortest starting leg to the longest distance between a
+    base joint and a platform joint placed anywhere within the platform's
+    size of the base, rounded to halves.
+    """
+    pts = [complex(float(z.re), float(z.im)) for z in geometry.base]
+    plat = [complex(float(z.re), float(z.im)) for z in geometry.platform]
+    size = max(abs(p - r) for p in pts for r in pts) + max(abs(p - r) for p in plat for r in plat)
+    hi = max(float(max(legs)) * 1.5, size)
+    return [max(0.5, math.floor(float(min(legs)) * 2 / 10) / 2), math.ceil(hi * 2) / 2]
+
+
+def posture_record(legs: tuple[Fraction, ...], geometry: Geometry) -> dict[str, Any]:
+    """The answer of :func:`rpr3.certify.postures.solve` in the form the explorer reports.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> r = posture_record((Fraction(5), Fraction(4), Fraction(3)), PAPER_GEOMETRY)
+    >>> r["count"], r["singular"], [p["multiplicity"] for p in r["postures"]]
+    (1, True, [4])
+    """
+    solution = solve(legs, geometry)
+    return {
+        "count": len(solution.postures),
+        "singular": solution.singular,
+        "complex_solutions": len(solution.variety),
+        "postures": [
+            {
+                "alpha": p.alpha,
+                "theta_a": p.theta_a,
+                "theta_b": p.theta_b,
+                "theta_c": p.theta_c,
+                "platform": [[z.real, z.imag] for z in p.platform],
+                "multiplicity": p.multiplicity,
+                "singular": p.singular,
+            }
+            for p in solution.postures
+        ],
+    }
 
 
 def explorer_data() -> dict[str, Any]:
-    """Everything the explorer computes from, as plain JSON types (floats as ``[re, im]``)."""
+    """Everything the explorer computes from, as plain JSON types."""
     designs = {}
-    for key, (label, g, legs, (lo, hi)) in EXPLORER_DESIGNS.items():
-        tensor = sextic_tensor(g)
-        designs[key] = {
+    for name, (label, g, legs) in EXPLORER_DESIGNS.items():
+        table = []
+        if solve(legs, g).shape.method != "closed form":
+            table.append({"legs": [_rational(s) for s in legs], "result": posture_record(legs, g)})
+        designs[name] = {
             "label": label,
             "base": [_pair(k) for k in g.base],
             "platform": [_pair(k) for k in g.platform],
-            "p": [_pair(g.p_ab), _pair(g.p_ac)],
-            "d": [_pair(g.d_ab), _pair(g.d_ac)],
-            "legs": list(legs),
-            "range": [lo, hi],
-            "tensor": [[_pair(c) for c in row] for row in tensor],
+            "legs": [_rational(s) for s in legs],
+            "range": _range(g, legs),
+            "table": table,
         }
-    return {"leg_monomials": [list(m) for m in LEG_MONOMIALS], "designs": designs}
+    return {"designs": designs}
 
 
 def explorer_script() -> str:
