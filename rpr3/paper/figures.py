@@ -158,7 +158,7 @@ def figure_eliminant_roots() -> Figure:
     )
 
 
-def figure_postures(example: str) -> Figure:
+def figure_postures(example: str, ncols: int | None = None) -> Figure:
     """Figs. 3 and 4: one panel per real posture of ``example``, in the paper's order.
 
     Drawn by :func:`rpr3.plot.postures.postures_figure` from the recomputed platform
@@ -169,6 +169,9 @@ def figure_postures(example: str) -> Figure:
     ----------
     example : str
         ``"example1"`` (Fig. 3, two postures) or ``"example2"`` (Fig. 4, four).
+    ncols : int, optional
+        Panels per row: two, as in the paper, by default; one for the
+        narrow variant a phone shows.
 
     Examples
     --------
@@ -177,7 +180,7 @@ def figure_postures(example: str) -> Figure:
     """
     postures = postures_in_paper_order(example)
     base = [gaussian_to_complex(k) for k in PAPER_GEOMETRY.base]
-    return postures_figure(base, [p.platform for p in postures], [posture_caption(p) for p in postures])
+    return postures_figure(base, [p.platform for p in postures], [posture_caption(p) for p in postures], ncols=ncols)
 
 
 #: The paper's figures, each committed file name (under ``book/figures/``) mapped to its builder.
@@ -186,6 +189,7 @@ PAPER_FIGURES: dict[str, Callable[[], Figure]] = {
     "fig2-eliminant-roots.svg": figure_eliminant_roots,
     "fig3-example1-postures.svg": functools.partial(figure_postures, "example1"),
     "fig4-example2-postures.svg": functools.partial(figure_postures, "example2"),
+    "fig4-example2-postures-phone.svg": functools.partial(figure_postures, "example2", ncols=1),
 }
 
 

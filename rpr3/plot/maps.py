@@ -19,8 +19,11 @@ def assembly_mode_map(
     n: int = 400,
     *,
     title: str | None = None,
+    figsize: tuple[float, float] = (5.0, 4.0),
 ) -> Figure:
     """The assembly-mode map as a figure (save it with :func:`rpr3.plot.figures.save_svg`).
+
+    ``title`` and ``figsize`` as in :func:`rpr3.plot.modemap_figure.assembly_mode_map_figure`.
 
     Raises
     ------
@@ -35,4 +38,4 @@ def assembly_mode_map(
     (3, 3)
     """
     modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
-    return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title)
+    return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title, figsize=figsize)

@@ -80,6 +80,7 @@ def assembly_mode_map_figure(
     sa: float,
     *,
     title: str | None = None,
+    figsize: tuple[float, float] = (5.0, 4.0),
 ) -> Figure:
     """Map of the number of real postures over a grid of leg lengths ``(s_b, s_c)``.
 
@@ -103,18 +104,21 @@ def assembly_mode_map_figure(
         The fixed length of leg ``a``, named in the default title.
     title : str, optional
         Replaces the default title ``"Real postures, $s_a = ...$"``.
+    figsize : (float, float), optional
+        Width and height in inches (default 5 x 4). The text keeps its size in
+        points, so a smaller figure shown at the same width has larger labels.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Fixed size 5 x 4 in; ``fig.axes[0]`` holds the image, ``fig.axes[1]``
+        Of size ``figsize``; ``fig.axes[0]`` holds the image, ``fig.axes[1]``
         the colour bar.
 
     Raises
     ------
     ValueError
         If ``counts`` is not 2-D, holds non-integers, counts below -1 or
-        above 6, or a range is not increasing.
+        above 6, a range is not increasing, or ``figsize`` is not positive.
 
     Examples
     --------
@@ -131,7 +135,9 @@ def assembly_mode_map_figure(
     hb = (b1 - b0) / (data.shape[1] - 1) / 2
     hc = (c1 - c0) / (data.shape[0] - 1) / 2
 
-    fig = Figure(figsize=(5.0, 4.0), layout="constrained")
+    if not all(math.isfinite(v) and v > 0 for v in figsize) or len(figsize) != 2:
+        raise ValueError(f"figsize must be two positive numbers, got {figsize!r}")
+    fig = Figure(figsize=figsize, layout="constrained")
     ax = fig.add_subplot()
     # A continuum (count -1, infinitely many postures) gets its own colour and
     # legend entry, added only when one occurs so that other maps are unchanged.
