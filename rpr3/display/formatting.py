@@ -226,7 +226,12 @@ def myst_markup(text: Any) -> str:
     return "".join(out)
 
 
-def markdown_table(header: Sequence[Any], rows: Iterable[Sequence[Any]], cell: Callable[[Any], str] = str) -> str:
+def markdown_table(
+    header: Sequence[Any],
+    rows: Iterable[Sequence[Any]],
+    cell: Callable[[Any], str] = str,
+    caption: str | None = None,
+) -> str:
     r"""A Markdown (MyST) table; the header and every cell are converted by ``cell``.
 
     Parameters
@@ -238,6 +243,9 @@ def markdown_table(header: Sequence[Any], rows: Iterable[Sequence[Any]], cell: C
     cell : callable, default :class:`str`
         Turns a cell into Markdown: :class:`str` for cells that already are
         Markdown (math, bold), :func:`myst_markup` for plain text.
+    caption : str, optional
+        A caption (MyST Markdown): the table is then wrapped in a ``{table}``
+        directive, which numbers it ("Table 3") like a figure.
 
     Examples
     --------
@@ -247,9 +255,17 @@ def markdown_table(header: Sequence[Any], rows: Iterable[Sequence[Any]], cell: C
     | 1 | $a$ |
     >>> print(markdown_table(["a", "b"], [["|x|", "cis_a"]], cell=myst_markup).splitlines()[2])
     | \|x\| | $\operatorname{cis}_a$ |
+    >>> print(markdown_table(["x"], [[1]], caption="One number"))
+    ```{table} One number
+    | x |
+    |---|
+    | 1 |
+    ```
     """
     lines = ["| " + " | ".join(map(cell, header)) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(map(cell, row)) + " |" for row in rows]
+    if caption is not None:
+        lines = ["```{table} " + " ".join(caption.split()), *lines, "```"]
     return "\n".join(lines)
 
 
