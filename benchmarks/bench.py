@@ -251,18 +251,18 @@ def markdown(result: dict) -> str:
         cells += [ratio(r["rpr3"], r.get("flint")), ratio(r["rpr3"], r.get("Singular")),
                   ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**"]
         out.append(f"| {row['case']} | " + " | ".join(cells) + " |")
-    out += ["", "## End to end: `rpr3.solve` vs sympy's lex `groebner` on the same ideal (target <= 0.15)", "",
+    out += ["", "## End to end: `rpr3.solve` against sympy's lex `groebner` on the same ideal (ms; a ratio below one means `rpr3` is faster)", "",
             "| case | rpr3.solve | sympy groebner | ratio |", "|---|---|---|---|"]
     for row in result["solve"]:
         a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy groebner"]
         out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} |")
-    out += ["", "## Whole process (target <= 2x), ms", "", "| command | min / median |", "|---|---|"]
+    out += ["", "## A whole command from start to finish, ms: `rpr3 solve` against importing the libraries it needs", "", "| command | min / median |", "|---|---|"]
     cli = result["cli"]
     for name, s in cli.items():
         out.append(f"| `{name}` | {ms(s)} |")
     a, b = cli.values()
     out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
-    out += ["## Batch: exact counts of 1e6 leg triples on 2 threads (target >= 1e6 triples/s)", "",
+    out += ["## Batch: exact counts of a million leg triples on 2 threads, in triples per second", "",
             "Triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
             f"the tables above) and of the median one, over {bench_batch.ROUNDS} interleaved rounds "
             "(`benchmarks/bench_batch.py`): "
