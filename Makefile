@@ -1,7 +1,8 @@
 # rpr3-gauss: book, tests and benchmarks.
 #
 #   make book   build the Jupyter Book into _build/html (fails on any warning
-#               or cell error)
+#               or cell error), and print it to _build/html/rpr3-gauss-book.pdf
+#               with headless Chromium (book/_ext/pdf.py)
 #   make test   strict nbval over book/ (the one execution of each notebook),
 #               pytest over tests/ and rpr3/, and the browser test over a book
 #               built from the outputs stored in the notebooks (not re-run)
@@ -67,6 +68,7 @@ $(STAMP): requirements.txt pyproject.toml
 
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . $(JB_FLAGS)
+	$(PY) book/_ext/pdf.py
 
 # `make test` executes every notebook once, in strict nbval: the outputs
 # stored in the notebooks must match a fresh run (tests/nbval_sanitize.cfg
@@ -84,6 +86,7 @@ book-stored: $(STAMP)
 	@grep -q "^  execute_notebooks: 'off'$$" $(STORED_CONFIG) || \
 	  { echo "error: no 'execute_notebooks: force' line in _config.yml" >&2; exit 1; }
 	$(VENV)/bin/jupyter-book build . --config $(STORED_CONFIG) $(JB_FLAGS)
+	$(PY) book/_ext/pdf.py
 
 test: book-stored
 	@rc=0; \

@@ -126,6 +126,7 @@ sphinx:
     # The book's own static files: layout CSS and the offline explorer.
     html_static_path: ["book/_static"]
     html_css_files: ["rpr3-book.css"]
+    html_js_files: ["rpr3-book.js"]
     autodoc_member_order: bysource
     autodoc_typehints: signature
     # Readable signatures: defaults as written in the source (no

@@ -1,7 +1,9 @@
 """Open every page of the built book in headless Chromium and check it.
 
-The book must work with no network at all. For each page in ``_build/html``
-(served on 127.0.0.1 by a thread in this process) the test checks that
+The book must work with no network at all. Every page in ``_build/html``
+(served on 127.0.0.1 by a thread in this process) is loaded once, in one
+browser context, measured at 1280 px and then at 390 px (a phone), and the
+tests read the measurements:
 
 * no request goes to a host other than 127.0.0.1 / localhost (``data:`` and
   ``blob:`` are fine); such requests are also aborted, so none leaves;
@@ -11,13 +13,25 @@ The book must work with no network at all. For each page in ``_build/html``
   ``mjx-container``, shows no raw ``\\(``/``\\[``/``$$`` and no ``mjx-merror``;
 * every ``<img>`` has loaded with a non-zero natural size, every ``<object>``
   has a non-empty box, and every ``<svg>`` inside a figure or cell output has
-  a non-empty box.
+  a non-empty box; no character of the text lacks a glyph in its font;
+* at 1280 px nothing in a page's main column scrolls sideways; at 390 px the
+  page does not, every figure spans the column (a figure's phone variant
+  replaces it there), and a table, equation or code block that scrolls in its
+  box shows a hint, while stacked tables (the concordance) do not scroll;
+* the smallest label of every figure is at least 9 px high at 1280 px and 7 px
+  at 390 px, measured on the rendered glyph boxes (``_build/figure-labels.json``
+  has every figure's smallest label at both widths);
+* every figure has alt text that describes it.
 
-At 1280 px nothing in a page's main column scrolls sideways (code, tables,
-display math, cell outputs). At 390 px (a phone) the page itself does not
-scroll sideways and every figure spans the column. Full-page screenshots of
-every page at both widths go to ``_build/screenshots/`` (``NAME-1280.png``,
-``NAME-390.png``).
+Static checks of the HTML: cross-references print their numbers, the index
+of results shows titles, tables have captions, nothing external is loaded;
+the PDF of the book has every chapter in order with embedded fonts. The
+explorer is driven through ``window.rpr3Explorer.solve`` and its inputs and
+compared with ``rpr3.certify.postures.solve`` (``_build/explorer-comparison.json``).
+Screenshots of every page at both widths go to ``_build/screenshots/``
+(``NAME-1280.png``, ``NAME-390.png``). The chapter the lead rewrites
+(singularities) is expected to fail the label, alt text and caption checks:
+those cases are marked ``xfail(strict=True)``.
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -27,10 +41,12 @@ skip otherwise).
 from __future__ import annotations
 
 import functools
-import json
+import html
 import http.server
+import json
 import os
 import re
+import sys
 import threading
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -78,10 +94,16 @@ PAGES = _pages()
 NO_BUILD = "no built book in _build/html: run `make book` first"
 
 
+#: Pages taller than this (the API reference) are shot one screen high: a full
+#: shot of them takes longer than the rest of the survey.
+FULL_SHOT_MAX_PX = 20_000
+
+
 def _shot(page, page_path: str, width: int) -> None:
     SHOTS.mkdir(parents=True, exist_ok=True)
     name = page_path.replace("/", "_").removesuffix(".html") + f"-{width}.png"
-    page.screenshot(path=str(SHOTS / name), full_page=True)
+    tall = page.evaluate("() => document.documentElement.scrollHeight") > FULL_SHOT_MAX_PX
+    page.screenshot(path=str(SHOTS / name), full_page=not tall, timeout=TIMEOUT_MS)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -208,8 +230,10 @@ _CHECK_OVERFLOW = """
 }
 """
 
-# At phone width: the page does not scroll sideways, and each figure image is
-# as wide as the column it sits in (to 2 px).
+# At phone width: the page does not scroll sideways, and each figure image
+# that is shown is as wide as the column it sits in (to 2 px). A figure may
+# carry a variant drawn for a narrow column (class rpr3-phone): at each width
+# exactly one of the two is shown.
 _CHECK_PHONE = """
 () => {
   const bad = [];
@@ -217,103 +241,271 @@ _CHECK_PHONE = """
   if (doc.scrollWidth > window.innerWidth + 1)
     bad.push(`page scrolls sideways: ${doc.scrollWidth} > ${window.innerWidth} px`);
   for (const img of document.querySelectorAll('main figure img')) {
+    if (!img.checkVisibility()) continue;
     const fig = img.closest('figure'), style = getComputedStyle(fig);
     const column = fig.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
     const w = img.getBoundingClientRect().width;
     if (w < column - 2) bad.push(`figure narrower than the column (${w} < ${column} px): ${img.getAttribute('src')}`);
+  }
+  for (const fig of document.querySelectorAll('main figure')) {
+    const shown = Array.from(fig.querySelectorAll('img')).filter((i) => i.checkVisibility());
+    if (fig.querySelector('img') && shown.length !== 1)
+      bad.push(`figure ${fig.id} shows ${shown.length} images`);
+  }
+  return bad;
+}
+"""
+
+# The smallest label of every figure that is shown, in CSS px: the height of
+# each text's rendered glyph box across its baseline (its width for a text
+# turned by 90 degrees). The SVG is laid out again, inline and hidden, at the
+# size the <img> has; matplotlib writes each text as a group "text_N" of glyphs.
+_MEASURE_LABELS = """
+async () => {
+  const out = [];
+  for (const img of document.querySelectorAll('main img')) {
+    if (!/\\.svg$/.test(img.getAttribute('src') || '') || !img.checkVisibility()) continue;
+    const r = img.getBoundingClientRect();
+    const text = await (await fetch(img.src)).text();
+    const svg = new DOMParser().parseFromString(text, 'image/svg+xml').documentElement;
+    const box = document.createElement('div');
+    box.style.cssText = `position:absolute;left:0;top:0;width:${r.width}px;height:${r.height}px;visibility:hidden`;
+    svg.setAttribute('width', r.width);
+    svg.setAttribute('height', r.height);
+    box.appendChild(document.importNode(svg, true));
+    document.body.appendChild(box);
+    let smallest = Infinity, which = '', count = 0;
+    for (const g of box.querySelectorAll('g[id^="text_"]')) {
+      if (g.parentElement.closest('g[id^="text_"]')) continue;
+      const b = g.getBoundingClientRect();
+      if (!(b.width > 0 && b.height > 0)) continue;
+      const inner = g.querySelector('g[transform]');
+      const turned = inner && /rotate\\(\\s*-?90\\b/.test(inner.getAttribute('transform') || '');
+      const size = turned ? b.width : b.height;
+      count += 1;
+      if (size < smallest) {
+        smallest = size;
+        const note = Array.from(g.childNodes).find((n) => n.nodeType === 8);
+        which = note ? note.textContent.trim() : g.id;
+      }
+    }
+    box.remove();
+    if (count) out.push({figure: img.getAttribute('src').split('/').pop(), width: r.width, smallest, which, count});
+  }
+  return out;
+}
+"""
+
+# Characters the page's fonts cannot draw: each distinct character of the
+# text is drawn in the font of the element that holds it and compared with a
+# character no font has (a private-use code point), which every browser draws
+# as the same empty box.
+_MISSING_GLYPHS = """
+() => {
+  const canvas = document.createElement('canvas');
+  canvas.width = 48; canvas.height = 48;
+  const ctx = canvas.getContext('2d', {willReadFrequently: true});
+  const draw = (font, ch) => {
+    ctx.clearRect(0, 0, 48, 48);
+    ctx.font = font;
+    ctx.fillText(ch, 4, 36);
+    return ctx.getImageData(0, 0, 48, 48).data.join(',');
+  };
+  const seen = new Map();
+  const walker = document.createTreeWalker(document.querySelector('main') || document.body, NodeFilter.SHOW_TEXT);
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const el = node.parentElement;
+    if (!el || el.closest('mjx-container, script, style') || !el.checkVisibility()) continue;
+    const family = getComputedStyle(el).fontFamily;
+    for (const ch of node.textContent) {
+      if (/\\s/.test(ch) || ch.codePointAt(0) < 33) continue;
+      const key = family + '\\u0000' + ch;
+      if (!seen.has(key)) seen.set(key, [family, ch]);
+    }
+  }
+  const missing = [];
+  const boxes = new Map();
+  for (const [family, ch] of seen.values()) {
+    const font = `32px ${family}`;
+    if (!boxes.has(font)) boxes.set(font, draw(font, '\\u{10FFFD}'));
+    if (draw(font, ch) === boxes.get(font)) missing.push(`U+${ch.codePointAt(0).toString(16).toUpperCase()} '${ch}' in ${family}`);
+  }
+  return missing;
+}
+"""
+
+# Images without a description: every figure image needs alt text that says
+# what it shows (a few words, not its file name).
+_CHECK_ALT = """
+() => Array.from(document.querySelectorAll('main img')).map((img) => {
+  const alt = (img.getAttribute('alt') || '').trim();
+  const src = img.getAttribute('src') || '';
+  const name = src.split('/').pop();
+  if (alt.split(/\\s+/).length < 4 || /\\.(svg|png|jpe?g)\\b/i.test(alt) || alt.includes('/') || alt === name)
+    return `${name}: alt text ${JSON.stringify(alt)}`;
+  return null;
+}).filter(Boolean)
+"""
+
+# At phone width: a table, display equation or code block that scrolls sideways
+# must show the scroll hint (class rpr3-scrolls, whose ::before says so), and a
+# stacked table (rpr3-stack) must not scroll at all.
+_CHECK_PHONE_BOXES = """
+() => {
+  if (window.rpr3Layout) window.rpr3Layout.markScrolling();
+  const bad = [];
+  const sel = 'main .pst-scrollable-table-container, main div.math, main mjx-container[display="true"], main div.highlight';
+  for (const box of document.querySelectorAll(sel)) {
+    if (!box.checkVisibility() || box.parentElement.closest(sel)) continue;
+    if (box.scrollWidth <= box.clientWidth + 1) continue;
+    const what = (box.innerText || box.tagName).trim().replace(/\\s+/g, ' ').slice(0, 50);
+    if (box.querySelector('table.rpr3-stack')) bad.push(`stacked table scrolls: "${what}"`);
+    const hint = getComputedStyle(box, '::before').content;
+    if (!box.classList.contains('rpr3-scrolls') || !hint || hint === 'none')
+      bad.push(`scrolls sideways without a hint (${box.scrollWidth} > ${box.clientWidth} px): "${what}"`);
+  }
+  for (const cell of document.querySelectorAll('main table.rpr3-stack td')) {
+    const r = cell.getBoundingClientRect();
+    if (r.right > window.innerWidth + 1 || r.left < -1) bad.push(`stacked cell off-screen: "${cell.innerText.slice(0, 40)}"`);
   }
   return bad;
 }
 """
 
 
-@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
-def test_page_is_offline_and_renders(page_path, server, browser):
-    if page_path is None:
-        pytest.fail(NO_BUILD)
+def _open(page, server, page_path: str) -> str:
+    """Go to ``page_path``, follow a meta refresh, let MathJax finish; returns MathJax's state."""
+    page.goto(f"{server}/{page_path}", wait_until="load")
+    raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
+    redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
+    if redirect:
+        # index.html: a meta refresh to the root page; check where it lands.
+        page.wait_for_url(f"**/{redirect.group(1)}")
+        page.wait_for_load_state("load")
+    state = "none"
+    if page.locator(".math").count() or "mathjax" in raw:
+        state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
+    return state
 
-    context = browser.new_context(viewport={"width": WIDE, "height": 900})
+
+@pytest.fixture(scope="module")
+def survey(server, browser) -> dict[str, dict]:
+    """Every page loaded once, in one context, and measured at 1280 px and at 390 px."""
+    context = browser.new_context(viewport={"width": WIDE, "height": 900}, device_scale_factor=1)
     page = context.new_page()
     page.set_default_timeout(TIMEOUT_MS)
-    external: list[str] = []
-    failed: list[str] = []
-    js_errors: list[str] = []
+    seen: dict[str, list[str]] = {"external": [], "failed": [], "js": []}
 
     def route(r):
         if _is_local(r.request.url):
             r.continue_()
         else:
-            external.append(r.request.url)
+            seen["external"].append(r.request.url)
             r.abort()
 
     def on_response(resp):
         if resp.status >= 400 and _is_local(resp.url) and not resp.url.endswith("/favicon.ico"):
-            failed.append(f"{resp.status} {resp.url}")
+            seen["failed"].append(f"{resp.status} {resp.url}")
 
     def on_failed(req):
         if _is_local(req.url):
-            failed.append(f"{req.failure} {req.url}")
+            seen["failed"].append(f"{req.failure} {req.url}")
 
     context.route("**/*", route)
-    page.on("request", lambda req: None if _is_local(req.url) else external.append(req.url))
+    page.on("request", lambda req: None if _is_local(req.url) else seen["external"].append(req.url))
     page.on("response", on_response)
     page.on("requestfailed", on_failed)
-    page.on("pageerror", lambda exc: js_errors.append(str(exc)))
-
+    page.on("pageerror", lambda exc: seen["js"].append(str(exc)))
+    results = {}
     try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
-        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
-        if redirect:
-            # index.html: a meta refresh to the root page; check where it lands.
-            page.wait_for_url(f"**/{redirect.group(1)}")
-            page.wait_for_load_state("load")
-
-        math = {"count": 0, "typeset": 0, "bad": []}
-        if page.locator(".math").count() or "mathjax" in raw:
-            state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
-            math = page.evaluate(_CHECK_MATH)
-            if math["count"] and state != "ok":
-                math["bad"].insert(0, f"page has math but MathJax did not finish: {state}")
-        media = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
-        overflow = page.evaluate(_CHECK_OVERFLOW)
-        _shot(page, page_path, WIDE)
+        for page_path in PAGES:
+            for v in seen.values():
+                v.clear()
+            page.set_viewport_size({"width": WIDE, "height": 900})
+            r: dict = {"mathjax": _open(page, server, page_path)}
+            r["math"] = page.evaluate(_CHECK_MATH) if r["mathjax"] != "none" else {"count": 0, "typeset": 0, "bad": []}
+            r["media"] = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+            r["overflow"] = page.evaluate(_CHECK_OVERFLOW)
+            r["labels_wide"] = page.evaluate(_MEASURE_LABELS)
+            r["glyphs"] = page.evaluate(_MISSING_GLYPHS)
+            r["alt"] = page.evaluate(_CHECK_ALT)
+            _shot(page, page_path, WIDE)
+            page.set_viewport_size({"width": PHONE, "height": 844})
+            page.evaluate("() => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)))")
+            page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+            r["phone"] = page.evaluate(_CHECK_PHONE)
+            r["phone_boxes"] = page.evaluate(_CHECK_PHONE_BOXES)
+            r["labels_phone"] = page.evaluate(_MEASURE_LABELS)
+            _shot(page, page_path, PHONE)
+            r.update({k: list(v) for k, v in seen.items()})
+            results[page_path] = r
     finally:
         context.close()
-
-    problems = []
-    problems += [f"request leaves the machine: {u}" for u in sorted(set(external))]
-    problems += [f"local request failed: {f}" for f in failed]
-    problems += [f"JavaScript error: {e}" for e in js_errors]
-    problems += math["bad"] + media["bad"] + overflow
-    assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
-    if math["count"]:
-        assert math["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+    LABELS.parent.mkdir(parents=True, exist_ok=True)
+    LABELS.write_text(json.dumps({p: {"1280": r["labels_wide"], "390": r["labels_phone"]} for p, r in results.items()
+                                  if r["labels_wide"] or r["labels_phone"]}, indent=1), encoding="utf-8")
+    return results
 
 
-@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
-def test_page_fits_a_phone(page_path, server, browser):
+#: Smallest label of a figure, in CSS px, at 1280 px and at 390 px.
+MIN_LABEL_WIDE, MIN_LABEL_PHONE = 9.0, 7.0
+LABELS = ROOT / "_build" / "figure-labels.json"
+#: The chapter the lead rewrites; its failures of these checks are expected and reported.
+LEAD_CHAPTER = "book/singularities.html"
+
+
+def _per_page(xfail: dict[str, str] | None = None):
+    """PAGES as parameters, with the pages of ``xfail`` marked xfail(strict=True, reason)."""
+    if not PAGES:
+        return [pytest.param(None, id="no-built-book")]
+    xfail = xfail or {}
+    return [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=xfail[p])) if p in xfail else p for p in PAGES]
+
+
+@pytest.mark.parametrize("page_path", _per_page())
+def test_page_is_offline_and_renders(page_path, survey):
     if page_path is None:
         pytest.fail(NO_BUILD)
-    context = browser.new_context(viewport={"width": PHONE, "height": 844}, device_scale_factor=1)
-    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
-    page = context.new_page()
-    page.set_default_timeout(TIMEOUT_MS)
-    try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
-        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
-        if redirect:
-            page.wait_for_url(f"**/{redirect.group(1)}")
-            page.wait_for_load_state("load")
-        if page.locator(".math").count():
-            page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
-        page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
-        bad = page.evaluate(_CHECK_PHONE)
-        _shot(page, page_path, PHONE)
-    finally:
-        context.close()
+    r = survey[page_path]
+    problems = []
+    problems += [f"request leaves the machine: {u}" for u in sorted(set(r["external"]))]
+    problems += [f"local request failed: {f}" for f in r["failed"]]
+    problems += [f"JavaScript error: {e}" for e in r["js"]]
+    if r["math"]["count"] and r["mathjax"] != "ok":
+        problems.append(f"page has math but MathJax did not finish: {r['mathjax']}")
+    problems += r["math"]["bad"] + r["media"]["bad"] + r["overflow"]
+    problems += [f"missing glyph: {g}" for g in r["glyphs"]]
+    assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
+    if r["math"]["count"]:
+        assert r["math"]["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+
+
+@pytest.mark.parametrize("page_path", _per_page())
+def test_page_fits_a_phone(page_path, survey):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    bad = survey[page_path]["phone"] + survey[page_path]["phone_boxes"]
     assert not bad, f"{page_path} at {PHONE} px:\n  " + "\n  ".join(bad)
+
+
+@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: figure labels below 9 px at 1280 px and 7 px at 390 px"}))
+def test_figure_labels_are_legible(page_path, survey):
+    """The smallest label of every figure shown is at least 9 px high at 1280 px and 7 px at 390 px."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    r = survey[page_path]
+    small = [f"{f['figure']} at {WIDE} px: {f['smallest']:.1f} px ({f['which']})" for f in r["labels_wide"]
+             if f["smallest"] < MIN_LABEL_WIDE]
+    small += [f"{f['figure']} at {PHONE} px: {f['smallest']:.1f} px ({f['which']})" for f in r["labels_phone"]
+              if f["smallest"] < MIN_LABEL_PHONE]
+    assert not small, f"{page_path}: labels too small:\n  " + "\n  ".join(small)
+
+
+@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: figures with their file path as alt text"}))
+def test_figures_have_alt_text(page_path, survey):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    assert not survey[page_path]["alt"], f"{page_path}:\n  " + "\n  ".join(survey[page_path]["alt"])
 
 
 def test_intro_math_is_typeset(server, browser):
@@ -367,6 +559,98 @@ def test_built_files_reference_nothing_external():
         for m in _CSS_EXTERNAL.finditer(text):
             problems.append(f"{path.relative_to(HTML).as_posix()}: {text[m.start():m.start() + 120]}")
     assert not problems, "external references in the built book:\n  " + "\n  ".join(problems)
+
+
+_BOOK_PAGES = [p for p in PAGES if p.startswith("book/")]
+_KINDS = r"(?:Theorem|Proposition|Corollary|Definition|Lemma|Remark|Fig\.|Figure|Table|Equation|Eq\.)"
+_LINK = re.compile(r'<a class="reference internal"[^>]*>(.*?)</a>', re.S)
+_TAG = re.compile(r"<[^>]+>")
+
+
+def _text(fragment: str) -> str:
+    return html.unescape(_TAG.sub("", fragment)).strip()
+
+
+@pytest.mark.parametrize("page_path", _BOOK_PAGES or [pytest.param(None, id="no-built-book")])
+def test_cross_references_print_their_numbers(page_path):
+    """No link reads "Theorem " (or Proposition, Fig., Table, ...) without the number or name after it."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    text = (HTML / page_path).read_text(encoding="utf-8")
+    bad = []
+    for m in _LINK.finditer(text):
+        label = _text(m.group(1))
+        if re.fullmatch(_KINDS, label) or re.search(_KINDS + r"\s*$", label) or re.search(_KINDS + r"\s+(?![A-Z]?\d)", label):
+            bad.append(label or m.group(0)[:80])
+    assert not bad, f"{page_path}: cross-references without a number: {bad}"
+
+
+def test_proof_index_shows_titles_not_labels():
+    path = HTML / "prf-prf.html"
+    if not path.is_file():
+        pytest.fail(NO_BUILD)
+    text = path.read_text(encoding="utf-8")
+    main = text[text.index("<main"):text.index("</main>")]
+    visible = _text(main)
+    labels = sorted(set(re.findall(r'href="[^"#]*#((?:thm|prop|cor|def|lem)-[a-z0-9-]+)"', main)))
+    assert labels, "the index links to no result"
+    raw = [label for label in labels if re.search(rf"(?<![\w-]){re.escape(label)}(?![\w-])", visible)]
+    assert not raw, f"raw labels shown in the index: {raw}"
+    assert "Theorem" in visible and "no. 1 of the paper: inversion in a circle" in visible
+
+
+@pytest.mark.parametrize(
+    "page_path",
+    [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="the lead's chapter: tables without captions"))
+     if p == LEAD_CHAPTER else p for p in _BOOK_PAGES] or [pytest.param(None, id="no-built-book")],
+)
+def test_tables_have_captions(page_path):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    text = (HTML / page_path).read_text(encoding="utf-8")
+    bare = [_text(t)[:60] for t in re.findall(r"<table\b.*?</table>", text, re.S) if "<caption" not in t]
+    assert not bare, f"{page_path}: {len(bare)} tables without a caption, e.g. {bare[:3]}"
+
+
+PDF = HTML / "rpr3-gauss-book.pdf"
+
+
+def test_pdf_of_the_whole_book():
+    """The PDF holds every chapter in the order of the table of contents, in embedded fonts, with no lost character."""
+    if not PDF.is_file():
+        pytest.fail(f"{PDF} missing: `make book` prints it (book/_ext/pdf.py)")
+    from pypdf import PdfReader
+
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    try:
+        from pdf import toc_pages
+    finally:
+        sys.path.pop(0)
+    reader = PdfReader(PDF)
+    pages = toc_pages(ROOT / "_toc.yml")
+    titles = []
+    for name in pages:
+        head = re.search(r"<h1[^>]*>(.*?)</h1>", (HTML / f"{name}.html").read_text(encoding="utf-8"), re.S)
+        titles.append(_text(head.group(1)).replace("#", "").strip())
+    assert [o.title for o in reader.outline] == titles
+    # a chapter starts on a new sheet: at least one page each, and the long API reference many
+    assert len(reader.pages) >= len(pages) + 20
+    problems = []
+    for k, sheet in enumerate(reader.pages, start=1):
+        text = sheet.extract_text() or ""
+        if "\ufffd" in text:
+            problems.append(f"page {k}: a character with no Unicode mapping")
+        fonts = (sheet.get("/Resources") or {}).get("/Font") or {}
+        for name, ref in fonts.items():
+            font = ref.get_object()
+            descendants = font.get("/DescendantFonts")
+            desc = (descendants[0].get_object() if descendants else font).get("/FontDescriptor")
+            desc = desc.get_object() if desc is not None else None
+            if desc is None or not any(key in desc for key in ("/FontFile", "/FontFile2", "/FontFile3")):
+                problems.append(f"page {k}: font {font.get('/BaseFont')} not embedded")
+    first = reader.pages[0].extract_text()
+    assert "Gauss" in first and "rpr3" in first
+    assert not problems, "\n".join(sorted(set(problems))[:20])
 
 
 # Leg triples the explorer is checked on: (design, legs, kind), legs as the
