@@ -233,6 +233,11 @@ def ratio(a: dict[str, float] | None, b: dict[str, float] | None) -> str:
     return "—" if a is None or b is None else f"{a['median'] / b['median']:.3g}"
 
 
+def captioned(caption: str, table: list[str]) -> list[str]:
+    """A Markdown table as a MyST ``{table}`` with its caption (the book numbers it)."""
+    return ["```{table} " + caption, *table, "```"]
+
+
 def markdown(result: dict) -> str:
     out = ["# rpr3 benchmarks", "", "Machine: " + ", ".join(f"{k} {v}" for k, v in result["machine"].items()), ""]
     out += ["## Reduced lex basis over Q(i)", "",
@@ -243,23 +248,29 @@ def markdown(result: dict) -> str:
     if result["notes"]:
         out += [f"Note: {n}" for n in result["notes"]] + [""]
     cols = ["rpr3", "rpr3 -> sympy", "sympy", "flint", "Singular"]
-    out.append("| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal |")
-    out.append("|---" * (len(cols) + 5) + "|")
+    table = ["| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal |",
+             "|---" * (len(cols) + 5) + "|"]
     for row in result["basis"]:
         r = row["routes"]
         cells = [ms(r.get(c)) for c in cols]
         cells += [ratio(r["rpr3"], r.get("flint")), ratio(r["rpr3"], r.get("Singular")),
                   ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**"]
-        out.append(f"| {row['case']} | " + " | ".join(cells) + " |")
-    out += ["", "## End to end: `rpr3.solve` against sympy's lex `groebner` on the same ideal (ms; a ratio below one means `rpr3` is faster)", "",
-            "| case | rpr3.solve | sympy groebner | ratio |", "|---|---|---|---|"]
+        table.append(f"| {row['case']} | " + " | ".join(cells) + " |")
+    out += captioned("The reduced lex basis by each route, ms per basis", table)
+    out += ["", "## End to end: `rpr3.solve` against sympy's lex `groebner` on the same ideal "
+            "(ms; a ratio below one means `rpr3` is faster)", ""]
+    table = ["| case | rpr3.solve | sympy groebner | ratio |", "|---|---|---|---|"]
     for row in result["solve"]:
         a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy groebner"]
-        out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} |")
-    out += ["", "## A whole command from start to finish, ms: `rpr3 solve` against importing the libraries it needs", "", "| command | min / median |", "|---|---|"]
+        table.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} |")
+    out += captioned("rpr3.solve and sympy's groebner, ms per problem", table)
+    out += ["", "## A whole command from start to finish, ms: `rpr3 solve` against importing the libraries "
+            "it needs", ""]
+    table = ["| command | min / median |", "|---|---|"]
     cli = result["cli"]
     for name, s in cli.items():
-        out.append(f"| `{name}` | {ms(s)} |")
+        table.append(f"| `{name}` | {ms(s)} |")
+    out += captioned("A whole rpr3 solve process and the imports alone, ms", table)
     a, b = cli.values()
     out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
     out += ["## Batch: exact counts of a million leg triples on 2 threads, in triples per second", "",
@@ -270,7 +281,8 @@ def markdown(result: dict) -> str:
             "`numpy.linalg.eigvals` on the stacked companion matrices of the sextic (uncertified, "
             "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), and `numpy wrong` counts its rows whose count "
             "differs from the exact one.", ""]
-    out += bench_batch.markdown(result["batch"]) + [""]
+    out += captioned("Exact counts per second, by geometry, against numpy's eigenvalues",
+                     bench_batch.markdown(result["batch"])) + [""]
     return "\n".join(out)
 
 

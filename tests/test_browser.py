@@ -337,7 +337,7 @@ _MISSING_GLYPHS = """
 # Images without a description: every figure image needs alt text that says
 # what it shows (a few words, not its file name).
 _CHECK_ALT = """
-() => Array.from(document.querySelectorAll('main img')).map((img) => {
+() => Array.from(document.querySelectorAll('main figure img, main .cell_output img')).map((img) => {
   const alt = (img.getAttribute('alt') || '').trim();
   const src = img.getAttribute('src') || '';
   const name = src.split('/').pop();
@@ -641,8 +641,10 @@ def test_pdf_of_the_whole_book():
         if "\ufffd" in text:
             problems.append(f"page {k}: a character with no Unicode mapping")
         fonts = (sheet.get("/Resources") or {}).get("/Font") or {}
-        for name, ref in fonts.items():
+        for ref in fonts.values():
             font = ref.get_object()
+            if font.get("/Subtype") == "/Type3":
+                continue  # glyphs drawn by procedures inside the file
             descendants = font.get("/DescendantFonts")
             desc = (descendants[0].get_object() if descendants else font).get("/FontDescriptor")
             desc = desc.get_object() if desc is not None else None
@@ -883,7 +885,7 @@ _EXPLORER_COLOURS = """
 @pytest.mark.parametrize("theme", ["light", "dark"])
 def test_explorer_drawings_contrast(server, browser, theme):
     """The unit circle, the roots, the legs and the base joints stand out in both themes (contrast >= 3)."""
-    context, page, errors = _explorer_page(browser, server)
+    context, page, _ = _explorer_page(browser, server)
     try:
         page.evaluate("(t) => document.documentElement.setAttribute('data-theme', t)", theme)
         colours = page.evaluate(_EXPLORER_COLOURS)

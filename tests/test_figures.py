@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 from matplotlib.figure import Figure
 
 from rpr3.plot.circle import power_of_a_point_figure, unit_circle_roots_figure
+from rpr3.plot.machine import manipulator_figure
 from rpr3.plot.modemap_figure import COUNT_COLORS, assembly_mode_map_figure
 from rpr3.plot.postures import posture_axes, postures_figure
 from rpr3.plot.style import save_svg
@@ -80,6 +81,7 @@ CASES = {
     "example1": lambda: postures_figure(BASE, [EX1_A, EX1_B], ["first", "second"]),
     "example2": lambda: postures_figure(BASE, EX2),
     "map": lambda: assembly_mode_map_figure(count_grid(), (2, 8), (2, 9), sa=2.0),
+    "machine": lambda: manipulator_figure(BASE, [0, 3, 4j], EX1_A),
 }
 
 
@@ -377,3 +379,48 @@ def test_assembly_map_rejects_bad_counts(counts, match):
 def test_assembly_map_rejects_bad_ranges():
     with pytest.raises(ValueError, match="sb_range"):
         assembly_mode_map_figure(np.zeros((2, 2), int), (8, 2), (2, 9), sa=2.0)
+
+
+# --- the machine -------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("legs_alpha", [(60.75, 19.18), (95.32, -19.18), (-140.94, 17.55), (29.7, 107.36)])
+def test_machine_marks_the_angles_it_is_given(legs_alpha):
+    """Each arc spans the angle between the horizontal and the leg (the side b - a and O_a O_b for alpha)."""
+    theta_a, alpha = legs_alpha
+    joints = platform(2, theta_a, alpha)
+    fig = manipulator_figure(BASE, [0, 3, 4j], joints)
+    ax, circle = fig.axes
+    thetas = [math.degrees(cmath.phase(j - b)) for b, j in zip(BASE, joints)]
+    for k, theta in enumerate(thetas):
+        arc = one(ax, f"_theta:{k}")
+        assert arc.center == pytest.approx((BASE[k].real, BASE[k].imag))
+        assert arc.theta2 - arc.theta1 == pytest.approx(abs(theta), abs=1e-9)
+        assert min(arc.theta1, arc.theta2) == pytest.approx(min(0.0, theta), abs=1e-9)
+    arc = one(ax, "_alpha")
+    assert arc.center == pytest.approx((joints[0].real, joints[0].imag))
+    assert arc.theta2 - arc.theta1 == pytest.approx(abs(alpha), abs=1e-9)
+    # the points of the unit circle: cis theta_a, cis theta_b, cis theta_c, cis alpha
+    for k, angle in enumerate([*thetas, alpha]):
+        centre = one(circle, f"_cis:{k}").center
+        assert complex(*centre) == pytest.approx(cis(angle), abs=1e-12)
+    assert {t.get_text() for t in ax.texts} >= {"$s_a$", "$s_b$", "$s_c$", r"$\theta_a$", r"$\alpha$"}
+
+
+def test_machine_layouts():
+    wide = manipulator_figure(BASE, [0, 3, 4j], EX1_A)
+    tall = manipulator_figure(BASE, [0, 3, 4j], EX1_A, layout="tall")
+    (w1, h1), (w2, h2) = wide.get_size_inches(), tall.get_size_inches()
+    assert w2 < w1 and h2 > h1
+    with pytest.raises(ValueError, match="layout"):
+        manipulator_figure(BASE, [0, 3, 4j], EX1_A, layout="round")
+    with pytest.raises(ValueError):
+        manipulator_figure(BASE, [0, 3, 4j], [BASE[0], EX1_A[1], EX1_A[2]])
+
+
+def test_map_figsize():
+    fig = assembly_mode_map_figure(count_grid(), (2, 8), (2, 9), sa=2.0, figsize=(3.6, 3.0))
+    assert tuple(fig.get_size_inches()) == pytest.approx((3.6, 3.0))
+    for bad in [(0, 3), (3, -1), (math.nan, 2), (1, 2, 3)]:
+        with pytest.raises(ValueError, match="figsize"):
+            assembly_mode_map_figure(count_grid(), (2, 8), (2, 9), sa=2.0, figsize=bad)

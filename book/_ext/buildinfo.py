@@ -130,9 +130,10 @@ def stored_execution(path: str | os.PathLike[str]) -> dict[str, Any]:
     >>> cell = {"cell_type": "code", "source": "", "outputs": [], "execution_count": 1, "metadata": {"execution": {
     ...     "iopub.execute_input": "2026-01-01T00:00:00Z", "shell.execute_reply": "2026-01-01T00:00:02.5Z"}}}
     >>> nb = {"cells": [cell], "metadata": {"language_info": {"version": "3.11.7"}}, "nbformat": 4, "nbformat_minor": 5}
-    >>> with tempfile.NamedTemporaryFile("w", suffix=".ipynb", delete=False) as f:
-    ...     json.dump(nb, f)
-    >>> stored_execution(f.name)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = Path(folder) / "chapter.ipynb"
+    ...     _ = path.write_text(json.dumps(nb), encoding="utf-8")
+    ...     stored_execution(path)
     {'python': '3.11.7', 'code_cells': 1, 'started': '2026-01-01 00:00:00 UTC', 'seconds': 2.5}
     """
     nb = json.loads(Path(path).read_text(encoding="utf-8"))

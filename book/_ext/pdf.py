@@ -118,7 +118,9 @@ def print_book(html: Path, toc: Path, out: Path) -> tuple[int, list[str]]:
     finally:
         httpd.shutdown()
         httpd.server_close()
-    writer.add_metadata({"/Title": "The 3-RPR forward position problem in the Gauss plane", "/Author": "rpr3-gauss authors"})
+    writer.add_metadata(
+        {"/Title": "The 3-RPR forward position problem in the Gauss plane", "/Author": "rpr3-gauss authors"}
+    )
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".part")
     with tmp.open("wb") as f:

@@ -21,7 +21,6 @@ import cmath
 import math
 from collections.abc import Sequence
 
-import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle
@@ -47,7 +46,10 @@ def _angle_mark(ax: Axes, at: complex, start: float, stop: float, radius: float,
     sweep = (stop - start + 180.0) % 360.0 - 180.0
     lo, hi = sorted((start, start + sweep))
     ax.add_patch(
-        Arc((at.real, at.imag), 2 * radius, 2 * radius, theta1=lo, theta2=hi, color=_ACCENT, lw=1.0, zorder=4, label=label)
+        Arc(
+            (at.real, at.imag), 2 * radius, 2 * radius, theta1=lo, theta2=hi, color=_ACCENT, lw=1.0, zorder=4,
+            label=label,
+        )
     )
     ray = at + 1.35 * radius * cmath.exp(1j * math.radians(start))
     ax.plot([at.real, ray.real], [at.imag, ray.imag], color=_ACCENT, lw=0.8, ls=(0, (3, 2)), zorder=4)
@@ -61,6 +63,7 @@ def manipulator_figure(
     base: Sequence[complex],
     platform: Sequence[complex],
     joints: Sequence[complex],
+    layout: str = "wide",
 ) -> Figure:
     """A 3-RPR in one posture, with its joints, legs, angles and the unit circle of ``cis``.
 
@@ -73,6 +76,9 @@ def manipulator_figure(
         ``b - a`` is used: the orientation ``alpha`` is measured from it).
     joints : sequence of 3 complex
         Where the platform joints are, ``O_a, O_b, O_c``, in the base frame.
+    layout : {"wide", "tall"}
+        The unit circle beside the manipulator, or below it (a narrower
+        figure, whose labels are larger on a phone's column).
 
     Returns
     -------
@@ -83,7 +89,8 @@ def manipulator_figure(
     Raises
     ------
     ValueError
-        On wrong numbers of points, non-finite points or a leg of length zero.
+        On wrong numbers of points, non-finite points, a leg of length zero or
+        an unknown ``layout``.
 
     Examples
     --------
@@ -91,9 +98,12 @@ def manipulator_figure(
     ...                          [0.97731 + 1.74496j, 3.81072 + 2.73076j, -0.33709 + 5.52283j])
     >>> len(fig.axes), [a.get_label() for a in fig.axes[0].patches if a.get_label().startswith("_theta")]
     (2, ['_theta:0', '_theta:1', '_theta:2'])
-    >>> round(float(np.degrees(np.angle(fig.axes[1].patches[1].center[0] + 1j * fig.axes[1].patches[1].center[1]))), 2)
+    >>> x, y = fig.axes[1].patches[1].center  # cis theta_a on the unit circle
+    >>> round(math.degrees(math.atan2(y, x)), 2)
     60.75
     """
+    if layout not in ("wide", "tall"):
+        raise ValueError(f"layout must be 'wide' or 'tall', got {layout!r}")
     base_pts = as_points(base, "base", 3)
     plat = as_points(platform, "platform", 3)
     joint_pts = as_points(joints, "joints", 3)
@@ -125,11 +135,16 @@ def manipulator_figure(
 
     w, h = (x1 - x0) * POSTURE_SCALE_IN, (y1 - y0) * POSTURE_SCALE_IN
     gap, c = 0.25, _CIRCLE_PANEL_IN
-    fw, fh = w + gap + c, max(h, c)
+    if layout == "wide":
+        fw, fh = w + gap + c, max(h, c)
+        drawing, circle = (0, (fh - h) / 2, w, h), (w + gap, (fh - c) / 2, c, c)
+    else:
+        fw, fh = max(w, c), h + gap + c
+        drawing, circle = ((fw - w) / 2, c + gap, w, h), ((fw - c) / 2, 0, c, c)
     fig.set_size_inches(fw, fh)
-    ax.set_position((0, (fh - h) / 2 / fh, w / fw, h / fh))
+    ax.set_position((drawing[0] / fw, drawing[1] / fh, drawing[2] / fw, drawing[3] / fh))
 
-    circle_ax = fig.add_axes(((w + gap) / fw, (fh - c) / 2 / fh, c / fw, c / fh))
+    circle_ax = fig.add_axes((circle[0] / fw, circle[1] / fh, circle[2] / fw, circle[3] / fh))
     circle_ax.set_aspect("equal")
     circle_ax.set_axis_off()
     circle_ax.set_xlim(-1.75, 1.75)
