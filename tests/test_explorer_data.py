@@ -6,7 +6,7 @@ from fractions import Fraction
 from pathlib import Path
 
 from rpr3.certify.postures import solve
-from rpr3.core.designs import DESIGNS
+from rpr3.core.designs import DESIGNS, NAMED
 from rpr3.core.geometry import GEOMETRIES, Geometry
 from rpr3.core.numbers import QI
 from rpr3.display.explorer import EXPLORER_DESIGNS, explorer_data, explorer_script
@@ -19,7 +19,7 @@ def test_committed_data_is_what_the_code_writes():
 
 
 def test_every_named_design_is_offered():
-    assert set(EXPLORER_DESIGNS) == set(GEOMETRIES) | set(DESIGNS)
+    assert set(EXPLORER_DESIGNS) == set(GEOMETRIES) | set(DESIGNS) == set(NAMED)
     for name, (_, geometry, legs) in EXPLORER_DESIGNS.items():
         expected = GEOMETRIES.get(name) or DESIGNS[name][0]
         assert geometry == expected

@@ -6,8 +6,7 @@ redoes the closed form of :mod:`rpr3.algebra.sextic` and
 :mod:`rpr3.algebra.shape` in exact rational arithmetic from a design's six
 joints, and ``book/_static/explorer.js`` draws the result. This module
 writes what the scripts need, for every design the command line knows by
-name (:data:`rpr3.core.geometry.GEOMETRIES` and
-:data:`rpr3.core.designs.DESIGNS`), as a small JavaScript file (a JSON
+name (:data:`rpr3.core.designs.NAMED`), as a small JavaScript file (a JSON
 object assigned to ``window.RPR3_DESIGNS``, so that it loads from
 ``file://`` too): the joints as exact rational strings, starting legs, a
 slider range, and, for the starting legs where ``cisbar_alpha`` does not
@@ -34,8 +33,8 @@ from pathlib import Path
 from typing import Any
 
 from ..certify.postures import solve
-from ..core.designs import DESIGNS
-from ..core.geometry import GEOMETRIES, Geometry
+from ..core.designs import DESIGNS, NAMED
+from ..core.geometry import Geometry
 from ..core.numbers import QI
 
 __all__ = ["EXPLORER_DESIGNS", "explorer_data", "explorer_script", "write_explorer_script", "posture_record"]
@@ -58,10 +57,9 @@ _START_LEGS: dict[str, tuple[Fraction, Fraction, Fraction]] = {
 
 def _designs() -> dict[str, tuple[str, Geometry, tuple[Fraction, ...]]]:
     out: dict[str, tuple[str, Geometry, tuple[Fraction, ...]]] = {}
-    for name, geometry in GEOMETRIES.items():
-        out[name] = (_LABELS[name], geometry, _START_LEGS[name])
-    for name, (geometry, legs) in DESIGNS.items():
-        out[name] = (_LABELS[name], geometry, tuple(Fraction(s) for s in legs))
+    for name, geometry in NAMED.items():
+        legs = tuple(Fraction(s) for s in DESIGNS[name][1]) if name in DESIGNS else _START_LEGS[name]
+        out[name] = (_LABELS[name], geometry, legs)
     return out
 
 
