@@ -30,8 +30,8 @@ explorer is driven through ``window.rpr3Explorer.solve`` and its inputs and
 compared with ``rpr3.certify.postures.solve`` (``_build/explorer-comparison.json``).
 Screenshots of every page at both widths go to ``_build/screenshots/``
 (``NAME-1280.png``, ``NAME-390.png``). The chapter the lead rewrites
-(singularities) is expected to fail the label, alt text and caption checks:
-those cases are marked ``xfail(strict=True)``.
+(singularities) is expected to fail the label, caption and 1280 px overflow
+checks: those cases are marked ``xfail(strict=True)``.
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -473,11 +473,20 @@ def test_page_is_offline_and_renders(page_path, survey):
     problems += [f"JavaScript error: {e}" for e in r["js"]]
     if r["math"]["count"] and r["mathjax"] != "ok":
         problems.append(f"page has math but MathJax did not finish: {r['mathjax']}")
-    problems += r["math"]["bad"] + r["media"]["bad"] + r["overflow"]
+    problems += r["math"]["bad"] + r["media"]["bad"]
     problems += [f"missing glyph: {g}" for g in r["glyphs"]]
     assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
     if r["math"]["count"]:
         assert r["math"]["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+
+
+@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: code lines wider than the column"}))
+def test_nothing_scrolls_sideways_at_1280(page_path, survey):
+    """At 1280 px no code, table, display equation, cell output or figure is wider than the main column."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    bad = survey[page_path]["overflow"]
+    assert not bad, f"{page_path} at {WIDE} px:\n  " + "\n  ".join(bad)
 
 
 @pytest.mark.parametrize("page_path", _per_page())
@@ -501,7 +510,7 @@ def test_figure_labels_are_legible(page_path, survey):
     assert not small, f"{page_path}: labels too small:\n  " + "\n  ".join(small)
 
 
-@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: figures with their file path as alt text"}))
+@pytest.mark.parametrize("page_path", _per_page())
 def test_figures_have_alt_text(page_path, survey):
     if page_path is None:
         pytest.fail(NO_BUILD)

@@ -137,10 +137,10 @@ def manipulator_figure(
     gap, c = 0.25, _CIRCLE_PANEL_IN
     if layout == "wide":
         fw, fh = w + gap + c, max(h, c)
-        drawing, circle = (0, (fh - h) / 2, w, h), (w + gap, (fh - c) / 2, c, c)
+        drawing, circle = (0.0, (fh - h) / 2, w, h), (w + gap, (fh - c) / 2, c, c)
     else:
         fw, fh = max(w, c), h + gap + c
-        drawing, circle = ((fw - w) / 2, c + gap, w, h), ((fw - c) / 2, 0, c, c)
+        drawing, circle = ((fw - w) / 2, c + gap, w, h), ((fw - c) / 2, 0.0, c, c)
     fig.set_size_inches(fw, fh)
     ax.set_position((drawing[0] / fw, drawing[1] / fh, drawing[2] / fw, drawing[3] / fh))
 
