@@ -29,9 +29,7 @@ the PDF of the book has every chapter in order with embedded fonts. The
 explorer is driven through ``window.rpr3Explorer.solve`` and its inputs and
 compared with ``rpr3.certify.postures.solve`` (``_build/explorer-comparison.json``).
 Screenshots of every page at both widths go to ``_build/screenshots/``
-(``NAME-1280.png``, ``NAME-390.png``). The chapter the lead rewrites
-(singularities) is expected to fail the label, caption and 1280 px overflow
-checks: those cases are marked ``xfail(strict=True)``.
+(``NAME-1280.png``, ``NAME-390.png``).
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -450,10 +448,6 @@ def survey(server, browser) -> dict[str, dict]:
 #: Smallest label of a figure, in CSS px, at 1280 px and at 390 px.
 MIN_LABEL_WIDE, MIN_LABEL_PHONE = 9.0, 7.0
 LABELS = ROOT / "_build" / "figure-labels.json"
-#: The chapter the lead rewrites; its failures of these checks are expected and reported.
-LEAD_CHAPTER = "book/singularities.html"
-
-
 def _per_page(xfail: dict[str, str] | None = None):
     """PAGES as parameters, with the pages of ``xfail`` marked xfail(strict=True, reason)."""
     if not PAGES:
@@ -480,7 +474,7 @@ def test_page_is_offline_and_renders(page_path, survey):
         assert r["math"]["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
 
 
-@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: code lines wider than the column"}))
+@pytest.mark.parametrize("page_path", _per_page())
 def test_nothing_scrolls_sideways_at_1280(page_path, survey):
     """At 1280 px no code, table, display equation, cell output or figure is wider than the main column."""
     if page_path is None:
@@ -497,7 +491,7 @@ def test_page_fits_a_phone(page_path, survey):
     assert not bad, f"{page_path} at {PHONE} px:\n  " + "\n  ".join(bad)
 
 
-@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: figure labels below 9 px at 1280 px and 7 px at 390 px"}))
+@pytest.mark.parametrize("page_path", _per_page())
 def test_figure_labels_are_legible(page_path, survey):
     """The smallest label of every figure shown is at least 9 px high at 1280 px and 7 px at 390 px."""
     if page_path is None:
@@ -571,7 +565,8 @@ def test_built_files_reference_nothing_external():
 
 
 _BOOK_PAGES = [p for p in PAGES if p.startswith("book/")]
-_KINDS = r"(?:Theorem|Proposition|Corollary|Definition|Lemma|Remark|Fig\.|Figure|Table|Equation|Eq\.)"
+# a word of its own: "SweepTable" (an API name) is not "Table" with its number missing
+_KINDS = r"\b(?:Theorem|Proposition|Corollary|Definition|Lemma|Remark|Fig\.|Figure|Table|Equation|Eq\.)"
 _LINK = re.compile(r'<a class="reference internal"[^>]*>(.*?)</a>', re.S)
 _TAG = re.compile(r"<[^>]+>")
 
@@ -608,11 +603,7 @@ def test_proof_index_shows_titles_not_labels():
     assert "Theorem" in visible and "no. 1 of the paper: inversion in a circle" in visible
 
 
-@pytest.mark.parametrize(
-    "page_path",
-    [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="the lead's chapter: tables without captions"))
-     if p == LEAD_CHAPTER else p for p in _BOOK_PAGES] or [pytest.param(None, id="no-built-book")],
-)
+@pytest.mark.parametrize("page_path", _BOOK_PAGES or [pytest.param(None, id="no-built-book")])
 def test_tables_have_captions(page_path):
     if page_path is None:
         pytest.fail(NO_BUILD)

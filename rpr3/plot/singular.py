@@ -36,8 +36,8 @@ from .style import paper_styled
 
 __all__ = ["singular_map", "track_figure", "connection_figure"]
 
-_FONT = 11.0
-_TICKS = 10.0
+_FONT = 12.0
+_TICKS = 11.0
 _CHANGED = "#c0392b"  # the posture that changes mode
 _PALETTE = ("#1f4e79", "#2e7d32", "#6a1b9a", "#ef6c00", "#00838f", "#5d4037")
 
@@ -77,6 +77,7 @@ def singular_map(
     path: LegPath | None = None,
     curve_samples: int = 400,
     title: str | None = None,
+    figsize: tuple[float, float] = (5.0, 4.0),
 ) -> Figure:
     """The mode map with the singular curve (black), cusps (stars), shared-orientation points and a path.
 
@@ -87,7 +88,7 @@ def singular_map(
     >>> len(fig.axes[0].lines) >= 1
     True
     """
-    fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n, title=title)  # type: ignore[arg-type]
+    fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n, title=title, figsize=figsize)  # type: ignore[arg-type]
     ax = fig.axes[0]
     curve = singular_curve(sa, geometry=geometry)
     pts = _curve_points(curve, sb_range, sc_range, curve_samples)
@@ -199,7 +200,7 @@ def track_figure(track: Track, postures: Sequence[int] | None = None) -> Figure:
     >>> len(fig.axes[0].lines)
     2
     """
-    fig = Figure(figsize=(6.4, 3.8))
+    fig = Figure(figsize=(4.4, 3.1))
     ax = fig.add_subplot(1, 1, 1)
     moved = {c.start for c in track.carried if c.end is not None and c.end != c.start}
     _orientation_panel(ax, track, moved, postures)
@@ -209,8 +210,12 @@ def track_figure(track: Track, postures: Sequence[int] | None = None) -> Figure:
 
 
 @paper_styled
-def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samples: int = 300) -> Figure:
-    """A planned mode change: left, the path in the leg plane with the singular curve and the cusps; right, alpha.
+def connection_figure(
+    connection: Connection, *, margin: float = 0.5, curve_samples: int = 300, phone: bool = False
+) -> Figure:
+    """A planned mode change: the path in the leg plane with the singular curve and the cusps, and alpha along it.
+
+    Side by side, or one above the other when ``phone`` (a narrow column).
 
     Examples
     --------
@@ -220,8 +225,9 @@ def connection_figure(connection: Connection, *, margin: float = 0.5, curve_samp
     >>> len(connection_figure(found).axes)
     2
     """
-    fig = Figure(figsize=(6.4, 3.4))
-    left, right = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    fig = Figure(figsize=(4.0, 6.4) if phone else (6.4, 3.4))
+    rows, cols = (2, 1) if phone else (1, 2)
+    left, right = fig.add_subplot(rows, cols, 1), fig.add_subplot(rows, cols, 2)
     track = connection.track
     if track is None:
         left.text(0.5, 0.5, "no path found", ha="center", va="center", fontsize=_FONT, transform=left.transAxes)
