@@ -18,14 +18,14 @@ def _isolate_compiled(c, tol, tabs, points, subdivide, max_depth, polish):
     brackets = np.empty((trigroots.MAX_ROOTS, 2))
     stack = np.empty((trigroots.STACK, 3))
     grid = np.empty(points.shape[0])
-    nr, flagged = trigroots.isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, brackets,
+    nr, flagged = trigroots._isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, brackets,
                                           stack, grid)
     return roots[:nr].copy(), brackets[:nr].copy(), flagged
 
 
 def _isolate(c, tol, tabs, points, polish):
     # SUBDIVIDE and MAX_DEPTH go in as arguments: read as globals inside compiled code they
-    # are literals, and isolate_roots would get a second specialisation (see test_packaging).
+    # are literals, and _isolate_roots would get a second specialisation (see test_packaging).
     return _isolate_compiled(c, tol, tabs, points, SUBDIVIDE, MAX_DEPTH, polish)
 
 

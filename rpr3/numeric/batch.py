@@ -88,7 +88,7 @@ from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from ..certify.counting import exact_count
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
-from .kernel import solve_kernel
+from .kernel import _solve_kernel
 
 __all__ = [
     "GRID",
@@ -101,6 +101,7 @@ __all__ = [
     "count_batch",
     "count_batch_resolved",
     "resolve_flagged",
+    "compile_kernels",
 ]
 
 #: Grid cells on the circle for the first certification pass.
@@ -174,7 +175,7 @@ def _safe_cells(geometry: Geometry, points: np.ndarray) -> np.ndarray:
     ``|det''| <= |beta|``, none on a cell whose ends have one sign and
     ``min |det(end)| > |beta| h**2 / 8``.  Either is decided with a relative
     margin of ``1e-9``, far beyond rounding; a cell not proven safe is checked
-    root by root (:func:`rpr3.numeric.kernel.solve_kernel`).
+    root by root (the kernel, :mod:`rpr3.numeric.kernel`).
 
     Examples
     --------
@@ -359,7 +360,7 @@ def _run(
     def run_rows(rows: slice) -> None:
         # Row slices of C-contiguous arrays stay C-contiguous: one compiled signature for all.
         alpha, theta_a, theta_b, theta_c, platform, residual = (a[rows] if store else a for a in posture_arrays)
-        solve_kernel(
+        _solve_kernel(
             arr[rows],
             model.trig,
             model.first,
@@ -478,3 +479,18 @@ def count_batch_resolved(
     """
     sol = _run(_check_legs(legs), geometry, False, workers, None, out, exact)
     return sol.count, sol.resolved
+
+
+def compile_kernels() -> None:
+    """Compile the counting and the solving kernel, or load them from the cache (:mod:`rpr3.numeric.jit`).
+
+    A first call of each, on one triple: what ``setup.py`` runs to put the
+    compiled code into a wheel, and what an image or a cluster worker can run
+    once before its first batch.
+
+    Examples
+    --------
+    >>> compile_kernels()
+    """
+    solve_batch([[2, 3.5, 2.5]], workers=1)
+    count_batch([[2, 3.5, 2.5]], workers=1)

@@ -15,16 +15,16 @@ with thousands of small array operations per batch, cannot use a second
 core (the interpreter lock); this kernel does neither.
 
 Compilation: every function is compiled once and cached on disk
-(``cache=True``: next to this file, or in numba's per-user cache folder when
-the installation is read-only, or in ``NUMBA_CACHE_DIR``).  The first call
-of a fresh installation compiles for 12-16 s (measured with an empty cache,
+(:mod:`rpr3.numeric.jit`: beside this file, in ``NUMBA_CACHE_DIR`` or in the
+user's cache folder, and read from the cache a wheel ships).  Without a
+cache the first call compiles for 12-16 s (measured with an empty cache,
 import included, on a shared 2-core machine; 0.2 s once cached).  Choices
 that keep it there: the kernel is serial and ``nogil`` (the threads of
 :func:`rpr3.numeric.batch.solve_batch` use the cores) rather than numba's
 ``parallel=True``; no helper builds a Python wrapper; the helpers called
 with literal integers have explicit signatures, so that each is compiled
 once instead of once per literal.  Three helpers called for every triple
-are inlined by numba (``inline="always"``: ``isolate_roots``,
+are inlined by numba (``inline="always"``: ``_isolate_roots``,
 ``_postures``, ``_coefficients``): a call between compiled functions
 passes every array as a struct of seven or more words, and the three calls
 cost 13-17 % of the kernel's time (measured, one thread); inlining more
@@ -42,11 +42,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, types
+from numba import types
 
-from .trigroots import EPS, HELPER, MAX_ROOTS, STACK, bracketed_zero, dedupe_roots, derivatives, isolate_roots
+from .jit import jit
 
-__all__ = ["solve_kernel"]
+from .trigroots import EPS, HELPER, MAX_ROOTS, STACK, _bracketed_zero, _dedupe_roots, _derivatives, _isolate_roots
+
+# The kernel is private: it trusts its caller (rpr3.numeric.batch) for every array size,
+# and numba checks no bounds.
+__all__: list[str] = []
 
 #: Triples per block of the kernel loop (scratch buffers are per block).
 _BLOCK = 256
@@ -61,7 +65,7 @@ _POSTURE_OK = 1e-10
 _COND = 1e-10
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _norm2(z):
     """``|z|**2`` without the square root of ``abs``."""
     return z.real * z.real + z.imag * z.imag
@@ -72,7 +76,7 @@ _MIDDLES = (math.tan(math.pi / 24), math.tan(math.pi / 8), math.tan(5 * math.pi 
 _TAN15, _TAN30 = math.tan(math.pi / 12), math.tan(math.pi / 6)
 
 
-@njit(types.void(types.float64[::1], types.float64[::1], types.float64[::1], types.int64), **HELPER)
+@jit(types.void(types.float64[::1], types.float64[::1], types.float64[::1], types.int64), **HELPER)
 def _atan2_many(y, x, out, n):
     """``out[j] = atan2(y[j], x[j])``, ``j < n``, within 2 ulp of ``pi`` (``+pi`` on the negative real axis).
 
@@ -109,7 +113,7 @@ def _atan2_many(y, x, out, n):
         out[j] = a if den != 0.0 else (0.0 if xj >= 0.0 else math.pi)
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _residual(z, w, s, p, d):
     """``max_k | |O_k - K| - s_k | / s_k``, to first order: ``| |v|**2 - s**2 | / (2 s**2)``."""
     r = abs(_norm2(z) - s[0] * s[0]) / (2.0 * s[0] * s[0])
@@ -118,7 +122,7 @@ def _residual(z, w, s, p, d):
     return r
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _refine(z, w, a, s, p, d):
     """Newton steps on ``|O_k - K|**2 = s_k**2`` in ``(Re z, Im z, alpha)``; returns ``(z, w, alpha, residual)``.
 
@@ -154,7 +158,7 @@ def _refine(z, w, a, s, p, d):
     return z, w, a, res
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _linear(theta, p, d):
     """``(w, P_b, P_c, det)`` over ``t = exp(i theta)``: ``w = cis(alpha)``, ``P_k = p_k w - d_k``.
 
@@ -166,7 +170,7 @@ def _linear(theta, p, d):
     return w, P0, P1, 2.0 * (P0.real * P1.imag - P0.imag * P1.real)
 
 
-@njit(inline="always", **HELPER)
+@jit(inline="always", **HELPER)
 def _postures(theta, s, p, d):
     """The postures over ``t = exp(i theta)``: ``(count, dependent, z1, w1, a1, res1, z2, w2, a2, res2)``.
 
@@ -202,7 +206,7 @@ def _postures(theta, s, p, d):
     return 2, True, za, wa, aa, ra, zb, wb, ab, rb
 
 
-@njit(
+@jit(
     types.boolean(
         types.float64, types.complex128, types.float64[::1], types.complex128[::1], types.int64, types.float64
     ),
@@ -216,7 +220,7 @@ def _seen(a, z, keep_a, keep_z, m, scale):
     return False
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r):
     """The postures over the polished roots, sorted by alpha into ``keep_*``; returns ``(count, failed)``.
 
@@ -248,7 +252,7 @@ def _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r):
     return m, failed
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _nonzero_near(th, r, p, d):
     """Whether ``det`` (:func:`_linear`) is proven nonzero on ``[th - r, th + r]``.
 
@@ -265,7 +269,7 @@ def _nonzero_near(th, r, p, d):
     return abs(value) > (abs(slope) + noise) * r + 0.5 * abs(beta) * r * r + noise
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _separated(c, tol, roots, brackets, nr, p, d, safe, points):
     """Whether ``D`` is proven nonzero at every root of ``F`` (``roots[k]`` in ``brackets[k]``).
 
@@ -286,13 +290,13 @@ def _separated(c, tol, roots, brackets, nr, p, d, safe, points):
             continue
         if _nonzero_near(th, max(th - lo, hi - th), p, d):
             continue
-        th = bracketed_zero(c, lo, hi, derivatives(c, lo)[0], derivatives(c, hi)[0], 0, th)
-        slope = abs(derivatives(c, th)[1])
+        th = _bracketed_zero(c, lo, hi, _derivatives(c, lo)[0], _derivatives(c, hi)[0], 0, th)
+        slope = abs(_derivatives(c, th)[1])
         if slope == 0.0:
             return False
         r = 4.0 * tol / slope + 64.0 * EPS * (1.0 + abs(th))  # where |F| outgrows its error bound
         a, b = max(lo, th - r), min(hi, th + r)
-        fa, fb = derivatives(c, a)[0], derivatives(c, b)[0]
+        fa, fb = _derivatives(c, a)[0], _derivatives(c, b)[0]
         if not (min(abs(fa), abs(fb)) > tol and (fa >= 0.0) != (fb >= 0.0)):
             return False
         if not _nonzero_near(th, max(th - a, b - th) * (1.0 + 4.0 * EPS), p, d):
@@ -300,7 +304,7 @@ def _separated(c, tol, roots, brackets, nr, p, d, safe, points):
     return True
 
 
-@njit(inline="always", **HELPER)
+@jit(inline="always", **HELPER)
 def _coefficients(s, trig, first, second, c):
     """``F``'s coefficients for legs ``s`` into ``c``, scaled to unit amplitude; returns ``tol``.
 
@@ -332,8 +336,8 @@ def _coefficients(s, trig, first, second, c):
     return 27.0 * 24.0 * EPS * size / total + 64.0 * EPS
 
 
-@njit(cache=True, nogil=True, error_model="numpy", fastmath={"contract"})  # see trigroots.HELPER
-def solve_kernel(
+@jit(nogil=True, error_model="numpy", fastmath={"contract"})  # see trigroots.HELPER
+def _solve_kernel(
     legs,
     trig,
     first,
@@ -394,12 +398,12 @@ def solve_kernel(
             # (near-)dependent, or the count is odd (a finite ideal gives that only
             # at a double root, which the exact re-solve then confirms).
             certain = tol <= _COND
-            nr, flag = isolate_roots(
+            nr, flag = _isolate_roots(
                 c, tol if certain else 1.0, tabs, points, subdivide, max_depth, store, roots, brackets, stack, Fg
             )
             flag = flag or not certain
             if store:
-                nr, dropped = dedupe_roots(roots, nr)
+                nr, dropped = _dedupe_roots(roots, nr)
                 m, failed = _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r)
                 flag = flag or dropped or failed
             else:

@@ -1,12 +1,13 @@
 """Certified roots of a real trigonometric polynomial of degree three, compiled (numba).
 
-The root-isolation half of :mod:`rpr3.numeric.kernel`: ``isolate_roots``
+The root-isolation half of :mod:`rpr3.numeric.kernel`: ``_isolate_roots``
 finds the zeros of ``F(theta) = a0 + sum_{m<=3} a_m cos(m theta) + b_m
 sin(m theta)`` on certified cells of a grid and polishes each by a bracketed
-Halley iteration (or, to count only, brackets them); ``dedupe_roots`` sorts them modulo ``2 pi``.  The
+Halley iteration (or, to count only, brackets them); ``_dedupe_roots`` sorts them modulo ``2 pi``.  The
 mathematics (global and local derivative bounds, the slack ``2 tol`` that
 makes a test on computed values hold for the exact ``F``) is in
-:mod:`rpr3.numeric.batch`.  Called from compiled code only.
+:mod:`rpr3.numeric.batch`.  Called from compiled code only (every
+function is private: none has a Python wrapper, and none checks an array's size).
 
 Examples
 --------
@@ -27,9 +28,13 @@ import math
 from typing import Any
 
 import numpy as np
-from numba import njit, types
+from numba import types
 
-__all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK", "derivatives", "bracketed_zero", "isolate_roots", "dedupe_roots"]
+from .jit import jit
+
+# The compiled functions are private: they have no Python wrapper (called from Python they
+# would crash the interpreter) and trust their callers for array sizes.
+__all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK"]
 
 #: Options of the helper functions, called from compiled code only: no Python or C wrapper to build,
 #: and no reference counting (``_nrt``): a helper neither allocates nor keeps an array, and
@@ -40,7 +45,6 @@ __all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK", "derivatives", "bracketed_zero
 #: replaces, so every error bound of the kernel still holds, and it took 4-6 % off the time
 #: (measured, one thread); it does not reorder or drop operations as the other flags would.
 HELPER: dict[str, Any] = {
-    "cache": True,
     "error_model": "numpy",
     "no_cpython_wrapper": True,
     "no_cfunc_wrapper": True,
@@ -65,8 +69,8 @@ _SAME_ROOT = 2e-6
 _DOUBLE = 64.0 * EPS
 
 
-@njit(**HELPER)
-def derivatives(c, th):
+@jit(**HELPER)
+def _derivatives(c, th):
     """``F, F', F'', F'''`` of the trigonometric polynomial ``c`` at ``th``."""
     cs, sn = math.cos(th), math.sin(th)
     c2, s2 = 2.0 * cs * cs - 1.0, 2.0 * sn * cs
@@ -80,7 +84,7 @@ def derivatives(c, th):
     return (c[0] + h1 + h2 + h3, d1 + 2.0 * d2 + 3.0 * d3, -(h1 + 4.0 * h2 + 9.0 * h3), -(d1 + 8.0 * d2 + 27.0 * d3))
 
 
-@njit(**HELPER)
+@jit(**HELPER)
 def _hermite_start(lo, hi, f0, f1, d0, d1):
     """Zero of the cubic Hermite interpolant of ``F`` on ``[lo, hi]`` (two Newton steps from the secant point).
 
@@ -101,7 +105,7 @@ def _hermite_start(lo, hi, f0, f1, d0, d1):
     return lo + x * h
 
 
-@njit(_f64(_f64, _f64, _f64, _f64, _f64, _f64, _f64, _f64), **HELPER)
+@jit(_f64(_f64, _f64, _f64, _f64, _f64, _f64, _f64, _f64), **HELPER)
 def _hermite5_start(lo, hi, f0, f1, d0, d1, e0, e1):
     """Zero of the quintic Hermite interpolant of ``F`` (values, ``F'`` and ``F''`` at both ends of ``[lo, hi]``).
 
@@ -128,7 +132,7 @@ def _hermite5_start(lo, hi, f0, f1, d0, d1, e0, e1):
     return lo + x * h
 
 
-@njit(types.UniTuple(_f64, 2)(_f64, _f64, _f64, _f64), **HELPER)
+@jit(types.UniTuple(_f64, 2)(_f64, _f64, _f64, _f64), **HELPER)
 def _hermite_extremum(f0, f1, m0, m1):
     """``(x, sign(f0) H(x))`` at the minimum over ``[0, 1]`` of ``sign(f0) H``, ``H`` the cubic Hermite interpolant.
 
@@ -152,15 +156,15 @@ def _hermite_extremum(f0, f1, m0, m1):
     return best_x, best
 
 
-@njit(_f64(_vec, _f64, _f64, _f64, _f64, _i64, _f64), **HELPER)
-def bracketed_zero(c, lo, hi, flo, fhi, order, th):
+@jit(_f64(_vec, _f64, _f64, _f64, _f64, _i64, _f64), **HELPER)
+def _bracketed_zero(c, lo, hi, flo, fhi, order, th):
     """The zero of ``F`` (``order=0``) or ``F'`` (``order=1``) in ``[lo, hi]``, starting at ``th``.
 
     ``flo, fhi`` have opposite signs.  Halley's iteration, kept in the
     shrinking bracket by bisection.
     """
     for _ in range(100):
-        g = derivatives(c, th)
+        g = _derivatives(c, th)
         if order == 0:
             f, df, ddf, dddf = g[0], g[1], g[2], g[3]
         else:
@@ -192,7 +196,7 @@ def bracketed_zero(c, lo, hi, flo, fhi, order, th):
     return th
 
 
-@njit(_i64(_vec, _f64, _f64, _f64, _f64, _f64, types.boolean, _vec, _mat, _i64), **HELPER)
+@jit(_i64(_vec, _f64, _f64, _f64, _f64, _f64, types.boolean, _vec, _mat, _i64), **HELPER)
 def _put(c, lo, hi, flo, fhi, start, polish, roots, brackets, nr):
     """Record the one root of ``F`` in ``[lo, hi]`` as root ``nr``; returns ``nr + 1``.
 
@@ -200,12 +204,12 @@ def _put(c, lo, hi, flo, fhi, start, polish, roots, brackets, nr):
     else ``start`` is kept; ``brackets[nr]`` is ``(lo, hi)`` either way.
     """
     if nr < MAX_ROOTS:
-        roots[nr] = bracketed_zero(c, lo, hi, flo, fhi, 0, start) if polish else start
+        roots[nr] = _bracketed_zero(c, lo, hi, flo, fhi, 0, start) if polish else start
         brackets[nr, 0], brackets[nr, 1] = lo, hi
     return nr + 1
 
 
-@njit(_i64(_vec, _f64, _f64, _f64, _ends, _ends, _ends, types.boolean, _vec, _mat, _i64), **HELPER)
+@jit(_i64(_vec, _f64, _f64, _f64, _ends, _ends, _ends, types.boolean, _vec, _mat, _i64), **HELPER)
 def _split(c, lo, at, hi, g0, ge, g1, polish, roots, brackets, nr):
     """Record the two roots of ``F`` in ``[lo, at]`` and ``[at, hi]``; ``g0, ge, g1``: ``F..F'''`` at the three points.
 
@@ -221,7 +225,7 @@ def _split(c, lo, at, hi, g0, ge, g1, polish, roots, brackets, nr):
     return _put(c, at, hi, ge[0], g1[0], second, polish, roots, brackets, nr)
 
 
-@njit(_f64(_vec, _tabs, _i64, _i64), **HELPER)
+@jit(_f64(_vec, _tabs, _i64, _i64), **HELPER)
 def _dot(c, tabs, col, k):
     acc = 0.0
     for j in range(7):
@@ -229,7 +233,7 @@ def _dot(c, tabs, col, k):
     return acc
 
 
-@njit(_f64(_vec, _f64, _f64, _f64, _f64, _f64, _f64, _f64), **HELPER)
+@jit(_f64(_vec, _f64, _f64, _f64, _f64, _f64, _f64, _f64), **HELPER)
 def _stationary_error(c, lo, hi, D0, at, ddf, m2, tol):
     """A bound on ``|F(at) - F(x*)|``, ``x*`` the one zero of ``F'`` in ``[lo, hi]`` (``at`` approximates it).
 
@@ -244,14 +248,14 @@ def _stationary_error(c, lo, hi, D0, at, ddf, m2, tol):
         return math.inf
     step = 4.0 * tol / abs(ddf) + 4.0 * EPS * (1.0 + abs(at))
     a, b = max(lo, at - step), min(hi, at + step)
-    da, db = derivatives(c, a)[1], derivatives(c, b)[1]
+    da, db = _derivatives(c, a)[1], _derivatives(c, b)[1]
     if not (min(abs(da), abs(db)) > tol and (da >= 0.0) == (D0 >= 0.0) and (db >= 0.0) != (D0 >= 0.0)):
         return math.inf
     delta = max(at - a, b - at) * (1.0 + 4.0 * EPS)
     return m2 * delta * delta
 
 
-@njit(
+@jit(
     types.Tuple((_i64, _i64, types.boolean))(
         _vec, _f64, _f64, _f64, _f64, _f64, _ends, _ends, types.boolean, _vec, _mat, _i64, _mat, _i64, _f64
     ),
@@ -295,10 +299,10 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
             return nr, ns, False
         if one_extremum and hm < -gap:
             at = lo + xm * h  # F(at) has the sign opposite to the ends: two roots
-            return _split(c, lo, at, hi, g0, derivatives(c, at), g1, polish, roots, brackets, nr), ns, False
+            return _split(c, lo, at, hi, g0, _derivatives(c, at), g1, polish, roots, brackets, nr), ns, False
         if one_extremum:
-            at = bracketed_zero(c, lo, hi, D0, D1, 1, _hermite_start(lo, hi, D0, D1, g0[2], g1[2]))
-            ge = derivatives(c, at)
+            at = _bracketed_zero(c, lo, hi, D0, D1, 1, _hermite_start(lo, hi, D0, D1, g0[2], g1[2]))
+            ge = _derivatives(c, at)
             fe = ge[0]
             if abs(fe) <= _DOUBLE:  # F touches zero: a double root
                 return _put(c, lo, hi, F0, F1, at, False, roots, brackets, nr), ns, True
@@ -317,8 +321,8 @@ def _local(c, B4, B5, tol, lo, hi, g0, g1, polish, roots, brackets, nr, stack, n
     return nr, ns + 1, unsure
 
 
-@njit(inline="always", **HELPER)  # inlined into the kernel: see rpr3.numeric.kernel
-def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, brackets, stack, Fg):
+@jit(inline="always", **HELPER)  # inlined into the kernel: see rpr3.numeric.kernel
+def _isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, brackets, stack, Fg):
     """Roots of ``F`` for one triple into ``roots`` (``Fg``: scratch for F on the grid); returns ``(count, flagged)``.
 
     ``tol`` bounds the error of every computed ``F^(k)``, ``k <= 3``; a grid
@@ -383,15 +387,15 @@ def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, bra
             # F and F' both vanish to ~1e-13 on a cell of width ~1e-7: a double
             # root to working precision.  Keep it if F vanishes to rounding.
             flagged = True
-            f0, f1 = derivatives(c, lo)[0], derivatives(c, hi)[0]
+            f0, f1 = _derivatives(c, lo)[0], _derivatives(c, hi)[0]
             if min(abs(f0), abs(f1)) <= _DOUBLE:
                 nr = _put(c, lo, hi, f0, f1, lo if abs(f0) <= abs(f1) else hi, False, roots, brackets, nr)
             continue
         w = (hi - lo) / subdivide
-        a, ga = lo, derivatives(c, lo)
+        a, ga = lo, _derivatives(c, lo)
         for q in range(subdivide):
             b = lo + (q + 1) * w
-            gb = derivatives(c, b)
+            gb = _derivatives(c, b)
             nr, ns, unsure = _local(c, B4, B5, tol, a, b, ga, gb, polish, roots, brackets, nr, stack, ns, depth + 1)
             flagged = flagged or unsure
             a, ga = b, gb
@@ -401,8 +405,8 @@ def isolate_roots(c, tol, tabs, points, subdivide, max_depth, polish, roots, bra
     return nr, flagged
 
 
-@njit(**HELPER)
-def dedupe_roots(roots, nr):
+@jit(**HELPER)
+def _dedupe_roots(roots, nr):
     """Sort ``roots[:nr]`` modulo ``2 pi`` and drop repeats; returns ``(count, dropped)``."""
     two_pi = 2.0 * math.pi
     for k in range(nr):
