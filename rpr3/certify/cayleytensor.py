@@ -43,7 +43,7 @@ from ..algebra.sextic import LEG_MONOMIALS, exact_sextic_parts, sextic_pieces
 from ..core.geometry import Geometry
 from .roots import cayley_circle_count, cayley_transform
 
-__all__ = ["CayleyTensor", "cayley_tensor", "cayley_sextic", "separated_circle_count"]
+__all__ = ["CayleyTensor", "cayley_tensor", "cayley_sextic", "separated_cayley_sextic", "separated_circle_count"]
 
 _DEGREE = 6
 
@@ -110,18 +110,25 @@ def cayley_sextic(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> fmpq_poly:
     return fmpq_poly([coefficients[k, 0] for k in range(_DEGREE + 1)])
 
 
-def separated_circle_count(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> int | None:
-    """The exact number of real postures when ``S`` and ``D`` share no root on the circle, else ``None``.
+def separated_cayley_sextic(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> tuple[fmpq_poly, bool] | None:
+    """``(P, coprime)``: :func:`cayley_sextic` when ``S`` and ``D`` share no root on the circle, else ``None``.
 
-    ``None`` hands over to the general route: ``S`` and ``D`` share a
-    circle root (a congruent design, a non-separating triple), ``S``
-    vanishes identically (a continuum) or ``D`` does.
+    The real roots of ``P``, with their multiplicities, are then the real
+    postures other than ``t = 1``, and ``6 - deg P`` the multiplicity of
+    ``t = 1``.  ``coprime``: ``S`` and ``D`` share no root at all
+    (``gcd(P, G) = 1``), so that ``S`` itself, made monic, is the eliminant of
+    the closed form.  ``None`` hands over to the general route: ``S`` and
+    ``D`` share a circle root (a congruent design, a non-separating triple),
+    ``S`` vanishes identically (a continuum) or ``D`` does.
 
     Examples
     --------
     >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
-    >>> separated_circle_count((fmpq(3), fmpq(4), fmpq(6)), TRANSLATION_GEOMETRY) is None
+    >>> separated_cayley_sextic((fmpq(3), fmpq(4), fmpq(6)), TRANSLATION_GEOMETRY) is None
     True
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> separated_cayley_sextic((fmpq(2), fmpq(7, 2), fmpq(5, 2)), PAPER_GEOMETRY)[1]   # S, D share t = 2, 1/2
+    False
     """
     P = cayley_sextic(s, geometry)
     G = cayley_tensor(geometry).spurious
@@ -130,4 +137,19 @@ def separated_circle_count(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> in
     common = P.gcd(G)
     if common.degree() > 0 and cayley_circle_count(common, common.degree()) > 0:
         return None
-    return cayley_circle_count(P, _DEGREE)
+    return P, common.degree() == 0
+
+
+def separated_circle_count(s: tuple[fmpq, fmpq, fmpq], geometry: Geometry) -> int | None:
+    """The exact number of real postures when ``S`` and ``D`` share no root on the circle, else ``None``.
+
+    See :func:`separated_cayley_sextic`.
+
+    Examples
+    --------
+    >>> from rpr3.core.geometry import PAPER_GEOMETRY
+    >>> separated_circle_count((fmpq(2), fmpq(7, 2), fmpq(5, 2)), PAPER_GEOMETRY)
+    2
+    """
+    separated = separated_cayley_sextic(s, geometry)
+    return None if separated is None else cayley_circle_count(separated[0], _DEGREE)

@@ -18,37 +18,17 @@ arithmetic only: no floating point decides anything here.
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy
 from sympy import QQ, QQ_I, I, Poly, Rational
 
 from ..algebra.selfinversive import self_inversive_factor
+from .roots import CircleRoot, cayley_argument
 
 __all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
 
 _TAU = sympy.Symbol("tau")
-
-
-@dataclass(frozen=True)
-class CircleRoot:
-    """One distinct root ``z = cis(argument)`` of ``f`` on the unit circle.
-
-    Attributes
-    ----------
-    argument : float
-        ``arg z`` in degrees, in ``(-180, 180]`` (display only).
-    multiplicity : int
-        Multiplicity of ``z`` as a root of ``f`` (exact).
-    interval : tuple of Rational, or None
-        An isolating interval of the Cayley parameter ``tau`` (exact), or
-        ``None`` for ``z = 1``.
-    """
-
-    argument: float
-    multiplicity: int
-    interval: tuple[Rational, Rational] | None
 
 
 def cayley_real_form(f: Poly) -> tuple[Poly, int]:
@@ -126,12 +106,6 @@ def count_circle_roots(f: Poly) -> int:
     return sturm_count(P) + (m > 0)
 
 
-def _argument(tau: Rational) -> float:
-    # arg((tau - i)/(tau + i)) = -2 atan2(1, tau), in (-2 pi, 0)
-    angle = -2 * math.degrees(math.atan2(1.0, float(tau)))
-    return angle + 360.0 if angle <= -180.0 else angle
-
-
 def circle_roots(f: Poly) -> list[CircleRoot]:
     """The distinct circle roots of ``f``, by argument, with their multiplicities.
 
@@ -146,5 +120,6 @@ def circle_roots(f: Poly) -> list[CircleRoot]:
     if P.degree() > 0:
         for factor, mult in P.sqf_list()[1]:
             for (lo, hi), _ in factor.intervals(eps=Rational(1, 10**15)):
-                roots.append(CircleRoot(_argument((lo + hi) / 2), mult, (lo, hi)))
+                bounds = (Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
+                roots.append(CircleRoot(cayley_argument(float((lo + hi) / 2)), mult, bounds))
     return sorted(roots, key=lambda r: r.argument)

@@ -26,23 +26,47 @@ singular posture.  When ``cisbar_alpha`` does not separate (two postures
 with one orientation), a circle root can carry two real postures or a pair
 of non-real ones; :func:`count_real_postures` detects this and counts on the
 quotient algebra instead (:mod:`rpr3.certify.quotient`).
+
+**Routes.**  :func:`count_real_postures` takes the eliminant from the closed
+form when it certifies ``cisbar_alpha`` as separating
+(:func:`rpr3.certify.separating.circle_eliminant`, python-flint, no sympy) and
+reads the circle roots from its rational Cayley form, as
+:func:`rpr3.certify.postures.solve` does; only where the closed form cannot
+decide does sympy's Buchberger run.  :func:`exact_count` is the count alone,
+for the batch solver's re-solves.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import TYPE_CHECKING
 
-import sympy
-from sympy import QQ_I, Poly
+from flint import fmpq_poly
 
-from ..algebra.groebner import elimination_basis, reduced_basis
-from ..algebra.selfinversive import self_inversive_factor
-from ..algebra.shape import NotInShapePosition, shape_basis
+from ..algebra.gausspoly import GaussPoly
+from ..algebra.sextic import legs_to_fmpq
+from ..core.convert import qi_from_fmpq, qq_i_to_fmpq_pair
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
-from ..core.ideal import VARIABLES, PositionIdeal, position_ideal
-from .circle import CircleRoot, circle_roots, count_circle_roots
-from .quotient import real_point_count
+from ..core.variables import VARIABLE_NAMES
+from .cayleytensor import separated_cayley_sextic, separated_circle_count
+from .roots import (
+    CircleRoot,
+    arb_to_fraction_bounds,
+    cayley_argument,
+    cayley_real_form,
+    cayley_roots,
+    circle_root_count,
+    self_inversive_unit,
+)
+from .separating import circle_eliminant
+
+if TYPE_CHECKING:  # pragma: no cover
+    import sympy
+    from sympy import Poly
+
+    from ..core.ideal import PositionIdeal
 
 __all__ = ["conjugation_symmetry", "ModeCount", "count_real_postures", "exact_count", "is_shape_basis"]
 
@@ -60,9 +84,15 @@ def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
 
     Examples
     --------
+    >>> from rpr3.core.ideal import position_ideal
     >>> conjugation_symmetry(position_ideal([2, "7/2", "5/2"]))
     (2, 3, 0, 1, 4, 5, 6, 7)
     """
+    import sympy
+    from sympy import QQ_I, Poly
+
+    from ..core.ideal import VARIABLES
+
     n = len(VARIABLES) // 2
     gens = list(ideal.generators)
     perm = []
@@ -82,10 +112,12 @@ def is_shape_basis(basis: sympy.GroebnerBasis) -> bool:
 
     Examples
     --------
+    >>> from rpr3.algebra.groebner import reduced_basis
+    >>> from rpr3.core.ideal import position_ideal
     >>> is_shape_basis(reduced_basis(position_ideal([2, "7/2", "5/2"])))
     True
     """
-    n = len(VARIABLES)
+    n = len(VARIABLE_NAMES)
     leads = sorted(p.LM(order="lex").exponents for p in basis.polys)
     expected = sorted([tuple(int(k == i) for k in range(n)) for i in range(n - 1)])
     return len(leads) == n and leads[1:] == expected and sum(leads[0][:-1]) == 0 and leads[0][-1] > 0
@@ -94,6 +126,20 @@ def is_shape_basis(basis: sympy.GroebnerBasis) -> bool:
 def _alpha(argument: float) -> float:
     """``alpha = -arg(cisbar_alpha)`` in ``(-180, 180]``."""
     return 180.0 if argument == 180.0 else (-argument or 0.0)
+
+
+def _circle_roots(P: fmpq_poly, m: int) -> tuple[CircleRoot, ...]:
+    """The distinct circle roots of a polynomial from its rational Cayley form ``P``, by ``alpha``.
+
+    The real roots of ``P``, certified real by Arb, with their exact
+    multiplicities, and ``t = 1`` with multiplicity ``m`` (the degree lost to
+    the Cayley form; :func:`rpr3.certify.roots.cayley_real_form`).
+    """
+    roots = [CircleRoot(0.0, m, None)] if m else []
+    for tau, k in cayley_roots(P):
+        if tau.imag.is_zero():
+            roots.append(CircleRoot(cayley_argument(float(tau.real.mid())), k, arb_to_fraction_bounds(tau.real)))
+    return tuple(sorted(roots, key=lambda r: _alpha(r.argument)))
 
 
 @dataclass(frozen=True)
@@ -108,15 +154,12 @@ class ModeCount:
         The number of real postures; ``None`` when there are infinitely many
         complex solutions (or, never seen, no separating form was found).
     circle_roots : tuple of CircleRoot
-        Distinct roots of the eliminant (in ``cisbar_alpha``) on the unit circle.
+        Distinct roots of the eliminant (in ``cisbar_alpha``) on the unit circle, by ``alpha``.
     separating : bool
         Whether ``cisbar_alpha`` separates the solutions, so that ``count``
         equals ``len(circle_roots)`` and multiplicities mark singular postures.
     method : str
-        ``"unit circle"`` (Cayley map and Sturm) or ``"quotient algebra"``.
-    eliminant : sympy.Poly or None
-    self_inversive_factor : sympy.Expr or None
-        ``u`` with ``E* = u E``.
+        ``"unit circle"`` (the Cayley form's real roots) or ``"quotient algebra"``.
     """
 
     status: str
@@ -124,8 +167,28 @@ class ModeCount:
     circle_roots: tuple[CircleRoot, ...]
     separating: bool
     method: str
-    eliminant: Poly | None
-    self_inversive_factor: sympy.Expr | None
+    #: The monic eliminant in cisbar_alpha, None unless finite (see the property ``eliminant``).
+    eliminant_poly: GaussPoly | None = field(default=None, repr=False)
+
+    @property
+    def eliminant(self) -> Poly | None:
+        """The monic eliminant as a sympy ``Poly`` in ``cisbar_alpha`` over ``QQ_I`` (imports sympy)."""
+        if self.eliminant_poly is None:
+            return None
+        import sympy
+
+        t = sympy.Symbol(VARIABLE_NAMES[-1])
+        return sympy.Poly(self.eliminant_poly.as_expr(t), t, domain=sympy.QQ_I)
+
+    @property
+    def self_inversive_factor(self) -> sympy.Expr | None:
+        """``u`` with ``E* = u E``, as a sympy number (imports sympy); ``None`` unless finite."""
+        u = None if self.eliminant_poly is None else self_inversive_unit(self.eliminant_poly)
+        if u is None:
+            return None
+        from ..core.numbers import qi_to_sympy
+
+        return qi_to_sympy(qi_from_fmpq(*u))
 
     @property
     def alphas(self) -> list[float]:
@@ -179,7 +242,8 @@ class ModeCount:
         >>> d["count"], d["singular_count"], [r["singular"] for r in d["circle_roots"]]
         (3, 1, [False, True, False])
         """
-        e, u = self.eliminant, self.self_inversive_factor
+        e = self.eliminant_poly
+        u = None if e is None else self_inversive_unit(e)
         return {
             "status": self.status,
             "count": self.count,
@@ -198,9 +262,12 @@ class ModeCount:
             "circle_roots_equal_postures": self.count == len(self.circle_roots),
             "eliminant": None
             if e is None
-            else {"variable": str(VARIABLES[-1]), "coefficients": [str(c) for c in e.all_coeffs()]},
+            else {
+                "variable": VARIABLE_NAMES[-1],
+                "coefficients": [str(qi_from_fmpq(*c)) for c in reversed(e.coeffs())],
+            },
             "self_inversive": u is not None,
-            "self_inversive_factor": None if u is None else str(u),
+            "self_inversive_factor": None if u is None else str(qi_from_fmpq(*u)),
         }
 
     def __repr__(self) -> str:
@@ -209,6 +276,11 @@ class ModeCount:
 
 def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> ModeCount:
     """The exact number of real assembly modes, with no floating point.
+
+    The route of :func:`rpr3.certify.postures.solve`: the eliminant from the
+    closed form where it certifies ``cisbar_alpha`` as separating, its
+    circle roots from the rational Cayley form; sympy's Buchberger only
+    where the closed form cannot decide (see the module's docstring).
 
     Parameters
     ----------
@@ -226,31 +298,45 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
     >>> c.count, c.multiplicities, c.singular
     (3, [1, 2, 1], 1)
     """
-    legs = parse_legs(legs)
-    ideal = position_ideal(legs, geometry)
-    try:
-        shape = shape_basis(ideal)
-        if not shape.is_consistent:
-            return ModeCount("inconsistent", 0, (), True, "unit circle", None, None)
-        eliminant = Poly(list(reversed(shape.eliminant.to_qq_i())), VARIABLES[-1], domain=QQ_I)
-        separating = True
-    except NotInShapePosition:
-        basis = reduced_basis(ideal, method="sympy")
-        if basis.exprs == [1]:
-            return ModeCount("inconsistent", 0, (), True, "unit circle", None, None)
-        if not basis.is_zero_dimensional:
-            return ModeCount("positive-dimensional", None, (), False, "none", None, None)
-        (last,) = elimination_basis(basis, len(VARIABLES) - 1)
-        eliminant = Poly(last.as_expr(), VARIABLES[-1], domain=QQ_I)
-        separating = is_shape_basis(basis)
-    roots = tuple(sorted(circle_roots(eliminant), key=lambda r: _alpha(r.argument)))
-    u = self_inversive_factor(eliminant)
-    if separating:
-        count: int | None = count_circle_roots(eliminant)
-        method = "unit circle"
+    parsed = parse_legs(legs)
+    s = legs_to_fmpq(parsed)
+    # The sextic's Cayley form straight from the legs: when S and D share no circle root it has
+    # the eliminant's circle roots (the two differ only off the circle), and when they share no
+    # root at all, S itself is the closed form's eliminant.
+    separated = separated_cayley_sextic(s, geometry)
+    eliminant = circle_eliminant(parsed, geometry, None if separated is None else separated[1])
+    if eliminant is None:
+        return _count_by_buchberger(parsed, geometry)
+    if eliminant.degree() == 0:
+        return ModeCount("inconsistent", 0, (), True, "unit circle")
+    if separated is not None:
+        P, _ = separated
+        roots = _circle_roots(P, 6 - P.degree())
     else:
-        count, method = real_point_count(basis), "quotient algebra"
-    return ModeCount("finite", count, roots, separating, method, eliminant, u)
+        roots = _circle_roots(*cayley_real_form(eliminant))
+    return ModeCount("finite", len(roots), roots, True, "unit circle", eliminant)
+
+
+def _count_by_buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry) -> ModeCount:
+    """:func:`count_real_postures` where the closed form does not decide: sympy's reduced basis."""
+    from sympy import QQ_I, Poly
+
+    from ..algebra.groebner import elimination_basis, reduced_basis
+    from ..core.ideal import VARIABLES, position_ideal
+    from .quotient import real_point_count
+
+    basis = reduced_basis(position_ideal(legs, geometry), method="sympy")
+    if basis.exprs == [1]:
+        return ModeCount("inconsistent", 0, (), True, "unit circle")
+    if not basis.is_zero_dimensional:
+        return ModeCount("positive-dimensional", None, (), False, "none")
+    (last,) = elimination_basis(basis, len(VARIABLES) - 1)
+    coefficients = Poly(last.as_expr(), VARIABLES[-1], domain=QQ_I).all_coeffs()
+    eliminant = GaussPoly.from_coeffs([qq_i_to_fmpq_pair(c) for c in reversed(coefficients)]).monic()
+    roots = _circle_roots(*cayley_real_form(eliminant))
+    if is_shape_basis(basis):
+        return ModeCount("finite", len(roots), roots, True, "unit circle", eliminant)
+    return ModeCount("finite", real_point_count(basis), roots, False, "quotient algebra", eliminant)
 
 
 def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
@@ -268,11 +354,6 @@ def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> 
     >>> exact_count([2, "7/2", "5/2"])
     2
     """
-    from ..algebra.sextic import legs_to_fmpq
-    from .cayleytensor import separated_circle_count
-    from .roots import circle_root_count
-    from .separating import circle_eliminant
-
     parsed = parse_legs(legs)
     count = separated_circle_count(legs_to_fmpq(parsed), geometry)
     if count is not None:

@@ -52,7 +52,10 @@ __all__ = [
     "self_inversive_unit",
     "to_acb_poly",
     "midpoint",
+    "CircleRoot",
     "cayley_real_form",
+    "cayley_roots",
+    "cayley_argument",
     "cayley_transform",
     "cayley_circle_count",
     "circle_root_count",
@@ -75,6 +78,26 @@ def midpoint(z: acb) -> complex:
     (0.25+2j)
     """
     return complex(float(z.real.mid()), float(z.imag.mid()))
+
+
+@dataclass(frozen=True)
+class CircleRoot:
+    """One distinct root ``z = cis(argument)`` of a self-inversive polynomial on the unit circle.
+
+    Attributes
+    ----------
+    argument : float
+        ``arg z`` in degrees, in ``(-180, 180]`` (display only).
+    multiplicity : int
+        Multiplicity of ``z`` as a root (exact).
+    interval : tuple of Fraction, or None
+        An isolating interval of the Cayley parameter ``tau``, ``z = (tau - i) / (tau + i)``
+        (exact), or ``None`` for ``z = 1``.
+    """
+
+    argument: float
+    multiplicity: int
+    interval: tuple[Fraction, Fraction] | None
 
 
 @dataclass(frozen=True)
@@ -180,12 +203,33 @@ def to_acb_poly(f: GaussPoly) -> acb_poly:
     return acb_poly([qi_to_acb(c) for c in f.coeffs()])
 
 
-def _cayley_roots(P: fmpq_poly) -> list[tuple[acb, int]]:
-    """``(root, multiplicity)`` of the rational ``P`` at ``ctx.prec``; real roots have imaginary part exactly 0."""
+def cayley_roots(P: fmpq_poly) -> list[tuple[acb, int]]:
+    """``(root, multiplicity)`` of the rational ``P`` at ``ctx.prec``; real roots have imaginary part exactly 0.
+
+    Arb isolates the roots (``fmpz_poly.complex_roots``) and returns the real
+    ones with an imaginary part of exactly zero: realness is proven.
+
+    Examples
+    --------
+    >>> [(float(tau.real.mid()), k, tau.imag.is_zero()) for tau, k in cayley_roots(fmpq_poly([-1, 0, 1]) ** 2)]
+    [(-1.0, 2, True), (1.0, 2, True)]
+    """
     if P.degree() <= 0:
         return []
     # python-flint's stub says ``list[acb]``; fmpz_poly.complex_roots returns (root, multiplicity) pairs.
     return cast("list[tuple[acb, int]]", P.numer().complex_roots())
+
+
+def cayley_argument(tau: float) -> float:
+    """``arg((tau - i) / (tau + i)) = -2 atan2(1, tau)`` in degrees, in ``(-180, 180]`` (for display only).
+
+    Examples
+    --------
+    >>> cayley_argument(0.0), cayley_argument(1.0)
+    (180.0, -90.0)
+    """
+    angle = -2 * math.degrees(math.atan2(1.0, tau))
+    return angle + 360.0 if angle <= -180.0 else angle
 
 
 def _disjoint(balls: list[acb]) -> bool:
@@ -238,7 +282,7 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
             ctx.prec = p
             i = acb(0, 1)
             roots = [CertifiedRoot(acb(1), m, True, (fmpq(1), fmpq(0)))] if m else []
-            roots += [CertifiedRoot((tau - i) / (tau + i), k, tau.imag.is_zero()) for tau, k in _cayley_roots(P)]
+            roots += [CertifiedRoot((tau - i) / (tau + i), k, tau.imag.is_zero()) for tau, k in cayley_roots(P)]
             if _disjoint([r.ball for r in roots]):
                 return roots
             p *= 2
@@ -321,7 +365,7 @@ def cayley_circle_count(P: fmpq_poly, n: int) -> int:
     >>> P, cayley_circle_count(P, 3)
     ((-8)*x, 2)
     """
-    return int(P.degree() < n) + sum(1 for tau, _ in _cayley_roots(P) if tau.imag.is_zero())
+    return int(P.degree() < n) + sum(1 for tau, _ in cayley_roots(P) if tau.imag.is_zero())
 
 
 def circle_root_count(f: GaussPoly) -> int:

@@ -208,13 +208,16 @@ def _shape_form(polys: list[Any], n: int) -> tuple[GaussPoly, dict[int, GaussPol
     return eliminant.monic(), h
 
 
-def circle_eliminant(legs: Sequence[Fraction], geometry: Geometry) -> GaussPoly | None:
+def circle_eliminant(legs: Sequence[Fraction], geometry: Geometry, coprime: bool | None = None) -> GaussPoly | None:
     """The eliminant ``E`` in ``cisbar_alpha`` when that variable separates the solutions, else ``None``.
 
     The closed form without the coordinates: ``S`` with the factor it shares
     with ``D`` split off, certified as in :func:`rpr3.algebra.shape.shape_basis`
     (``None`` when ``D``, ``N_x`` and ``N_y`` share a root of ``S``).  The
-    constant ``1`` means no complex solution.
+    constant ``1`` means no complex solution.  ``coprime``: whether ``S`` and
+    ``D`` are already known to share no root (``True``) or to share one
+    (``False``; :func:`rpr3.certify.cayleytensor.separated_cayley_sextic`
+    decides it from the legs); ``None`` decides it here.
 
     Examples
     --------
@@ -224,7 +227,7 @@ def circle_eliminant(legs: Sequence[Fraction], geometry: Geometry) -> GaussPoly 
     """
     parts = exact_sextic_parts(legs_to_fmpq(legs), geometry)
     S, D = parts.sextic, parts.d
-    if are_coprime_mod_p(S, D) or S.gcd(D).degree() == 0:
+    if coprime or (coprime is None and (are_coprime_mod_p(S, D) or S.gcd(D).degree() == 0)):
         return S.monic()
     E, S2 = split_spurious(S, D)
     if S2.gcd(parts.n_x).gcd(parts.n_y).degree() > 0:

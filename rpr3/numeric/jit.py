@@ -36,7 +36,7 @@ import os
 import tempfile
 import warnings
 from collections.abc import Callable
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -82,7 +82,7 @@ def _writable(folder: Path) -> bool:
     return True
 
 
-@lru_cache(maxsize=None)
+@cache
 def _content_hash(path: str) -> str:
     with open(path, "rb") as fh:
         return hashlib.sha256(fh.read()).hexdigest()
@@ -103,9 +103,11 @@ class _Locator(_CacheLocator):
         self._lineno = py_func.__code__.co_firstlineno
         source = Path(py_file).resolve()
         self.shipped = source.parent / SHIPPED
-        candidates = [Path(config.CACHE_DIR) / self.get_suitable_cache_subpath(py_file)] if config.CACHE_DIR else []
+        chosen = getattr(config, "CACHE_DIR", "")  # numba's NUMBA_CACHE_DIR, set at its import
+        candidates = [Path(chosen) / self.get_suitable_cache_subpath(py_file)] if chosen else []
         candidates += [self.shipped, _user_folder(source)]
-        self.reason = ("NUMBA_CACHE_DIR, " if config.CACHE_DIR else "") + "the installation and the home folder are read-only"
+        where = "NUMBA_CACHE_DIR, the installation" if chosen else "the installation"
+        self.reason = f"{where} and the home folder are read-only"
         self.path = next((c for c in candidates if _writable(c)), None)
         self.writable = self.path is not None
 
@@ -129,7 +131,7 @@ class _Locator(_CacheLocator):
 
 
 class _Impl(CompileResultCacheImpl):
-    _locator_classes = [_Locator]
+    _locator_classes = [_Locator]  # noqa: RUF012  (numba's own class attribute, read by CacheImpl)
 
 
 class _Cache(FunctionCache):

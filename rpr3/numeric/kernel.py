@@ -45,7 +45,6 @@ import numpy as np
 from numba import types
 
 from .jit import jit
-
 from .trigroots import EPS, HELPER, MAX_ROOTS, STACK, _bracketed_zero, _dedupe_roots, _derivatives, _isolate_roots
 
 # The kernel is private: it trusts its caller (rpr3.numeric.batch) for every array size,
