@@ -306,3 +306,41 @@ def test_the_kernels_atan2_agrees_with_the_c_library(points) -> None:
     assert np.all(np.abs(out - reference) <= 2 * math.ulp(math.pi))
     small = np.abs(reference) < 1e-3
     assert np.all(np.abs(out - reference)[small] <= 4 * np.finfo(float).eps * np.abs(reference[small]))
+
+
+def random_pose_legs(geometry, n: int, rng: np.random.Generator) -> np.ndarray:
+    """Legs of ``n`` random poses of the platform around the base."""
+    base = np.array([complex(k) for k in geometry.base])
+    plat = np.array([complex(k) for k in geometry.platform])
+    size = np.abs(base - base.mean()).max() + np.abs(plat - plat.mean()).max()
+    centre = base.mean() - (plat.mean() - plat[0])
+    pos = centre + size * (rng.uniform(-1, 1, n) + 1j * rng.uniform(-1, 1, n))
+    w = np.exp(1j * rng.uniform(-np.pi, np.pi, n))
+    return np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :])
+
+
+@pytest.mark.slow
+def test_every_row_holds_count_postures_and_resolved_rows_the_certified_ones() -> None:
+    """1e5 six-mode rows, a few hundred of them within 1e-14 .. 1e-6 of a change of the count (flagged often).
+
+    Every row has exactly ``count`` non-NaN postures in every column (none for a continuum); a
+    re-solved row's count is the exact one and its postures are those of the certified solve.
+    """
+    rng = np.random.default_rng(2026)
+    legs = random_pose_legs(SIX_MODE_GEOMETRY, 100_000, rng)
+    counts = exact_counts(legs[:80], SIX_MODE_GEOMETRY)
+    pairs = [(legs[i], legs[i + 1]) for i in range(0, 80, 2) if counts[i] != counts[i + 1]]
+    near = np.concatenate([boundary_rows(tuple(a), tuple(b), SIX_MODE_GEOMETRY) for a, b in pairs])
+    legs[-len(near):] = near
+    sol = solve_batch(legs, SIX_MODE_GEOMETRY)
+    held = np.maximum(sol.count, 0)
+    for column in (sol.alpha, sol.theta_a, sol.theta_b, sol.theta_c, sol.residual, sol.platform[:, :, 2]):
+        assert np.array_equal((~np.isnan(column)).sum(axis=1), held)
+    resolved = np.flatnonzero(sol.resolved)
+    assert len(resolved) >= 50
+    assert np.array_equal(sol.count[resolved], exact_counts(legs[resolved], SIX_MODE_GEOMETRY))
+    for i in resolved[:: max(1, len(resolved) // 40)]:
+        exact = sorted(solve([float(x) for x in legs[i]], SIX_MODE_GEOMETRY).postures, key=lambda p: p.alpha)
+        assert sol.alpha[i, : len(exact)].tolist() == [p.alpha for p in exact]
+        assert sol.platform[i, : len(exact), 1].tolist() == [p.platform[1] for p in exact]
+    assert np.nanmax(sol.residual) <= 1e-10

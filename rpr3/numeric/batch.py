@@ -56,10 +56,13 @@ For a design whose platform is directly congruent to its base
 ``t0`` whatever the legs, and no posture there unless the three legs are
 equal (then a circle of them).  The kernel works on ``t0 S / (t - t0)**2``
 instead (degree two in ``theta``), and triples of equal legs are flagged.
-**Flagged rows are re-solved exactly** by
-:func:`rpr3.certify.counting.exact_count` on the rational value of the legs'
-decimals (``repr``), so every count returned is exact, and a continuum of
-postures is reported as :data:`CONTINUUM` (``-1``) and in ``continuum``.
+**Flagged rows are re-solved exactly** on the rational value of the legs'
+decimals (``repr``): counting, by :func:`rpr3.certify.counting.exact_count`;
+solving, by the certified solve :func:`rpr3.certify.postures.solve`, whose
+postures replace the kernel's in that row.  So every count returned is exact,
+every row holds exactly ``count`` postures (none for a continuum, reported as
+:data:`CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
+postures are certified.
 
 When solving, each root is polished by a bracketed Halley iteration from
 the zero of the quintic Hermite interpolant of ``F`` on its cell.  The posture then
@@ -251,11 +254,11 @@ class BatchSolution:
     residual : ndarray
         ``max_k | |O_k - K| - s_k | / s_k``, at most ``1e-10``, shape ``(N, 6)``.
     resolved : ndarray
-        Booleans, shape ``(N,)``: triples the kernel flagged (see above), whose
-        ``count`` was re-solved by :func:`rpr3.certify.counting.exact_count`.
-        Their posture columns are still the kernel's floating-point ones and
-        may hold fewer or more postures than ``count`` (at a double root, say);
-        solve such a triple with :func:`~rpr3.certify.postures.solve` if its postures matter.
+        Booleans, shape ``(N,)``: triples the kernel flagged (see above),
+        re-solved by the certified :func:`~rpr3.certify.postures.solve`: their
+        postures are its certified ones (residual included), ``count`` of them.
+        Every row, re-solved or not, has ``count`` non-NaN postures (none for
+        a continuum).
     continuum : ndarray
         Booleans, shape ``(N,)``: ``count == CONTINUUM``.
     """
@@ -322,6 +325,30 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
     for i in np.flatnonzero(flagged):
         exact = exact_count([float(x) for x in legs[i]], geometry)
         count[i] = CONTINUUM if exact is None else exact
+
+
+def _resolve_postures(out: BatchSolution, geometry: Geometry) -> None:
+    """Replace count and postures of every ``out.resolved`` row by the certified solve's (in place).
+
+    The legs are read as the rationals their decimals spell, as in
+    :func:`resolve_flagged`; the postures are sorted by ``alpha``, and the
+    residual is that of the certified joints (rounding only).
+    """
+    from ..certify.postures import solve
+
+    base = np.array([gaussian_to_complex(k) for k in geometry.base])
+    for i in np.flatnonzero(out.resolved):
+        exact = solve([float(x) for x in out.legs[i]], geometry)
+        postures = sorted(exact.postures, key=lambda p: p.alpha)
+        out.count[i] = CONTINUUM if exact.status == "positive-dimensional" else len(postures)
+        for name in ("alpha", "theta_a", "theta_b", "theta_c", "residual"):
+            getattr(out, name)[i] = np.nan
+        out.platform[i] = complex(np.nan, np.nan)
+        for k, p in enumerate(postures):
+            out.alpha[i, k], out.theta_a[i, k], out.theta_b[i, k], out.theta_c[i, k] = p.alpha, *p.angles[:3]
+            joints = np.array(p.platform)
+            out.platform[i, k] = joints
+            out.residual[i, k] = float(np.max(np.abs(np.abs(joints - base) - out.legs[i]) / out.legs[i]))
 
 
 def _run(
@@ -398,7 +425,9 @@ def _run(
     if model.congruent:
         # The kernel saw S without its double root t0, where equal legs give a circle of postures.
         out.resolved |= (arr[:, 0] == arr[:, 1]) & (arr[:, 1] == arr[:, 2])
-    if exact:
+    if exact and store:
+        _resolve_postures(out, geometry)
+    elif exact:
         resolve_flagged(arr, out.count, out.resolved, geometry)
     np.equal(out.count, CONTINUUM, out=out.continuum)
     return out
