@@ -10,6 +10,7 @@ import sympy
 from rpr3._version import __version__
 from rpr3.cli import build_parser, main
 from rpr3.core.ideal import VARIABLE_NAMES
+from rpr3.core.numbers import MAX_DIGITS
 
 
 def assert_usage_error(code, out, err):
@@ -91,7 +92,7 @@ BAD_GEOMETRIES = [
     '{"base": {"A": "0", "B": "6", "C": "8*I"}}',
     '{"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "0", "c": "4*I"}}',
     '{"base": {"A": "0", "B": "os.system(1)", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
-    '{"base": {"A": "0", "B": "' + "7" * 10000 + '", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
+    '{"base": {"A": "0", "B": "' + "7" * (MAX_DIGITS + 1) + '", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
 ]
 
 

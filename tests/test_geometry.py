@@ -4,7 +4,7 @@ import pytest
 from sympy import I, Rational
 
 from rpr3.core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY, Geometry, geometry_from_dict, load_geometry, parse_legs
-from rpr3.core.numbers import InputError
+from rpr3.core.numbers import MAX_DIGITS, InputError
 
 PAPER_JSON = {"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}
 
@@ -53,7 +53,7 @@ def test_collinear_joints_are_a_valid_design(points):
     {"base": {"A": "0", "B": "six", "C": "8*I"}, "platform": PAPER_JSON["platform"]},
     {"base": {"A": "0", "B": True, "C": "8*I"}, "platform": PAPER_JSON["platform"]},
     {"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": None}},
-    {"base": {"A": "0", "B": "1" * 500, "C": "8*I"}, "platform": PAPER_JSON["platform"]},
+    {"base": {"A": "0", "B": "1" * (MAX_DIGITS + 1), "C": "8*I"}, "platform": PAPER_JSON["platform"]},
 ])
 def test_malformed_geometry_is_refused(data):
     with pytest.raises(InputError):

@@ -41,7 +41,7 @@ def test_ints_fractions_and_sympy_values():
 
 @pytest.mark.parametrize("bad", [
     "nan", "inf", "", "3+", "abc", "1/0", "2+3i+4", "3 4", "__import__('os')",
-    "9" * (MAX_DIGITS + 1), "1e999", float("nan"), float("inf"), None, True, [1], sympy.sqrt(2),
+    "9" * (MAX_DIGITS + 1), f"1e{MAX_DIGITS + 1}", f"1e-{MAX_DIGITS + 1}", float("nan"), float("inf"), None, True, [1], sympy.sqrt(2),
 ])
 def test_bad_values_are_refused(bad):
     with pytest.raises(InputError):
@@ -63,7 +63,7 @@ def test_round_trip_through_the_printed_form(p, q):
 @pytest.mark.parametrize("bad", [
     "٣", "３", "2²", "²", "1/٣", "٣+I",  # noqa: RUF001 (Arabic-Indic, fullwidth, superscript digits)
     "1\x00", "1\n", "\x1b[31m1", "1\u200b", "1\r", "7/2\t\x07",  # control / invisible characters
-    "1" * 121, " " * 60 + "1" * 61,
+    "1" * (MAX_DIGITS + 1), " " * 60 + "1" * (MAX_DIGITS - 59),
 ])
 def test_non_ascii_digits_control_characters_and_long_strings_refused(bad):
     with pytest.raises(InputError):
@@ -72,8 +72,14 @@ def test_non_ascii_digits_control_characters_and_long_strings_refused(bad):
         positive_rational(bad, "leg")
 
 
-def test_120_characters_is_the_limit():
-    assert gaussian("1" * MAX_DIGITS) == int("1" * MAX_DIGITS)
+def test_max_digits_is_the_limit_and_is_read_exactly():
+    """10,000 digits and more are read exactly (beyond Python's 4300-digit cap on int(str)); one more is refused."""
+    assert MAX_DIGITS >= 10_000
+    assert gaussian("1" * MAX_DIGITS) == (10**MAX_DIGITS - 1) // 9
+    digits = "7" * 5000 + "/" + "3" * (MAX_DIGITS - 5001)
+    assert gaussian(digits) == QI(Fraction((10**5000 - 1) // 9 * 7, (10 ** (MAX_DIGITS - 5001) - 1) // 3))
+    assert str(gaussian(digits)) == digits
+    assert gaussian("1e-" + str(MAX_DIGITS)) == Fraction(1, 10**MAX_DIGITS)
     with pytest.raises(InputError, match="too long"):
         gaussian("1" * (MAX_DIGITS + 1))
 
@@ -94,7 +100,7 @@ def test_numpy_scalars_and_decimal_accepted():
 
 
 @pytest.mark.parametrize("bad", [True, False, np.bool_(True), Decimal("NaN"), Decimal("Infinity"), np.float64("nan"),
-                                 np.array([1.0]), Decimal("1" * 121)])
+                                 np.array([1.0]), Decimal("1" * (MAX_DIGITS + 1))])
 def test_bools_and_non_finite_refused(bad):
     with pytest.raises(InputError):
         gaussian(bad)

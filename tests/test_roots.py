@@ -86,3 +86,45 @@ def test_the_root_one_is_exact() -> None:
     found = certified_roots(f)
     assert [(r.exact, r.multiplicity, r.on_circle) for r in found if r.exact] == [((1, 0), 2, True)]
     assert [r.multiplicity for r in found if not r.exact] == [1]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.fractions(min_value=-10**6, max_value=10**6, max_denominator=10**6), st.integers(1, 3)),
+                min_size=0, max_size=5),
+       st.integers(1, 50), st.integers(0, 400))
+def test_real_roots_of_polynomials_built_from_them(roots, c, spread):
+    """Sturm counts and intervals, against rational roots put in, with a root-free quadratic x**2 + c,
+    and a factor with roots 10**-spread and 10**spread (far apart: no isolation of complex roots needed)."""
+    from flint import fmpq_poly
+
+    from rpr3.certify.roots import real_root_count, real_root_intervals
+
+    distinct: dict = {}
+    for r, k in roots:
+        distinct[fmpq(r.numerator, r.denominator)] = distinct.get(fmpq(r.numerator, r.denominator), 0) + k
+    P = fmpq_poly([c, 0, 1])
+    for r, k in distinct.items():
+        P *= fmpq_poly([-r, 1]) ** k
+    far = fmpq(10) ** spread
+    P *= fmpq_poly([1, -(far + 1 / far), 1])   # roots far and 1/far
+    distinct[far] = distinct.get(far, 0) + 1
+    distinct[1 / far] = distinct.get(1 / far, 0) + 1
+    assert real_root_count(P) == len(distinct)
+    intervals = real_root_intervals(P)
+    assert len(intervals) == len(distinct)
+    for (lo, hi, k), r in zip(intervals, sorted(distinct)):
+        assert (lo < r <= hi or lo == r == hi) and k == distinct[r]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(-10**9, 10**9), min_size=2, max_size=8).filter(lambda c: c[-1] != 0))
+def test_real_root_count_agrees_with_sympy(coefficients):
+    """The Sturm count against sympy's own (an independent implementation)."""
+    import sympy
+    from flint import fmpq_poly
+
+    from rpr3.certify.roots import real_root_count
+
+    x = sympy.Symbol("x")
+    expected = len(set(sympy.Poly(list(reversed(coefficients)), x).real_roots()))
+    assert real_root_count(fmpq_poly(coefficients)) == expected

@@ -38,26 +38,28 @@ for the batch solver's re-solves.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
 
 from flint import fmpq_poly
 
 from ..algebra.gausspoly import GaussPoly
 from ..algebra.sextic import legs_to_fmpq
-from ..core.convert import qi_from_fmpq, qq_i_to_fmpq_pair
+from ..core.convert import fmpq_to_fraction, qi_from_fmpq, qq_i_to_fmpq_pair
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..core.variables import VARIABLE_NAMES
 from .cayleytensor import separated_cayley_sextic, separated_circle_count
 from .roots import (
     CircleRoot,
-    arb_to_fraction_bounds,
     cayley_argument,
+    cayley_circle_count,
     cayley_real_form,
-    cayley_roots,
     circle_root_count,
+    real_root_count,
+    real_root_intervals,
     self_inversive_unit,
 )
 from .separating import circle_eliminant
@@ -131,14 +133,15 @@ def _alpha(argument: float) -> float:
 def _circle_roots(P: fmpq_poly, m: int) -> tuple[CircleRoot, ...]:
     """The distinct circle roots of a polynomial from its rational Cayley form ``P``, by ``alpha``.
 
-    The real roots of ``P``, certified real by Arb, with their exact
-    multiplicities, and ``t = 1`` with multiplicity ``m`` (the degree lost to
-    the Cayley form; :func:`rpr3.certify.roots.cayley_real_form`).
+    The real roots of ``P`` with their exact multiplicities, isolated by
+    Sturm sequences in rational arithmetic (:func:`rpr3.certify.roots.real_root_intervals`:
+    however far apart the other roots lie), and ``t = 1`` with multiplicity
+    ``m`` (the degree lost to the Cayley form; :func:`rpr3.certify.roots.cayley_real_form`).
     """
     roots = [CircleRoot(0.0, m, None)] if m else []
-    for tau, k in cayley_roots(P):
-        if tau.imag.is_zero():
-            roots.append(CircleRoot(cayley_argument(float(tau.real.mid())), k, arb_to_fraction_bounds(tau.real)))
+    for lo, hi, k in real_root_intervals(P):
+        bounds = (fmpq_to_fraction(lo), fmpq_to_fraction(hi))
+        roots.append(CircleRoot(cayley_argument(float((bounds[0] + bounds[1]) / 2)), k, bounds))
     return tuple(sorted(roots, key=lambda r: _alpha(r.argument)))
 
 
@@ -153,22 +156,45 @@ class ModeCount:
     count : int or None
         The number of real postures; ``None`` when there are infinitely many
         complex solutions (or, never seen, no separating form was found).
-    circle_roots : tuple of CircleRoot
-        Distinct roots of the eliminant (in ``cisbar_alpha``) on the unit circle, by ``alpha``.
+    method : str
+        ``"unit circle"`` (the Cayley form's real roots) or ``"quotient algebra"``.
     separating : bool
         Whether ``cisbar_alpha`` separates the solutions, so that ``count``
         equals ``len(circle_roots)`` and multiplicities mark singular postures.
-    method : str
-        ``"unit circle"`` (the Cayley form's real roots) or ``"quotient algebra"``.
+    circle_roots : tuple of CircleRoot
+        Distinct roots of the eliminant (in ``cisbar_alpha``) on the unit circle, by ``alpha``.
+    eliminant_poly : GaussPoly or None
+        The monic eliminant in ``cisbar_alpha``, ``None`` unless finite.
+
+    ``count`` is decided first; ``separating``, the eliminant and the circle
+    roots (isolated by Sturm sequences) are found on first use, as the count
+    itself does not need them.
     """
 
     status: str
     count: int | None
-    circle_roots: tuple[CircleRoot, ...]
-    separating: bool
     method: str
-    #: The monic eliminant in cisbar_alpha, None unless finite (see the property ``eliminant``).
-    eliminant_poly: GaussPoly | None = field(default=None, repr=False)
+    #: ``(P, m)``: the rational Cayley form whose real roots, and ``t = 1`` with multiplicity ``m``,
+    #: are the circle roots; None when there are none to find.
+    cayley: tuple[fmpq_poly, int] | None = field(default=None, repr=False)
+    #: ``(eliminant, separating)``, or a function that finds them (they cost more than the count).
+    source: _Details | Callable[[], _Details] = field(default=(None, True), repr=False, compare=False)
+
+    @cached_property
+    def _details(self) -> _Details:
+        return self.source() if callable(self.source) else self.source
+
+    @property
+    def separating(self) -> bool:
+        return self._details[1]
+
+    @property
+    def eliminant_poly(self) -> GaussPoly | None:
+        return self._details[0]
+
+    @cached_property
+    def circle_roots(self) -> tuple[CircleRoot, ...]:
+        return () if self.cayley is None else _circle_roots(*self.cayley)
 
     @property
     def eliminant(self) -> Poly | None:
@@ -300,43 +326,70 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
     """
     parsed = parse_legs(legs)
     s = legs_to_fmpq(parsed)
-    # The sextic's Cayley form straight from the legs: when S and D share no circle root it has
-    # the eliminant's circle roots (the two differ only off the circle), and when they share no
-    # root at all, S itself is the closed form's eliminant.
     separated = separated_cayley_sextic(s, geometry)
-    eliminant = circle_eliminant(parsed, geometry, None if separated is None else separated[1])
+    if separated is not None:
+        # S and D share no circle root: the Cayley form of S straight from the legs has the real
+        # postures as its real roots (S and the eliminant differ only off the circle).  When they
+        # share no root at all, S itself, made monic, is the closed form's eliminant.
+        P, coprime = separated
+        return ModeCount(
+            "finite",
+            cayley_circle_count(P, 6),
+            "unit circle",
+            (P, 6 - P.degree()),
+            lambda: _eliminant_and_separation(parsed, geometry, coprime),
+        )
+    eliminant = circle_eliminant(parsed, geometry)
     if eliminant is None:
         return _count_by_buchberger(parsed, geometry)
     if eliminant.degree() == 0:
-        return ModeCount("inconsistent", 0, (), True, "unit circle")
-    if separated is not None:
-        P, _ = separated
-        roots = _circle_roots(P, 6 - P.degree())
-    else:
-        roots = _circle_roots(*cayley_real_form(eliminant))
-    return ModeCount("finite", len(roots), roots, True, "unit circle", eliminant)
+        return ModeCount("inconsistent", 0, "unit circle")
+    P, m = cayley_real_form(eliminant)
+    return ModeCount("finite", real_root_count(P) + (m > 0), "unit circle", (P, m), (eliminant, True))
 
 
-def _count_by_buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry) -> ModeCount:
-    """:func:`count_real_postures` where the closed form does not decide: sympy's reduced basis."""
+_Details = tuple["GaussPoly | None", bool]
+
+
+def _eliminant_and_separation(
+    legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry, coprime: bool
+) -> tuple[GaussPoly | None, bool]:
+    """The eliminant, and whether ``cisbar_alpha`` separates: from the closed form, or from sympy's basis."""
+    eliminant = circle_eliminant(legs, geometry, coprime)
+    if eliminant is not None:
+        return eliminant, True
+    basis, eliminant = _buchberger(legs, geometry)
+    return eliminant, is_shape_basis(basis)
+
+
+def _buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry) -> tuple[Any, GaussPoly | None]:
+    """sympy's reduced lex basis, and its monic eliminant in ``cisbar_alpha`` (None unless finite)."""
     from sympy import QQ_I, Poly
 
     from ..algebra.groebner import elimination_basis, reduced_basis
     from ..core.ideal import VARIABLES, position_ideal
-    from .quotient import real_point_count
 
     basis = reduced_basis(position_ideal(legs, geometry), method="sympy")
-    if basis.exprs == [1]:
-        return ModeCount("inconsistent", 0, (), True, "unit circle")
-    if not basis.is_zero_dimensional:
-        return ModeCount("positive-dimensional", None, (), False, "none")
+    if basis.exprs == [1] or not basis.is_zero_dimensional:
+        return basis, None
     (last,) = elimination_basis(basis, len(VARIABLES) - 1)
     coefficients = Poly(last.as_expr(), VARIABLES[-1], domain=QQ_I).all_coeffs()
-    eliminant = GaussPoly.from_coeffs([qq_i_to_fmpq_pair(c) for c in reversed(coefficients)]).monic()
-    roots = _circle_roots(*cayley_real_form(eliminant))
+    return basis, GaussPoly.from_coeffs([qq_i_to_fmpq_pair(c) for c in reversed(coefficients)]).monic()
+
+
+def _count_by_buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry) -> ModeCount:
+    """:func:`count_real_postures` where the closed form does not decide: sympy's reduced basis."""
+    from .quotient import real_point_count
+
+    basis, eliminant = _buchberger(legs, geometry)
+    if basis.exprs == [1]:
+        return ModeCount("inconsistent", 0, "unit circle")
+    if eliminant is None:
+        return ModeCount("positive-dimensional", None, "none", source=(None, False))
+    P, m = cayley_real_form(eliminant)
     if is_shape_basis(basis):
-        return ModeCount("finite", len(roots), roots, True, "unit circle", eliminant)
-    return ModeCount("finite", real_point_count(basis), roots, False, "quotient algebra", eliminant)
+        return ModeCount("finite", real_root_count(P) + (m > 0), "unit circle", (P, m), (eliminant, True))
+    return ModeCount("finite", real_point_count(basis), "quotient algebra", (P, m), (eliminant, False))
 
 
 def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:

@@ -32,8 +32,9 @@ __all__ = [
 
 _BASE_KEYS = ("A", "B", "C")
 _PLATFORM_KEYS = ("a", "b", "c")
-#: Refuse geometry files larger than this before parsing them.
-MAX_GEOMETRY_FILE_BYTES = 4096
+#: Refuse geometry files larger than this before parsing them: room for six joints of
+#: :data:`~rpr3.core.numbers.MAX_DIGITS` characters each, as strings with two parts.
+MAX_GEOMETRY_FILE_BYTES = 12 * MAX_DIGITS + 4096
 
 
 @dataclass(frozen=True, init=False)
@@ -228,12 +229,16 @@ def load_geometry(path: str) -> Geometry:
 
 
 def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:
-    """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`)."""
+    """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`).
+
+    Numbers are kept as their text and read by the package's grammar
+    (:func:`rpr3.core.numbers.gaussian`), exactly and within its bounds.
+    """
     if len(raw) > MAX_GEOMETRY_FILE_BYTES:
         raise InputError(f"{source} is larger than {MAX_GEOMETRY_FILE_BYTES} bytes")
     try:
         text = raw.decode("utf-8") if isinstance(raw, bytes) else raw
-        data = json.loads(text, parse_int=_bounded_int, parse_float=str, parse_constant=_no_constant)
+        data = json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant)
     except (UnicodeDecodeError, json.JSONDecodeError, InputError) as err:
         raise InputError(f"{source} is not valid JSON: {_one_line(err)}") from None
     except RecursionError:
@@ -247,12 +252,6 @@ def _one_line(err: Exception) -> str:
 
 def _no_constant(name: str) -> object:
     raise InputError(f"{name} is not a number")
-
-
-def _bounded_int(text: str) -> int:
-    if len(text) > MAX_DIGITS:
-        raise InputError(f"number too long ({len(text)} digits)")
-    return int(text)
 
 
 def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:

@@ -29,6 +29,7 @@ from ..errors import InputError
 __all__ = [
     "MAX_DIGITS",
     "QI",
+    "rational_text",
     "gaussian",
     "positive_rational",
     "gaussian_to_complex",
@@ -36,9 +37,12 @@ __all__ = [
     "qi_from_sympy",
 ]
 
-#: Longest number string accepted; longer input is refused, not truncated.
-MAX_DIGITS = 120
-_MAX_EXPONENT = 60
+#: Longest number string accepted, in characters; longer input is refused, not truncated.  The
+#: bound is on the work: the exact solve's time grows about with the square of the digits of the
+#: data (10,000 digits in every leg and joint: about 30 s; 20,000: about two minutes).
+MAX_DIGITS = 20_000
+#: Largest decimal exponent (``1e-20000``): a number never expands beyond twice MAX_DIGITS digits.
+_MAX_EXPONENT = MAX_DIGITS
 
 _Number = Union["QI", int, Fraction]
 
@@ -163,20 +167,17 @@ class QI:
     def __str__(self) -> str:
         # sympy's spelling ("3/2 - 7*I", "3*I/4"), which both sympy and gaussian() read back.
         if self.im == 0:
-            return str(self.re)
+            return rational_text(self.re)
         b = abs(self.im)
+        num, den = _int_text(b.numerator), _int_text(b.denominator)
         imag = (
             "I"
             if b == 1
-            else (
-                f"{b.numerator}*I"
-                if b.denominator == 1
-                else (f"I/{b.denominator}" if b.numerator == 1 else f"{b.numerator}*I/{b.denominator}")
-            )
+            else (f"{num}*I" if b.denominator == 1 else (f"I/{den}" if b.numerator == 1 else f"{num}*I/{den}"))
         )
         if self.re == 0:
             return imag if self.im > 0 else "-" + imag
-        return f"{self.re} {'+' if self.im > 0 else '-'} {imag}"
+        return f"{rational_text(self.re)} {'+' if self.im > 0 else '-'} {imag}"
 
     def __repr__(self) -> str:
         return f"QI({str(self)!r})"
@@ -186,6 +187,24 @@ class QI:
 
     def _sympy_(self):
         return qi_to_sympy(self)
+
+
+def _int_text(n: int) -> str:
+    # Through Decimal, exact: str(int) refuses more than 4300 digits (Python's guard against slow
+    # conversions), and an exact datum of the grammar may have more.
+    return str(n) if n.bit_length() <= 13_000 else str(Decimal(n))  # 2**13000 < 10**4000
+
+
+def rational_text(x: Fraction | int) -> str:
+    """``str(x)`` of an exact rational (``"7/2"``), for any number of digits.
+
+    Examples
+    --------
+    >>> rational_text(Fraction(7, 2)), len(rational_text(Fraction(10**5000 + 1, 3)))
+    ('7/2', 5003)
+    """
+    x = Fraction(x)
+    return _int_text(x.numerator) if x.denominator == 1 else f"{_int_text(x.numerator)}/{_int_text(x.denominator)}"
 
 
 _NUM = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
@@ -205,8 +224,9 @@ _TERM = re.compile(
 def _decimal_to_fraction(text: str) -> Fraction:
     mantissa, _, exponent = text.lower().partition("e")
     if exponent and abs(int(exponent)) > _MAX_EXPONENT:
-        raise InputError(f"exponent too large in {text!r}")
-    return Fraction(mantissa) * Fraction(10) ** int(exponent or 0)
+        raise InputError(f"exponent too large in {_short(text)} (at most {_MAX_EXPONENT})")
+    # Through Decimal: exact, and free of Python's 4300-digit cap on int(str) (the length is bounded above).
+    return Fraction(Decimal(mantissa)) * Fraction(10) ** int(exponent or 0)
 
 
 def _real_to_fraction(text: str, whole: str) -> Fraction:
@@ -222,7 +242,7 @@ def _real_to_fraction(text: str, whole: str) -> Fraction:
 
 def _parse_string(text: str) -> QI:
     if len(text) > MAX_DIGITS:  # blanks count too: the bound is on what was read, before any work
-        raise InputError(f"number too long ({len(text)} characters, at most {MAX_DIGITS})")
+        _too_long(text)
     s = text.strip(" \t")
     if not s:
         raise InputError("empty number")
@@ -320,7 +340,10 @@ def gaussian(value: object) -> QI:
 
 
 def _too_long(value: object) -> QI:
-    raise InputError(f"number too long ({len(str(value))} characters, at most {MAX_DIGITS})")
+    raise InputError(
+        f"number too long ({len(str(value))} characters, at most {MAX_DIGITS}: "
+        "the exact solve's time grows with the square of the digits)"
+    )
 
 
 def _numpy_scalar(value: object) -> QI:
