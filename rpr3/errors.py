@@ -5,6 +5,7 @@ so a caller can catch them all in one place::
 
     Rpr3Error
     ├── InputError            a value from outside is not a valid datum (also a ValueError)
+    ├── MissingDependency     an optional library a feature needs is not installed (also an ImportError)
     ├── CertificationError    a proof could not be completed within the precision cap
     │   └── NumericalFailure  (the name the numeric triangular solve has always raised)
     └── NotInShapePosition    internal signal: the closed-form basis does not apply
@@ -18,7 +19,15 @@ True
 
 from __future__ import annotations
 
-__all__ = ["Rpr3Error", "InputError", "CertificationError", "NumericalFailure", "NotInShapePosition"]
+__all__ = [
+    "Rpr3Error",
+    "InputError",
+    "MissingDependency",
+    "CertificationError",
+    "NumericalFailure",
+    "NotInShapePosition",
+    "require",
+]
 
 
 class Rpr3Error(Exception):
@@ -27,6 +36,32 @@ class Rpr3Error(Exception):
 
 class InputError(Rpr3Error, ValueError):
     """A user-supplied value that is not a valid datum of a 3-RPR."""
+
+
+class MissingDependency(Rpr3Error, ImportError):
+    """An optional library is not installed; ``str(err)`` names it and the extra that installs it."""
+
+
+def require(module: str, purpose: str, extra: str) -> object:
+    """Import the optional ``module``, or raise :class:`MissingDependency` saying how to install it.
+
+    Examples
+    --------
+    >>> require("json", "reading JSON", "data").__name__
+    'json'
+    >>> require("no_such_module_xyz", "Parquet files", "data")
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.MissingDependency: Parquet files need no_such_module_xyz, not installed: pip install 'rpr3-gauss[data]'
+    """
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise MissingDependency(
+            f"{purpose} need {module}, not installed: pip install 'rpr3-gauss[{extra}]'"
+        ) from None
 
 
 class CertificationError(Rpr3Error, ArithmeticError):

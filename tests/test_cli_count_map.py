@@ -83,7 +83,7 @@ def test_unwritable_svg_exits_2(capsys, tmp_path) -> None:
     (tmp_path / "dir.svg").mkdir()
     code, _, err = run(capsys, "map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8",
                        "--n", "5", "--svg", str(tmp_path / "dir.svg"))
-    assert code == 2 and err.splitlines()[-1].startswith("error: cannot write")
+    assert code == 2 and "not a regular file" in err.splitlines()[-1]
 
 
 @pytest.mark.parametrize("suffix, magic", [("png", b"\x89PNG"), ("pdf", b"%PDF"), ("SVG", b"<?xml")])

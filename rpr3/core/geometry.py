@@ -10,6 +10,8 @@ from base joint ``K`` to ``O_k`` with length ``s_k``.
 from __future__ import annotations
 
 import json
+import os
+import stat
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -27,6 +29,7 @@ __all__ = [
     "as_geometry",
     "geometry_from_dict",
     "load_geometry",
+    "read_regular_file",
     "parse_legs",
 ]
 
@@ -218,14 +221,41 @@ def geometry_from_dict(data: object) -> Geometry:
     return Geometry(**values)
 
 
-def load_geometry(path: str) -> Geometry:
-    """Read a geometry JSON file (see :func:`geometry_from_dict`)."""
+def read_regular_file(path: str, limit: int, what: str) -> bytes:
+    """At most ``limit + 1`` bytes of the regular file ``path``; a FIFO, device or folder is refused.
+
+    The file is opened without blocking (a FIFO with no writer would wait
+    forever) and checked to be a regular file before anything is read.
+
+    Examples
+    --------
+    >>> read_regular_file("/dev/null", 10, "geometry file")
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: geometry file '/dev/null' is not a regular file (a character device)
+    """
     try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_GEOMETRY_FILE_BYTES + 1)
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except OSError as err:
-        raise InputError(f"cannot read geometry file {path!r}: {err.strerror or err}") from None
-    return geometry_from_json(raw, repr(path))
+        raise InputError(f"cannot read {what} {path!r}: {err.strerror or err}") from None
+    try:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            kinds = [(stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                     (stat.S_ISDIR, "a folder"), (stat.S_ISSOCK, "a socket")]
+            kind = next((name for test, name in kinds if test(mode)), "a special file")
+            raise InputError(f"{what} {path!r} is not a regular file ({kind})")
+        with os.fdopen(fd, "rb", closefd=False) as fh:
+            return fh.read(limit + 1)
+    except OSError as err:
+        raise InputError(f"cannot read {what} {path!r}: {err.strerror or err}") from None
+    finally:
+        os.close(fd)
+
+
+def load_geometry(path: str) -> Geometry:
+    """Read a geometry JSON file (see :func:`geometry_from_dict`); a FIFO or device is refused."""
+    return geometry_from_json(read_regular_file(path, MAX_GEOMETRY_FILE_BYTES, "geometry file"), repr(path))
 
 
 def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:

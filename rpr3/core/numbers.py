@@ -32,6 +32,7 @@ __all__ = [
     "rational_text",
     "gaussian",
     "positive_rational",
+    "positive_double",
     "gaussian_to_complex",
     "qi_to_sympy",
     "qi_from_sympy",
@@ -240,10 +241,19 @@ def _real_to_fraction(text: str, whole: str) -> Fraction:
     return value
 
 
+#: A real decimal without exponent ("-3.25", "7", ".5"): the common case, read without the general grammar.
+_PLAIN = re.compile(r"(?P<sign>[+-]?)(?:(?P<int>[0-9]+)(?:\.(?P<frac>[0-9]*))?|\.(?P<only>[0-9]+))", re.ASCII)
+
+
 def _parse_string(text: str) -> QI:
     if len(text) > MAX_DIGITS:  # blanks count too: the bound is on what was read, before any work
         _too_long(text)
     s = text.strip(" \t")
+    plain = _PLAIN.fullmatch(s) if len(s) <= 4000 else None  # int(str) takes at most 4300 digits
+    if plain:
+        frac = plain["frac"] or plain["only"] or ""
+        value = Fraction(int((plain["int"] or "") + frac or "0"), 10 ** len(frac))
+        return QI(-value if plain["sign"] == "-" else value)
     if not s:
         raise InputError("empty number")
     if not s.isascii() or not s.isprintable():
@@ -386,6 +396,40 @@ def positive_rational(value: object, name: str = "value") -> Fraction:
     if z.re <= 0:
         raise InputError(f"{name} must be positive, got {z}")
     return z.re
+
+
+#: Decimals with at most this many significant digits come back from their double by ``repr``
+#: (DBL_DIG: the double nearest to such a decimal is nearer to it than to any other of that length).
+_ROUND_TRIP_DIGITS = 15
+
+
+def positive_double(value: object, name: str = "value") -> tuple[float, Fraction | None]:
+    """``value`` read as a positive rational (:func:`positive_rational`), as the nearest double.
+
+    Returns ``(x, exact)``: ``exact`` is ``None`` when ``x``'s decimal ``repr``
+    is the value itself (the double-precision solvers re-solve a doubtful row
+    from that ``repr``), else the exact value the double only approximates.
+
+    Raises
+    ------
+    InputError
+        As :func:`positive_rational`, and when the nearest double is zero or infinite.
+
+    Examples
+    --------
+    >>> positive_double("3.25"), positive_double("1/3")
+    ((3.25, None), (0.3333333333333333, Fraction(1, 3)))
+    """
+    if isinstance(value, str) and len(value) <= 40 and (plain := _PLAIN.fullmatch(value)) and plain["sign"] != "-":
+        digits = ((plain["int"] or "") + (plain["frac"] or plain["only"] or "")).lstrip("0")
+        if 0 < len(digits) <= _ROUND_TRIP_DIGITS:
+            # A validated plain decimal of at most 15 digits: its double's repr is the same number.
+            return float(value), None
+    exact = positive_rational(value, name)
+    x = float(exact) if exact < 1e308 else math.inf
+    if not 0 < x < math.inf:
+        raise InputError(f"{name}: {_short(value)} has no double-precision value (it under- or overflows)")
+    return x, None if Fraction(repr(x)) == exact else exact
 
 
 def gaussian_to_complex(z: object) -> complex:

@@ -78,12 +78,15 @@ The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`).
 
 from __future__ import annotations
 
+import json
 import math
 import os
+from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
 from itertools import pairwise
+from typing import Any
 
 import numpy as np
 
@@ -91,7 +94,9 @@ from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from ..certify.counting import exact_count
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
+from ..errors import InputError, require
 from .kernel import _solve_kernel
+from .limits import LEG_RANGE
 
 __all__ = [
     "GRID",
@@ -99,11 +104,13 @@ __all__ = [
     "MAX_DEPTH",
     "MAX_POSTURES",
     "CONTINUUM",
+    "LEG_RANGE",
     "BatchSolution",
     "solve_batch",
     "count_batch",
     "count_batch_resolved",
     "resolve_flagged",
+    "resolve_rows",
     "compile_kernels",
 ]
 
@@ -273,11 +280,75 @@ class BatchSolution:
     residual: np.ndarray
     resolved: np.ndarray
     continuum: np.ndarray
+    geometry: Geometry | None = None
 
     @property
     def flagged(self) -> np.ndarray:
         """The triples the kernel flagged (the same as :attr:`resolved`)."""
         return self.resolved
+
+    def columns(self, postures: bool = True) -> dict[str, np.ndarray]:
+        """The result as named columns, one row per triple: the table of :meth:`to_arrow`.
+
+        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`CONTINUUM` for
+        infinitely many), ``resolved``, then with ``postures`` for each ``k``
+        of 1..6: ``alpha_k, theta_a_k, theta_b_k, theta_c_k`` (degrees),
+        ``o_a_x_k, o_a_y_k, o_b_x_k, o_b_y_k, o_c_x_k, o_c_y_k`` (the
+        platform joints) and ``residual_k``, NaN past ``count``.
+
+        Examples
+        --------
+        >>> cols = solve_batch([[2, 3.5, 2.5]]).columns()
+        >>> list(cols)[:6], len(cols), cols["alpha_1"].round(2).tolist()
+        (['s_a', 's_b', 's_c', 'count', 'resolved', 'alpha_1'], 71, [-19.18])
+        """
+        out = {"s_a": self.legs[:, 0], "s_b": self.legs[:, 1], "s_c": self.legs[:, 2]}
+        out |= {"count": self.count, "resolved": self.resolved}
+        if postures:
+            if self.alpha.shape[0] != len(self.count):
+                raise ValueError("this result holds counts only (count_batch): no posture columns")
+            for k in range(MAX_POSTURES):
+                n = k + 1
+                out |= {f"alpha_{n}": self.alpha[:, k], f"theta_a_{n}": self.theta_a[:, k]}
+                out |= {f"theta_b_{n}": self.theta_b[:, k], f"theta_c_{n}": self.theta_c[:, k]}
+                for j, joint in enumerate("abc"):
+                    out[f"o_{joint}_x_{n}"] = self.platform[:, k, j].real
+                    out[f"o_{joint}_y_{n}"] = self.platform[:, k, j].imag
+                out[f"residual_{n}"] = self.residual[:, k]
+        return out
+
+    def metadata(self) -> dict[str, str]:
+        """What a table of this result records about itself: the geometry and the package version (JSON)."""
+        from .._version import __version__
+
+        geometry = None if self.geometry is None else self.geometry.to_dict()
+        return {"rpr3": json.dumps({"version": __version__, "geometry": geometry, "count_continuum": CONTINUUM})}
+
+    def to_arrow(self, postures: bool = True) -> Any:
+        """A ``pyarrow.Table`` of :meth:`columns`, :meth:`metadata` in its schema (needs pyarrow: the ``data`` extra).
+
+        Examples
+        --------
+        >>> table = solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]]).to_arrow(postures=False)
+        >>> table.column_names, table["count"].to_pylist()
+        (['s_a', 's_b', 's_c', 'count', 'resolved'], [2, 4])
+        """
+        pa: Any = require("pyarrow", "Arrow tables", "data")
+        return pa.table(self.columns(postures)).replace_schema_metadata(self.metadata())
+
+    def to_pandas(self, postures: bool = True) -> Any:
+        """A ``pandas.DataFrame`` of :meth:`columns`, :meth:`metadata` in ``attrs`` (needs pandas: the ``data`` extra).
+
+        Examples
+        --------
+        >>> frame = solve_batch([[2, 3.5, 2.5]]).to_pandas()
+        >>> int(frame.loc[0, "count"]), round(float(frame.loc[0, "alpha_2"]), 2)
+        (2, 19.18)
+        """
+        pd: Any = require("pandas", "pandas data frames", "data")
+        frame = pd.DataFrame(self.columns(postures))
+        frame.attrs.update(self.metadata())
+        return frame
 
     def __repr__(self) -> str:
         return (
@@ -289,9 +360,14 @@ class BatchSolution:
 def _check_legs(legs: object) -> np.ndarray:
     arr = np.ascontiguousarray(legs, dtype=float)
     if arr.ndim != 2 or arr.shape[1] != 3:
-        raise ValueError(f"legs must have shape (N, 3), got {arr.shape}")
+        raise InputError(f"legs must have shape (N, 3), got {arr.shape}")
     if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-        raise ValueError("leg lengths must be finite and positive")
+        raise InputError("leg lengths must be finite and positive")
+    if np.any(arr < LEG_RANGE[0]) or np.any(arr > LEG_RANGE[1]):
+        raise InputError(
+            f"leg lengths must lie within {LEG_RANGE[0]:g} .. {LEG_RANGE[1]:g}: the batch kernel works with "
+            "their fourth powers in double precision (rpr3.certify.postures.solve takes any)"
+        )
     return arr
 
 
@@ -327,28 +403,50 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
         count[i] = CONTINUUM if exact is None else exact
 
 
-def _resolve_postures(out: BatchSolution, geometry: Geometry) -> None:
-    """Replace count and postures of every ``out.resolved`` row by the certified solve's (in place).
+def resolve_rows(
+    out: BatchSolution, rows: Sequence[int] | np.ndarray, legs: Sequence[Sequence[object]], geometry: Geometry
+) -> None:
+    """Re-solve ``rows`` of ``out`` exactly from ``legs`` (one exact triple per row), in place.
 
-    The legs are read as the rationals their decimals spell, as in
-    :func:`resolve_flagged`; the postures are sorted by ``alpha``, and the
-    residual is that of the certified joints (rounding only).
+    With postures (:func:`solve_batch`) each row takes count and postures
+    from the certified :func:`~rpr3.certify.postures.solve` (sorted by
+    ``alpha``, the residual that of the certified joints: rounding only);
+    counts only, the count from :func:`~rpr3.certify.counting.exact_count`.
+    The rows are marked ``resolved``.  :func:`solve_batch` calls it on the
+    rows its kernel flags, with the rationals their decimals spell; a caller
+    whose legs are exact values that no double holds passes those.
+
+    Examples
+    --------
+    >>> sol = solve_batch([[1 / 3, 0.5, 0.5]])
+    >>> resolve_rows(sol, [0], [("1/3", "1/2", "1/2")], PAPER_GEOMETRY)
+    >>> sol.count.tolist(), sol.resolved.tolist()
+    ([0], [True])
     """
     from ..certify.postures import solve
 
+    with_postures = out.alpha.shape[0] == len(out.count)
     base = np.array([gaussian_to_complex(k) for k in geometry.base])
-    for i in np.flatnonzero(out.resolved):
-        exact = solve([float(x) for x in out.legs[i]], geometry)
-        postures = sorted(exact.postures, key=lambda p: p.alpha)
-        out.count[i] = CONTINUUM if exact.status == "positive-dimensional" else len(postures)
+    for i, exact_legs in zip(rows, legs):
+        out.resolved[i] = True
+        if not with_postures:
+            exact = exact_count(exact_legs, geometry)
+            out.count[i] = CONTINUUM if exact is None else exact
+            out.continuum[i] = exact is None
+            continue
+        solution = solve(exact_legs, geometry)
+        postures = sorted(solution.postures, key=lambda p: p.alpha)
+        out.count[i] = CONTINUUM if solution.status == "positive-dimensional" else len(postures)
+        out.continuum[i] = solution.status == "positive-dimensional"
         for name in ("alpha", "theta_a", "theta_b", "theta_c", "residual"):
             getattr(out, name)[i] = np.nan
         out.platform[i] = complex(np.nan, np.nan)
+        lengths = np.array([float(s) for s in solution.legs])
         for k, p in enumerate(postures):
             out.alpha[i, k], out.theta_a[i, k], out.theta_b[i, k], out.theta_c[i, k] = p.alpha, *p.angles[:3]
             joints = np.array(p.platform)
             out.platform[i, k] = joints
-            out.residual[i, k] = float(np.max(np.abs(np.abs(joints - base) - out.legs[i]) / out.legs[i]))
+            out.residual[i, k] = float(np.max(np.abs(np.abs(joints - base) - lengths) / lengths))
 
 
 def _run(
@@ -381,6 +479,7 @@ def _run(
         _buffer(old("residual"), shape, float, "out.residual"),
         _buffer(old("resolved"), (n,), bool, "out.resolved"),
         _buffer(old("continuum"), (n,), bool, "out.continuum"),
+        geometry,
     )
     posture_arrays = (out.alpha, out.theta_a, out.theta_b, out.theta_c, out.platform, out.residual)
 
@@ -425,11 +524,13 @@ def _run(
     if model.congruent:
         # The kernel saw S without its double root t0, where equal legs give a circle of postures.
         out.resolved |= (arr[:, 0] == arr[:, 1]) & (arr[:, 1] == arr[:, 2])
+    np.equal(out.count, CONTINUUM, out=out.continuum)
     if exact and store:
-        _resolve_postures(out, geometry)
+        rows = np.flatnonzero(out.resolved)
+        resolve_rows(out, rows, [[float(x) for x in arr[i]] for i in rows], geometry)
     elif exact:
         resolve_flagged(arr, out.count, out.resolved, geometry)
-    np.equal(out.count, CONTINUUM, out=out.continuum)
+        np.equal(out.count, CONTINUUM, out=out.continuum)
     return out
 
 

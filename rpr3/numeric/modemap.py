@@ -11,17 +11,19 @@ the samples the fast kernel doubts are re-solved exactly);
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..core.geometry import PAPER_GEOMETRY, Geometry  # noqa: F401  (PAPER_GEOMETRY: the doctests use it)
 from .batch import CONTINUUM, count_batch_resolved
+from .limits import MAX_SAMPLES
 
 __all__ = ["MAX_SAMPLES", "ModeCounts", "assembly_mode_counts"]
 
-#: Samples per axis at most (a 2000 x 2000 map is four million triples).
-MAX_SAMPLES = 2000
+#: Triples counted between two calls of ``on_progress`` (and two chances to stop on SIGINT).
+_BLOCK = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -39,11 +41,18 @@ class ModeCounts:
         :func:`rpr3.certify.counting.exact_count` re-solved.
     continuum : ndarray
         Booleans, the shape of ``counts``: the samples with infinitely many postures.
+    flagged : ndarray
+        Booleans, the shape of ``counts``: the samples re-solved exactly.
+    sb, sc : ndarray
+        The axes: ``counts[i, j]`` is at ``s_b = sb[j]``, ``s_c = sc[i]``.
     """
 
     counts: np.ndarray
     resolved: int
     continuum: np.ndarray
+    flagged: np.ndarray
+    sb: np.ndarray
+    sc: np.ndarray
 
 
 def _check(sa: float, sb_range: tuple[float, ...], sc_range: tuple[float, ...], n: object) -> None:
@@ -58,9 +67,17 @@ def _check(sa: float, sb_range: tuple[float, ...], sc_range: tuple[float, ...], 
 
 
 def assembly_mode_counts(
-    geometry: Geometry, sa: float, sb_range: tuple[float, float], sc_range: tuple[float, float], n: int
+    geometry: Geometry,
+    sa: float,
+    sb_range: tuple[float, float],
+    sc_range: tuple[float, float],
+    n: int,
+    on_progress: Callable[[int], None] | None = None,
 ) -> ModeCounts:
     """The exact counts over ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
+
+    ``on_progress(k)`` is called after each block of ``k`` triples (a
+    progress bar; an interrupt then stops between blocks).
 
     Examples
     --------
@@ -73,8 +90,15 @@ def assembly_mode_counts(
     ([[-1, 4], [4, 4]], [[True, False], [False, False]])
     """
     _check(float(sa), tuple(map(float, sb_range)), tuple(map(float, sc_range)), n)
-    sb, sc = np.meshgrid(np.linspace(*sb_range, n), np.linspace(*sc_range, n))
+    sb_axis, sc_axis = np.linspace(*sb_range, n), np.linspace(*sc_range, n)
+    sb, sc = np.meshgrid(sb_axis, sc_axis)
     legs = np.stack([np.full(sb.size, float(sa)), sb.ravel(), sc.ravel()], axis=1)
-    count, resolved = count_batch_resolved(legs, geometry)
+    count = np.empty(len(legs), dtype=np.int64)
+    resolved = np.empty(len(legs), dtype=bool)
+    for lo in range(0, len(legs), _BLOCK):
+        block = slice(lo, lo + _BLOCK)
+        count[block], resolved[block] = count_batch_resolved(legs[block], geometry)
+        if on_progress is not None:
+            on_progress(len(legs[block]))
     counts = count.reshape(n, n)
-    return ModeCounts(counts, int(resolved.sum()), counts == CONTINUUM)
+    return ModeCounts(counts, int(resolved.sum()), counts == CONTINUUM, resolved.reshape(n, n), sb_axis, sc_axis)

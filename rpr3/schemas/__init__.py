@@ -5,14 +5,14 @@ package and read through :mod:`importlib.resources`.  Every output carries
 ``"schema_version"`` (:data:`SCHEMA_VERSION`, raised whenever a field changes
 meaning or type) and ``"command"``, and echoes its inputs: ``"geometry"`` as
 :meth:`rpr3.core.geometry.Geometry.to_dict` writes it, leg lengths as exact
-rational strings (``"7/2"``), and for ``map`` the ranges and ``n``.
+rational strings (``"7/2"``), for ``map`` the ranges and ``n``, for ``batch`` the files.
 
 Examples
 --------
 >>> schema("solve")["properties"]["schema_version"]["const"] == SCHEMA_VERSION
 True
 >>> sorted(COMMANDS)
-['basis', 'count', 'map', 'solve']
+['basis', 'batch', 'count', 'map', 'solve']
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ __all__ = ["SCHEMA_VERSION", "COMMANDS", "schema"]
 #: The version of the JSON output of every command (the ``"schema_version"`` field).
 SCHEMA_VERSION = 1
 #: The subcommands with a ``--json`` output, each with a schema.
-COMMANDS = ("solve", "basis", "count", "map")
+COMMANDS = ("solve", "basis", "count", "map", "batch")
 
 
 @cache
@@ -52,7 +52,7 @@ def schema(command: str) -> dict[str, Any]:
     >>> schema("help")
     Traceback (most recent call last):
         ...
-    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map
+    rpr3.errors.InputError: no JSON schema for 'help'; known: solve, basis, count, map, batch
     """
     if command not in COMMANDS:
         raise InputError(f"no JSON schema for {command!r:.40}; known: {', '.join(COMMANDS)}")

@@ -1,0 +1,21 @@
+"""The bounds of the double-precision solvers, importable without loading the compiled kernel.
+
+The command line checks its options against them before any work (and before
+numba is imported); :mod:`rpr3.numeric.batch` and :mod:`rpr3.numeric.modemap`
+enforce them.
+
+Examples
+--------
+>>> LEG_RANGE, MAX_SAMPLES
+((1e-75, 1e+75), 2000)
+"""
+
+from __future__ import annotations
+
+__all__ = ["LEG_RANGE", "MAX_SAMPLES"]
+
+#: Leg lengths the batch kernel takes: their fourth powers (the leg monomials) stay normal doubles.
+LEG_RANGE = (1e-75, 1e75)
+#: Samples per axis of an assembly-mode map at most: a 2000 x 2000 map is four million triples,
+#: about 150 MB and 5-20 s on two cores.
+MAX_SAMPLES = 2000
