@@ -78,3 +78,31 @@ def test_printed_polynomials_are_checked_before_sympy(text, capfd):
 def test_printed_polynomial_small_powers_accepted():
     from rpr3.paper.transcription import parse_printed_polynomial
     assert parse_printed_polynomial("cisbar_alpha**12 + (1/2 - I)*cisbar_alpha").coeffs()[-1] == Rational(1, 2) - I
+
+
+@pytest.mark.parametrize("text", [
+    "(((cisbar_alpha + 1)**99)**99)**99",       # 34 characters, once an exhausted memory
+    "(cisbar_alpha + cis_a + cis_b + cis_c + cisbar_a + cisbar_b)**20",   # too many terms
+    "cisbar_alpha**65", "(cisbar_alpha + 1)/(cisbar_alpha)", "1/0", "1/(I - I)", "cisbar_alpha ** -1",
+    "3 cisbar_alpha", "cisbar_alpha +", "(1 + I", "1 + I)", "٣*cisbar_alpha", "cis_a**2**2",  # noqa: RUF001
+])
+def test_printed_polynomials_are_read_by_the_grammar_within_bounds(text):
+    from rpr3.errors import InputError
+    from rpr3.paper.transcription import parse_printed_polynomial
+    with pytest.raises(InputError):
+        parse_printed_polynomial(text)
+
+
+def test_printed_polynomials_agree_with_sympy_on_the_transcription(paper_values):
+    """Every printed basis element, read by the grammar, equals sympy's reading of the same text."""
+    import sympy
+
+    from rpr3.core.ideal import VARIABLE_NAMES, VARIABLES
+    from rpr3.paper.transcription import parse_printed_polynomial
+    names = dict(zip(VARIABLE_NAMES, VARIABLES)) | {"I": sympy.I}
+    for example in ("example1", "example2"):
+        for text in paper_values[example]["basis"].values():
+            expected = sympy.expand(sympy.sympify(text, locals=names, rational=True))   # the transcription is ours
+            assert sympy.expand(parse_printed_polynomial(text).as_expr() - expected) == 0
+    assert parse_printed_polynomial("(cisbar_alpha - 1/2)**2 * 4 / 2").as_expr() == sympy.expand(
+        2 * (VARIABLES[-1] - sympy.Rational(1, 2)) ** 2)

@@ -5,16 +5,43 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 
-from ..core.geometry import parse_legs
-from .common import DECIMALS, GEOMETRY_HELP, emit, emit_json, fixed, geometry_option, inputs, point
+from ..core.geometry import Geometry, length_spread, parse_legs
+from ..core.numbers import MAX_DIGITS
+from ..errors import InputError
+from .common import DECIMALS, GEOMETRY_HELP, emit, emit_json, fixed, geometry_option, inputs, option, point
 
-__all__ = ["register", "COMMANDS"]
+__all__ = ["register", "COMMANDS", "MAX_SPREAD"]
+
+#: Orders of magnitude from the shortest to the longest length that ``solve`` takes: its certified
+#: roots lie about 10**-(2 spread) apart, and its time grows about as the fourth power of the spread
+#: (measured: 1 s at 10**200, 12 s at 10**300 on a shared 2-core machine).
+MAX_SPREAD = 300
+
+
+def _question(args: argparse.Namespace) -> tuple[tuple, Geometry]:
+    """The legs and geometry of a one-triple command, each option read by the grammar."""
+    return option("--legs", parse_legs, args.legs), geometry_option(args.geometry)
+
+
+def _bounded_spread(legs: tuple, geometry: Geometry) -> None:
+    spread = length_spread(legs, geometry)
+    if spread > MAX_SPREAD:
+        seconds = 12 * (spread / MAX_SPREAD) ** 4
+        estimate = f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} minutes" if seconds < 7200 else (
+            f"{seconds / 3600:.0f} hours"
+        )
+        raise InputError(
+            f"--legs, --geometry: the lengths span 10^{spread:.0f} (at most 10^{MAX_SPREAD}); the certified "
+            f"solve would take about {estimate} or more; count gives the number of postures at once"
+        )
 
 
 def _solve(args: argparse.Namespace) -> None:
     from ..certify.postures import solve
 
-    solution = solve(parse_legs(args.legs), geometry_option(args.geometry))
+    legs, geometry = _question(args)
+    _bounded_spread(legs, geometry)
+    solution = solve(legs, geometry)
     if args.json:
         emit_json("solve", solution.to_dict())
         return
@@ -33,7 +60,7 @@ def _basis(args: argparse.Namespace) -> None:
     from ..algebra.groebner import reduced_basis
     from ..core.ideal import VARIABLE_NAMES, position_ideal
 
-    legs, geometry = parse_legs(args.legs), geometry_option(args.geometry)
+    legs, geometry = _question(args)
     basis = reduced_basis(position_ideal(legs, geometry))
     status = (
         "inconsistent"
@@ -61,7 +88,7 @@ def _basis(args: argparse.Namespace) -> None:
 def _count(args: argparse.Namespace) -> None:
     from ..certify.counting import count_real_postures
 
-    legs, geometry = parse_legs(args.legs), geometry_option(args.geometry)
+    legs, geometry = _question(args)
     count = count_real_postures(legs, geometry)
     if args.json:
         emit_json("count", {**inputs(legs, geometry), **count.to_dict()})
@@ -81,12 +108,29 @@ def _count(args: argparse.Namespace) -> None:
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``solve``, ``basis`` and ``count`` subcommands."""
-    for name, text in (
-        ("solve", "the real postures: leg angles and platform orientation in degrees, platform joints"),
-        ("basis", "the reduced lex Groebner basis of the position equations f1..f8 over Q(i)"),
-        ("count", "the exact number of real postures (no floating point)"),
+    bound = (
+        f"Bounded work: numbers of at most {MAX_DIGITS} characters (the exact work grows with the square of "
+        "their digits: about 30 s for 10,000 digits in every leg and joint on a 2-core machine)"
+    )
+    for name, text, work in (
+        (
+            "solve",
+            "the real postures: leg angles and platform orientation in degrees, platform joints",
+            f"{bound}, and lengths within 10^{MAX_SPREAD} of each other (the certified roots lie closer, "
+            "the more orders of magnitude the lengths span).",
+        ),
+        (
+            "basis",
+            "the reduced lex Groebner basis of the position equations f1..f8 over Q(i)",
+            f"{bound}; the basis printed is as long as the numbers make it.",
+        ),
+        (
+            "count",
+            "the exact number of real postures (no floating point)",
+            f"{bound}; no root is isolated to count them, so lengths of any spread count as fast.",
+        ),
     ):
-        p = subparsers.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".")
+        p = subparsers.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".  " + work)
         p.set_defaults(subparser=p)
         p.add_argument(
             "--legs",

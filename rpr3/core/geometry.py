@@ -10,6 +10,7 @@ from base joint ``K`` to ``O_k`` with length ``s_k``.
 from __future__ import annotations
 
 import json
+import math
 import os
 import stat
 from collections.abc import Mapping, Sequence
@@ -31,6 +32,7 @@ __all__ = [
     "load_geometry",
     "read_regular_file",
     "parse_legs",
+    "length_spread",
 ]
 
 _BASE_KEYS = ("A", "B", "C")
@@ -282,6 +284,29 @@ def _one_line(err: Exception) -> str:
 
 def _no_constant(name: str) -> object:
     raise InputError(f"{name} is not a number")
+
+
+def length_spread(legs: Sequence[Fraction], geometry: Geometry) -> float:
+    """Decimal orders of magnitude from the shortest to the longest length of a question.
+
+    The lengths are the legs and the sides of the base and platform
+    triangles; a scaled design has the same spread.  The certified solve
+    isolates roots whose distances shrink with it (its cost grows about as
+    its fourth power), so the command line bounds it.
+
+    Examples
+    --------
+    >>> round(length_spread((Fraction(2), Fraction(7, 2), Fraction(5, 2)), PAPER_GEOMETRY), 3)
+    0.699
+    """
+    squares = [s * s for s in legs]
+    for p, q, r in (geometry.base, geometry.platform):
+        squares += [(q - p).abs2(), (r - p).abs2(), (r - q).abs2()]
+    squares = [x for x in squares if x > 0]
+    top, bottom = max(squares), min(squares)
+    log10 = math.log10  # of Python ints of any size
+    ratio = log10(top.numerator) - log10(top.denominator) - log10(bottom.numerator) + log10(bottom.denominator)
+    return ratio / 2
 
 
 def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:

@@ -22,15 +22,15 @@ from dataclasses import dataclass
 from importlib.resources import files
 from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import mpmath
 import sympy
-from sympy import I, Poly
+from sympy import QQ_I, Poly
 
 from ..core.convert import qi_to_mpc
-from ..core.ideal import VARIABLE_NAMES, VARIABLES, as_poly, leading_variable
-from ..core.numbers import qi_from_sympy
+from ..core.ideal import VARIABLE_NAMES, VARIABLES, leading_variable
+from ..core.numbers import QI, gaussian, qi_from_sympy, qi_to_sympy
 from ..errors import InputError
 
 if TYPE_CHECKING:
@@ -39,6 +39,8 @@ if TYPE_CHECKING:
 __all__ = [
     "PAPER_VALUES",
     "MAX_POLYNOMIAL_CHARS",
+    "MAX_POLYNOMIAL_DEGREE",
+    "MAX_POLYNOMIAL_TERMS",
     "packaged_data",
     "load_paper_values",
     "printed_solution_sets",
@@ -51,9 +53,6 @@ __all__ = [
     "BasisComparison",
     "compare_basis",
 ]
-
-_LOCALS = dict(zip(VARIABLE_NAMES, VARIABLES)) | {"I": I}
-
 
 #: The file name of the transcription in the package's data folder ``rpr3/data``.
 PAPER_VALUES = "paper-values.json"
@@ -106,27 +105,174 @@ def printed_solution_sets(values: Mapping[str, Any]) -> dict[str, tuple[tuple[fl
     return {ex: tuple(tuple(float(a) for a in row) for row in values[ex]["S"]) for ex in ("example1", "example2")}
 
 
-#: A printed polynomial: digits, the variable names, ``I``, ``+ - * / ( ) .`` and blanks.
-_POLY_CHARS = re.compile(r"[0-9A-Za-z_+\-*/(). ]*", re.ASCII)
-#: Every power is a small literal integer (no ``2**99**99``).
-_BAD_POWER = re.compile(r"\*\*(?!\s*[0-9]{1,2}(?![0-9]|\s*\*\*))")
 #: Longest printed polynomial parse_printed_polynomial accepts, in characters.
 MAX_POLYNOMIAL_CHARS = 20_000
+#: Largest exponent of any variable while a polynomial is read (the paper's reach four).
+MAX_POLYNOMIAL_DEGREE = 64
+#: Most terms of any intermediate polynomial, and of a product's term pairs, while it is read.
+MAX_POLYNOMIAL_TERMS = 10_000
+
+_TOKEN = re.compile(
+    r"\s*(?:(?P<number>[0-9]+(?:\.[0-9]*)?|\.[0-9]+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<op>\*\*|[-+*/()]))",
+    re.ASCII,
+)
+_Monomial = tuple[int, ...]
+_Polynomial = dict[_Monomial, QI]
+_ONE: _Monomial = (0,) * len(VARIABLE_NAMES)
+
+
+class _Reader:
+    """A recursive-descent reader of sums of products of numbers, variables, ``I`` and small powers.
+
+    expr := term (("+" | "-") term)*;  term := unary (("*" | "/") unary)*;
+    unary := ("+" | "-") unary | power;  power := atom ["**" integer];
+    atom := number | variable | "I" | "(" expr ")"   (Python's precedence: -x**2 is -(x**2)).
+    Division is by a nonzero constant only.  Numbers go through :func:`rpr3.core.numbers.gaussian`.
+    """
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.tokens: list[tuple[str, str]] = []
+        pos = 0
+        while pos < len(text):
+            m = _TOKEN.match(text, pos)
+            if not m or m.end() == pos:
+                if text[pos:].strip() == "":
+                    break
+                self.fail()
+            kind = m.lastgroup or ""
+            self.tokens.append((kind, m[kind]))
+            pos = m.end()
+        self.k = 0
+
+    def fail(self) -> NoReturn:
+        raise InputError(f"not a printed polynomial: {self.text[:60]!r}")
+
+    def peek(self) -> str:
+        return self.tokens[self.k][1] if self.k < len(self.tokens) else ""
+
+    def take(self) -> tuple[str, str]:
+        if self.k >= len(self.tokens):
+            self.fail()
+        self.k += 1
+        return self.tokens[self.k - 1]
+
+    def read(self) -> _Polynomial:
+        value = self.expr()
+        if self.k != len(self.tokens):
+            self.fail()
+        return value
+
+    def expr(self) -> _Polynomial:
+        value = self.term()
+        while self.peek() in ("+", "-"):
+            op = self.take()[1]
+            other = self.term()
+            value = _add(value, _scale(other, QI(-1)) if op == "-" else other)
+        return value
+
+    def term(self) -> _Polynomial:
+        value = self.unary()
+        while self.peek() in ("*", "/"):
+            op = self.take()[1]
+            other = self.unary()
+            if op == "*":
+                value = _multiply(value, other)
+            else:
+                if set(other) - {_ONE} or not other.get(_ONE):
+                    raise InputError(f"not a printed polynomial (division by a non-constant or 0): {self.text[:60]!r}")
+                value = _scale(value, 1 / other[_ONE])
+        return value
+
+    def unary(self) -> _Polynomial:
+        if self.peek() in ("+", "-"):
+            sign = self.take()[1]
+            value = self.unary()
+            return _scale(value, QI(-1)) if sign == "-" else value
+        return self.power()
+
+    def power(self) -> _Polynomial:
+        base = self.atom()
+        if self.peek() != "**":
+            return base
+        self.take()
+        kind, exponent = self.take()
+        if kind != "number" or not exponent.isdigit() or len(exponent) > 2 or self.peek() == "**":
+            raise InputError(f"not a printed polynomial (powers are literal integers up to 99): {self.text[:60]!r}")
+        value: _Polynomial = {_ONE: QI(1)}
+        for _ in range(int(exponent)):
+            value = _multiply(value, base)
+        return value
+
+    def atom(self) -> _Polynomial:
+        kind, token = self.take()
+        if kind == "number":
+            return {_ONE: gaussian(token)}
+        if kind == "name":
+            if token == "I":
+                return {_ONE: QI(0, 1)}
+            if token not in VARIABLE_NAMES:
+                self.fail()
+            return {tuple(int(n == token) for n in VARIABLE_NAMES): QI(1)}
+        if token == "(":
+            value = self.expr()
+            if self.take()[1] != ")":
+                self.fail()
+            return value
+        self.fail()
+
+
+def _add(a: _Polynomial, b: _Polynomial) -> _Polynomial:
+    out = dict(a)
+    for m, c in b.items():
+        s = out.get(m, QI(0)) + c
+        if s:
+            out[m] = s
+        else:
+            out.pop(m, None)
+    if len(out) > MAX_POLYNOMIAL_TERMS:
+        raise InputError(f"printed polynomial too large (more than {MAX_POLYNOMIAL_TERMS} terms)")
+    return out
+
+
+def _scale(a: _Polynomial, c: QI) -> _Polynomial:
+    return {m: v * c for m, v in a.items()}
+
+
+def _multiply(a: _Polynomial, b: _Polynomial) -> _Polynomial:
+    """``a * b``, refused before the work when it would pass the degree or term bounds."""
+    if len(a) * len(b) > MAX_POLYNOMIAL_TERMS:
+        raise InputError(f"printed polynomial too large (more than {MAX_POLYNOMIAL_TERMS} terms)")
+    top = [max((m[i] for m in a), default=0) + max((m[i] for m in b), default=0) for i in range(len(_ONE))]
+    if max(top) > MAX_POLYNOMIAL_DEGREE:
+        raise InputError(f"printed polynomial of too high a degree (above {MAX_POLYNOMIAL_DEGREE})")
+    out: _Polynomial = {}
+    for m1, c1 in a.items():
+        for m2, c2 in b.items():
+            m = tuple(x + y for x, y in zip(m1, m2))
+            s = out.get(m, QI(0)) + c1 * c2
+            if s:
+                out[m] = s
+            else:
+                out.pop(m, None)
+    return out
 
 
 def parse_printed_polynomial(text: str) -> Poly:
     """A polynomial transcribed from the paper, as a Poly over ``QQ_I``.
 
-    ``text`` is checked before sympy sees it: only digits, the variable
-    names of :data:`rpr3.core.variables.VARIABLE_NAMES`, ``I``, arithmetic
-    operators, parentheses and small literal powers are allowed, so no
-    function can be called and no huge power evaluated.
+    Read by the package's grammar, never by ``sympify``: numbers (through
+    :func:`rpr3.core.numbers.gaussian`), the variable names of
+    :data:`rpr3.core.variables.VARIABLE_NAMES`, ``I``, ``+ - * /``,
+    parentheses and literal integer powers up to 99; every intermediate
+    polynomial stays within :data:`MAX_POLYNOMIAL_DEGREE` and
+    :data:`MAX_POLYNOMIAL_TERMS`, so no input can take long or exhaust memory.
 
     Raises
     ------
     InputError
-        For any other character, name or power, or text longer than
-        :data:`~rpr3.paper.transcription.MAX_POLYNOMIAL_CHARS`.
+        For any other character, name or power, a bound passed, or text
+        longer than :data:`~rpr3.paper.transcription.MAX_POLYNOMIAL_CHARS`.
 
     Examples
     --------
@@ -137,15 +283,10 @@ def parse_printed_polynomial(text: str) -> Poly:
         ...
     rpr3.errors.InputError: not a printed polynomial: "__import__('os')"
     """
-    names = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text, re.ASCII))
-    if (
-        len(text) > MAX_POLYNOMIAL_CHARS
-        or not _POLY_CHARS.fullmatch(text)
-        or not names <= set(_LOCALS)
-        or _BAD_POWER.search(text)
-    ):
-        raise InputError(f"not a printed polynomial: {text[:60]!r}")
-    return as_poly(sympy.sympify(text, locals=_LOCALS, rational=True))
+    if len(text) > MAX_POLYNOMIAL_CHARS:
+        raise InputError(f"not a printed polynomial: {str(text)[:60]!r}")
+    terms = _Reader(text).read()
+    return Poly.from_dict({m: qi_to_sympy(c) for m, c in terms.items()} or {_ONE: 0}, *VARIABLES, domain=QQ_I)
 
 
 _DEC = r"\d+(?:\.\d*)?|\.\d+"
