@@ -84,7 +84,7 @@ def test_printed_polynomial_small_powers_accepted():
     "(((cisbar_alpha + 1)**99)**99)**99",       # 34 characters, once an exhausted memory
     "(cisbar_alpha + cis_a + cis_b + cis_c + cisbar_a + cisbar_b)**20",   # too many terms
     "cisbar_alpha**65", "(cisbar_alpha + 1)/(cisbar_alpha)", "1/0", "1/(I - I)", "cisbar_alpha ** -1",
-    "3 cisbar_alpha", "cisbar_alpha +", "(1 + I", "1 + I)", "٣*cisbar_alpha", "cis_a**2**2",  # noqa: RUF001
+    "3 cisbar_alpha", "cisbar_alpha +", "(1 + I", "1 + I)", "٣*cisbar_alpha", "cis_a**2**2",
 ])
 def test_printed_polynomials_are_read_by_the_grammar_within_bounds(text):
     from rpr3.errors import InputError
