@@ -244,3 +244,8 @@ def test_basis_does_not_solve(capsys, monkeypatch):
     monkeypatch.setattr(postures, "solve", lambda *a, **k: pytest.fail("basis ran the posture solve"))
     code, out, _ = run(capsys, "basis", "--legs", "2", "7/2", "5/2", "--json")
     assert code == 0 and json.loads(out)["status"] == "finite"
+
+
+def test_count_does_not_load_sympy():
+    """count takes the certified FLINT route of solve: sympy only where the closed form cannot decide."""
+    assert "'sympy'" not in _modules_loaded_by("count", "--legs", "2", "7/2", "5/2", "--json")
