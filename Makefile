@@ -8,6 +8,10 @@
 #   make bench  run benchmarks/bench.py (writes benchmarks/results.md, .json)
 #   make lint   ruff check, mypy and import-linter (the layers of rpr3;
 #               installed into .venv on first use; not part of `make test`)
+#   make wheel  a wheel in dist/ that carries the compiled batch kernel (setup.py)
+#   make lowest the lowest dependency versions pyproject.toml allows, in a
+#               scratch venv (.lowest-venv, from the network), and the tests
+#               that need neither the book nor a browser, run against them
 #   make clean  remove _build
 #
 # Every target creates .venv first (Python 3.11, 3.12 or 3.13) and installs
@@ -35,7 +39,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 JB_FLAGS := --builder html -W -n --keep-going --all
 
-.PHONY: book book-stored notebooks test bench lint clean venv
+.PHONY: book book-stored notebooks test bench lint clean venv wheel lowest
 
 venv: $(STAMP)
 
@@ -115,6 +119,26 @@ lint: $(STAMP)
 	$(PY) -m mypy || rc=1; \
 	$(VENV)/bin/lint-imports || rc=1; \
 	exit $$rc
+
+# The wheel is built in this environment (no build isolation): its build step runs the
+# batch kernel once to put the compiled code into the wheel (see setup.py).
+wheel: $(STAMP)
+	rm -rf build
+	$(PY) -m pip wheel --disable-pip-version-check -q --no-deps --no-build-isolation -w dist .
+
+LOWEST := .lowest-venv
+
+lowest:
+	rm -rf $(LOWEST)
+	python3.11 -m venv $(LOWEST)
+	$(LOWEST)/bin/pip install --disable-pip-version-check -q $$(python3 tests/lowest_requirements.py) \
+	  pytest hypothesis jsonschema
+	$(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps --no-build-isolation -e . || \
+	  $(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps -e .
+	$(LOWEST)/bin/pip list --disable-pip-version-check 2>/dev/null | \
+	  grep -iE '^(sympy|mpmath|numpy|matplotlib|python-flint|numba|tqdm|pyarrow|pandas|dask) '
+	$(LOWEST)/bin/python -m pytest -q -p no:cacheprovider -m "not slow and not browser" \
+	  --ignore=tests/test_layers.py tests/
 
 # Re-execute every chapter in place (stored outputs = a fresh run; no timing metadata).
 notebooks: $(STAMP)

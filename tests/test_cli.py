@@ -249,3 +249,18 @@ def test_basis_does_not_solve(capsys, monkeypatch):
 def test_count_does_not_load_sympy():
     """count takes the certified FLINT route of solve: sympy only where the closed form cannot decide."""
     assert "'sympy'" not in _modules_loaded_by("count", "--legs", "2", "7/2", "5/2", "--json")
+
+
+def test_a_missing_optional_library_names_its_extra(capsys, monkeypatch):
+    """A command that imports a missing optional library (dask: the sweep extra) says how to install it, in one line."""
+    import rpr3.cli
+
+    def needs_dask(args):
+        import dask.distributed  # noqa: F401
+
+    for name in ("dask", "dask.distributed", "distributed"):
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(rpr3.cli._COMMANDS, "solve", needs_dask)
+    code = main(["solve", "--legs", "2", "3", "4"])
+    err = capsys.readouterr().err
+    assert code == 1 and err.count("\n") == 1 and "pip install 'rpr3-gauss[sweep]'" in err, err

@@ -75,6 +75,10 @@ _COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {
 }
 
 
+#: Optional libraries, each with the extra that installs it: a command that needs a missing one says so.
+_EXTRAS = {"dask": "sweep", "distributed": "sweep", "pyarrow": "data", "pandas": "data"}
+
+
 def _fail(message: str, usage: str | None, code: int) -> int:
     print((usage or "") + "error: " + clean(message), file=sys.stderr)
     return code
@@ -97,6 +101,11 @@ def _run(argv: Sequence[str] | None) -> int:
         return _fail(f"the numeric root step failed: {err}", None, 1)
     except MissingDependency as err:
         return _fail(str(err), None, 1)
+    except ModuleNotFoundError as err:
+        extra = _EXTRAS.get((err.name or "").split(".")[0])
+        if extra is None:
+            raise
+        return _fail(f"{args.command} needs {err.name}, not installed: pip install 'rpr3-gauss[{extra}]'", None, 1)
     return 0
 
 
