@@ -4,16 +4,24 @@ One table, rows = cases, columns = routes to the exact reduced lex basis of
 the position ideal over Q(i) (see ``benchmarks/routes.py``), each cell the
 min and median wall time per basis over interleaved rounds (route A, B, C,
 ..., then again, so that load on the shared machine hits every route alike);
-then the end-to-end ``rpr3.solve`` against sympy's lex ``groebner`` on the
-same ideal, the whole ``python -m rpr3 solve --json`` process against
-``python -c "import numpy, flint"``, and the exact-count batch throughput
-against numpy's batched eigenvalues (``benchmarks/bench_batch.py``).  Every route's basis is checked equal to
-every other's, row by row, after :func:`routes.normal_form`.
+then the end-to-end ``rpr3.solve`` against a sympy pipeline that does the same
+task (lex ``groebner``, the eliminant's roots, the postures from the shape
+basis), the exact count (``count_real_postures``, ``exact_count``) against
+sympy's basis and Sturm count, the whole ``python -m rpr3 solve`` and
+``count`` processes against ``python -c "import numpy, flint"``, the first
+batch call of a fresh process with no compiled cache and with the one a wheel
+ships, and the exact-count batch throughput against numpy's batched
+eigenvalues on the same cores (``benchmarks/bench_batch.py``).  Every route's
+basis is checked equal to every other's, row by row, after
+:func:`routes.normal_form`, and every table records the machine's load average
+(1 minute) before and after its rounds: the machine is shared.
 
 Printed as Markdown and written to ``benchmarks/results.md`` and
 ``benchmarks/results.json``.  The Singular column needs a Python with
 ``passagemath-singular`` (``--singular-python``; ``make bench`` makes
-``.bench-venv`` for it) and is skipped, with a note, without one.
+``.bench-venv`` for it) and is skipped, with a note, without one; it works
+over Q(i) itself (a polynomial ring over the number field, Singular's
+``ring (0,I),(...),lp; minpoly = I^2+1``), not with ``I`` as a ninth variable.
 """
 from __future__ import annotations
 
@@ -22,9 +30,11 @@ import json
 import os
 import platform
 import random
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from fractions import Fraction
@@ -135,10 +145,12 @@ class Singular:
         return json.loads(self.proc.stdout.readline())
 
     def route(self, name: str, ideal: Any) -> tuple[Callable[[int], float], routes.Normal]:
-        gens = [[[list(e), c] for e, c in g.items()] for g in routes.adjoined_generators(ideal)]
+        gens = [[[list(e), [str(re), str(im)]] for e, (re, im) in g.items()] for g in routes.gaussian_generators(ideal)]
         self.ask({"op": "load", "name": name, "gens": gens})
         basis = self.ask({"op": "basis", "name": name})
-        normal = routes.from_adjoined_i({tuple(e): Fraction(n, d) for e, (n, d) in p} for p in basis)
+        normal = routes.normal_form(
+            {tuple(e): (Fraction(re), Fraction(im)) for e, (re, im) in p} for p in basis
+        )
         return (lambda inner: self.ask({"op": "time", "name": name, "inner": inner})), normal
 
 
@@ -168,29 +180,87 @@ def basis_table(singular: Singular, cases: list[str], rounds: int, target: float
         if singular.proc:
             run, normals["Singular"] = singular.route(case, ideal)
             timed.append(Timed("Singular", run, target))
+        load = os.getloadavg()[0]
         interleave(timed, rounds)
         reference = normals["rpr3"]
         rows.append({"case": case, "legs": [str(v) for v in parsed],
                      "equal": all(n == reference for n in normals.values()),
-                     "routes": {e.name: stats(e.samples) for e in timed}})
+                     "routes": {e.name: stats(e.samples) for e in timed},
+                     "load": [round(load, 2), round(os.getloadavg()[0], 2)]})
         print(f"  {case}: " + ", ".join(f"{k} {ms(v)}" for k, v in rows[-1]["routes"].items()),
               file=sys.stderr, flush=True)
     return rows
+
+
+def sympy_postures(exprs: list[Any]) -> list[tuple[complex, ...]]:
+    """The peer of ``rpr3.solve``, the same task in sympy: lex basis, eliminant roots, postures.
+
+    sympy's lex ``groebner``; the roots of the eliminant (``nroots``, 15
+    digits); those within ``1e-9`` of the unit circle (a tolerance, not a
+    proof); every coordinate of their points from the shape basis ``x - h_x(t)``.
+    """
+    basis = sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I)
+    t = VARIABLES[-1]
+    polys = basis.polys
+    eliminant, others = polys[-1], polys[:-1]
+    out = []
+    for root in sympy.Poly(eliminant.as_expr(), t).nroots(n=15):
+        value = complex(root)
+        if abs(abs(value) - 1) > 1e-9:
+            continue
+        point = []
+        for g in others:  # x - h_x(t): h_x = x - g
+            x = g.gens[next(k for k, e in enumerate(g.LM(order="lex").exponents) if e)]
+            point.append(complex((x - g.as_expr()).subs(t, root).evalf(15)))
+        out.append((*point, value))
+    return out
 
 
 def solve_table(rounds: int, target: float) -> list[dict]:
     import rpr3
 
     rows = []
-    for case in ("paper example 1", "six-mode GSR"):
+    for case in ("paper example 1", "six-mode GSR", "general geometry"):
         legs, geometry = CASES[case]
         ideal = position_ideal(legs, geometry)
         exprs = ideal.exprs()
+        load = os.getloadavg()[0]
         timed = [Timed("rpr3.solve", local(lambda legs=legs, geometry=geometry: rpr3.solve(legs, geometry)), target),
-                 Timed("sympy groebner", local(lambda exprs=exprs: sympy.groebner(exprs, *VARIABLES, order="lex",
-                                                                                  domain=sympy.QQ_I)), target)]
+                 Timed("sympy basis + roots + postures", local(lambda exprs=exprs: sympy_postures(exprs)), target)]
         interleave(timed, rounds)
-        rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}})
+        same = len(rpr3.solve(legs, geometry).postures) == len(sympy_postures(exprs))
+        rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}, "same_count": same,
+                     "load": [round(load, 2), round(os.getloadavg()[0], 2)]})
+    return rows
+
+
+def count_table(rounds: int, target: float) -> list[dict]:
+    """``count_real_postures`` (the count; and with its circle roots and eliminant) against
+    ``exact_count`` and sympy's route (lex basis, then the Sturm count of the Cayley form)."""
+    from rpr3.certify.circle import count_circle_roots
+    from rpr3.certify.counting import count_real_postures, exact_count
+
+    def sympy_count(exprs: list[Any]) -> int:
+        basis = sympy.groebner(exprs, *VARIABLES, order="lex", domain=sympy.QQ_I)
+        return count_circle_roots(sympy.Poly(basis.exprs[-1], VARIABLES[-1], domain=sympy.QQ_I))
+
+    rows = []
+    for case in ("paper example 1", "six-mode GSR", "general geometry", "100-digit legs"):
+        legs, geometry = CASES[case]
+        parsed = parse_legs(legs)
+        exprs = position_ideal(parsed, geometry).exprs()
+        load = os.getloadavg()[0]
+        timed = [
+            Timed("count_real_postures", local(lambda p=parsed, g=geometry: count_real_postures(p, g)), target),
+            Timed("... with roots and eliminant",
+                  local(lambda p=parsed, g=geometry: count_real_postures(p, g).to_dict()), target),
+            Timed("exact_count", local(lambda p=parsed, g=geometry: exact_count(p, g)), target),
+            Timed("sympy basis + Sturm", local(lambda e=exprs: sympy_count(e)), target),
+        ]
+        interleave(timed, rounds)
+        counts = {count_real_postures(parsed, geometry).count, exact_count(parsed, geometry), sympy_count(exprs)}
+        rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}, "equal": len(counts) == 1,
+                     "load": [round(load, 2), round(os.getloadavg()[0], 2)]})
     return rows
 
 
@@ -199,16 +269,66 @@ def cli_table(rounds: int) -> dict:
     commands = {
         "python -m rpr3 solve --legs 2 7/2 5/2 --json": [sys.executable, "-m", "rpr3", "solve", "--legs", "2", "7/2",
                                                           "5/2", "--json"],
+        "python -m rpr3 count --legs 2 7/2 5/2 --json": [sys.executable, "-m", "rpr3", "count", "--legs", "2", "7/2",
+                                                          "5/2", "--json"],
         'python -c "import numpy, flint"': [sys.executable, "-c", "import numpy, flint"],
     }
     samples: dict[str, list[float]] = {k: [] for k in commands}
+    load = os.getloadavg()[0]
     for r in range(rounds + 1):
         for name, cmd in commands.items():
             start = time.perf_counter()
             subprocess.run(cmd, env=env, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
             if r:                                   # round 0 warms the file cache
                 samples[name].append(time.perf_counter() - start)
-    return {k: stats(v) for k, v in samples.items()}
+    return {"routes": {k: stats(v) for k, v in samples.items()}, "load": [round(load, 2), round(os.getloadavg()[0], 2)]}
+
+
+FIRST_CALL = (
+    "import json, time; t0 = time.perf_counter()\n"
+    "from rpr3.numeric.batch import count_batch, solve_batch\n"
+    "t1 = time.perf_counter(); count_batch([[2, 3.5, 2.5]]); solve_batch([[2, 3.5, 2.5]])\n"
+    "print(json.dumps([t1 - t0, time.perf_counter() - t1]))"
+)
+
+
+def first_call_table(rounds: int) -> dict:
+    """The first batch call of a fresh process on a copy of the package, read-only, with a fresh home:
+    with no compiled cache (numba compiles), and with the cache a wheel ships (``_jitcache``, setup.py)."""
+    from rpr3.numeric.jit import SHIPPED
+
+    root = Path(tempfile.mkdtemp(prefix="rpr3-first-call-"))
+    try:
+        site = root / "site"
+        shutil.copytree(ROOT / "rpr3", site / "rpr3", ignore=shutil.ignore_patterns("__pycache__", SHIPPED))
+        env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "XDG_CACHE_HOME")}
+        env.update(PYTHONPATH=str(site), PYTHONDONTWRITEBYTECODE="1")
+
+        def run(home: Path) -> list[float]:
+            home.mkdir(exist_ok=True)
+            home.chmod(0o555)
+            done = subprocess.run([sys.executable, "-c", FIRST_CALL], env={**env, "HOME": str(home)}, cwd=root,
+                                  capture_output=True, text=True, check=True)
+            return json.loads(done.stdout.splitlines()[-1])
+
+        out: dict[str, Any] = {"load": [round(os.getloadavg()[0], 2)]}
+        site.chmod(0o555)
+        (site / "rpr3").chmod(0o555)
+        out["no cache (compiles)"] = [run(root / f"home-cold-{k}") for k in range(2)]
+        # the wheel's build step: one call of each kernel from a writable tree fills _jitcache
+        (site / "rpr3").chmod(0o755)
+        subprocess.run([sys.executable, "-c", "from rpr3.numeric.batch import compile_kernels; compile_kernels()"],
+                       env={**env, "HOME": str(root / "home-build")}, cwd=root, check=True)
+        (site / "rpr3").chmod(0o555)
+        for folder in (site / "rpr3" / "numeric", site / "rpr3" / "numeric" / SHIPPED):
+            folder.chmod(0o555)
+        out["the wheel's cache"] = [run(root / f"home-shipped-{k}") for k in range(rounds)]
+        out["load"].append(round(os.getloadavg()[0], 2))
+        return out
+    finally:
+        for folder, _, _ in os.walk(root):
+            os.chmod(folder, 0o755)
+        shutil.rmtree(root)
 
 
 # -- report ------------------------------------------------------------------------------
@@ -239,37 +359,76 @@ def markdown(result: dict) -> str:
             "Wall time per basis in ms, `min / median` over interleaved rounds; ratios of medians.",
             "`rpr3`: `shape_basis_of` (GaussPoly basis); `rpr3 -> sympy`: `ShapeBasis.groebner()`, "
             "the conversion alone; `flint`: `fmpz_mpoly_vec.buchberger_naive().autoreduction()` with "
-            "`I` adjoined; `Singular`: `std` (redSB, redTail) in `ring (0),(vars, I),lp`.", ""]
+            "`I` adjoined (FLINT has no multivariate polynomials over a number field); `Singular`: `std` "
+            "(redSB, redTail) over the number field Q(i), `ring (0,I),(vars),lp; minpoly = I^2+1`.", ""]
     if result["notes"]:
         out += [f"Note: {n}" for n in result["notes"]] + [""]
     cols = ["rpr3", "rpr3 -> sympy", "sympy", "flint", "Singular"]
-    out.append("| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal |")
-    out.append("|---" * (len(cols) + 5) + "|")
+    out.append("| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal | load |")
+    out.append("|---" * (len(cols) + 6) + "|")
     for row in result["basis"]:
         r = row["routes"]
         cells = [ms(r.get(c)) for c in cols]
         cells += [ratio(r["rpr3"], r.get("flint")), ratio(r["rpr3"], r.get("Singular")),
-                  ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**"]
+                  ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**",
+                  f"{row['load'][0]} -> {row['load'][1]}"]
         out.append(f"| {row['case']} | " + " | ".join(cells) + " |")
-    out += ["", "## End to end: `rpr3.solve` vs sympy's lex `groebner` on the same ideal (target <= 0.15)", "",
-            "| case | rpr3.solve | sympy groebner | ratio |", "|---|---|---|---|"]
+    out += ["", "## End to end: the real postures of one triple", "",
+            "`rpr3.solve` (closed-form basis, certified roots and postures) against the same task in sympy: "
+            "lex `groebner`, the eliminant's roots (`nroots`), those within 1e-9 of the unit circle, every "
+            "coordinate from the shape basis (uncertified). ms, `min / median`; ratio of medians "
+            "(target <= 0.15); the load average before -> after.", "",
+            "| case | rpr3.solve | sympy basis + roots + postures | ratio | same count | load |",
+            "|---|---|---|---|---|---|"]
     for row in result["solve"]:
-        a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy groebner"]
-        out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} |")
-    out += ["", "## Whole process (target <= 2x), ms", "", "| command | min / median |", "|---|---|"]
-    cli = result["cli"]
+        a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy basis + roots + postures"]
+        out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} | {'yes' if row['same_count'] else '**NO**'} "
+                   f"| {row['load'][0]} -> {row['load'][1]} |")
+    out += ["", "## The exact count of one triple", "",
+            "`count_real_postures` (the count: the Cayley form of the sextic from the legs, Sturm over Q), the "
+            "same with its circle roots isolated and its eliminant built (`.to_dict()`, what `rpr3 count "
+            "--json` prints), `exact_count` (the batch solver's re-solve), and sympy's route (lex `groebner`, "
+            "then the Sturm count of the eliminant's Cayley form). ms, `min / median`; ratio of medians to "
+            "`exact_count` (target <= 2).", "",
+            "| case | count_real_postures | ... with roots and eliminant | exact_count | sympy basis + Sturm "
+            "| count / exact_count | equal | load |", "|---|---|---|---|---|---|---|---|"]
+    for row in result["count"]:
+        r = row["routes"]
+        out.append(f"| {row['case']} | {ms(r['count_real_postures'])} | {ms(r['... with roots and eliminant'])} | "
+                   f"{ms(r['exact_count'])} | {ms(r['sympy basis + Sturm'])} | "
+                   f"{ratio(r['count_real_postures'], r['exact_count'])} | {'yes' if row['equal'] else '**NO**'} "
+                   f"| {row['load'][0]} -> {row['load'][1]} |")
+    cli = result["cli"]["routes"]
+    out += ["", "## Whole process, ms", "",
+            "Targets: `solve` within 2x of importing numpy and flint; `count` within 1.2x of `solve`.", "",
+            "| command | min / median |", "|---|---|"]
     for name, s in cli.items():
         out.append(f"| `{name}` | {ms(s)} |")
-    a, b = cli.values()
-    out += ["", f"Ratio of medians: {ratio(a, b)}", ""]
-    out += ["## Batch: exact counts of 1e6 leg triples on 2 threads (target >= 1e6 triples/s)", "",
+    solve_s, count_s, imports = cli.values()
+    out += ["", f"Ratios of medians: solve / imports {ratio(solve_s, imports)}, "
+            f"count / solve {ratio(count_s, solve_s)}; load {result['cli']['load'][0]} -> {result['cli']['load'][1]}.",
+            ""]
+    first = result["first_call"]
+    out += ["## First batch call of a fresh process", "",
+            "`from rpr3.numeric.batch import ...` then one `count_batch` and one `solve_batch` call, in a new "
+            "process on a read-only copy of the package with a read-only, empty home folder: with no compiled "
+            "cache (numba compiles every kernel function), and with the cache a wheel carries "
+            "(`rpr3/numeric/_jitcache`, filled by `setup.py` when the wheel is built). Seconds, each run "
+            "`import + first calls`.", "",
+            "| cache | runs (import + first calls, s) |", "|---|---|"]
+    for name in ("no cache (compiles)", "the wheel's cache"):
+        runs = ", ".join(f"{a:.2f} + {b:.2f}" for a, b in first[name])
+        out.append(f"| {name} | {runs} |")
+    out += ["", f"Load {first['load'][0]} -> {first['load'][1]}.", ""]
+    out += ["## Batch: exact counts of 1e6 leg triples on 2 cores (target >= 1e6 triples/s)", "",
             "Triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
             f"the tables above) and of the median one, over {bench_batch.ROUNDS} interleaved rounds "
             "(`benchmarks/bench_batch.py`): "
             "`count_batch` is the kernel plus the exact re-solve of every row it flags; the peer is "
             "`numpy.linalg.eigvals` on the stacked companion matrices of the sextic (uncertified, "
-            "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), and `numpy wrong` counts its rows whose count "
-            "differs from the exact one.", ""]
+            "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), on 2 processes as the kernel runs on 2 threads, with "
+            "a congruent design's double root (no posture, shared by every triple) divided out as the kernel "
+            "does; `numpy wrong` counts its rows whose count differs from the exact one.", ""]
     out += bench_batch.markdown(result["batch"]) + [""]
     return "\n".join(out)
 
@@ -286,7 +445,9 @@ def main() -> None:
     result: dict[str, Any] = {"machine": machine(singular), "notes": [n for n in [singular.note] if n]}
     result["basis"] = basis_table(singular, args.only or list(CASES), args.rounds, args.target)
     result["solve"] = solve_table(args.rounds, args.target)
+    result["count"] = count_table(args.rounds, args.target)
     result["cli"] = cli_table(args.rounds)
+    result["first_call"] = first_call_table(5)
     result["batch"] = bench_batch.table()
     text = markdown(result)
     print(text)

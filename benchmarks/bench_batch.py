@@ -19,20 +19,29 @@ alike), each reported as triples per second, min and median:
   coefficients as one matrix product, then ``numpy.linalg.eigvals`` of the
   stacked companion matrices and a count of moduli within ``1e-6`` of one
   (uncertified; on the first ``N / 10`` rows, its rate scaled per triple).
+  It does the same task as the kernel on the same cores: the rows split over
+  ``workers`` processes (numpy's batched ``eigvals`` holds the interpreter
+  lock, so threads would not help it; LAPACK's 6 x 6 eigensolver is serial), and for a
+  congruent design the double root ``t0`` that every triple shares and that
+  is no posture (:func:`rpr3.algebra.sextic.congruence_rotation`) divided out
+  first, as the kernel divides it out.
 
 The re-solved rows are counted, and every route's counts are checked against
 ``count_batch``'s (the peer's may differ where its tolerance guesses wrong:
-the number of such rows is reported, not asserted).
+the number of such rows is reported, not asserted).  The machine's load
+average (1 minute) before and after each geometry's rounds is recorded.
 """
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-from rpr3.algebra.sextic import LEG_MONOMIALS, sextic_tensor
+from rpr3.algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY, Geometry
 from rpr3.numeric import batch
@@ -54,16 +63,44 @@ def random_pose_legs(geometry: Geometry, n: int, rng: np.random.Generator) -> np
     return np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :])
 
 
-def numpy_counts(legs: np.ndarray, geometry: Geometry) -> np.ndarray:
-    """The peer: roots of the sextic by companion-matrix eigenvalues, ``| |z| - 1 | < 1e-6`` counted."""
+def _numpy_counts(legs: np.ndarray, tensor: np.ndarray, t0: complex | None) -> np.ndarray:
     squares = legs**2
     monomials = np.stack([np.prod(squares ** np.array(e), axis=1) for e in LEG_MONOMIALS], axis=1)
-    coeffs = monomials @ sextic_tensor(geometry)  # t**0 .. t**6
-    companion = np.zeros((len(legs), 6, 6), dtype=complex)
-    companion[:, 1:, :-1] = np.eye(5)
-    companion[:, :, -1] = -coeffs[:, :6] / coeffs[:, 6:]
+    coeffs = monomials @ tensor  # t**0 .. t**6
+    if t0 is not None:
+        # S = (t - t0)**2 Q for every triple: the quartic Q by synthetic division, twice (highest first).
+        for _ in range(2):
+            high = coeffs[:, ::-1]
+            quotient = np.empty_like(high[:, :-1])
+            quotient[:, 0] = high[:, 0]
+            for k in range(1, high.shape[1] - 1):
+                quotient[:, k] = high[:, k] + t0 * quotient[:, k - 1]
+            coeffs = quotient[:, ::-1]
+    degree = coeffs.shape[1] - 1
+    companion = np.zeros((len(legs), degree, degree), dtype=complex)
+    companion[:, 1:, :-1] = np.eye(degree - 1)
+    companion[:, :, -1] = -coeffs[:, :degree] / coeffs[:, degree:]
     roots = np.linalg.eigvals(companion)
     return np.sum(np.abs(np.abs(roots) - 1.0) < 1e-6, axis=1)
+
+
+_POOLS: dict[int, ProcessPoolExecutor] = {}
+
+
+def numpy_counts(legs: np.ndarray, geometry: Geometry, workers: int = 2) -> np.ndarray:
+    """The peer: roots of the sextic by companion-matrix eigenvalues, ``| |z| - 1 | < 1e-6`` counted.
+
+    On ``workers`` processes (started once, outside the timing), and with a
+    congruent design's double root divided out (see the module's docstring).
+    """
+    tensor = sextic_tensor(geometry)
+    rotation = congruence_rotation(geometry)
+    t0 = None if rotation is None else complex(rotation)
+    if workers == 1:
+        return _numpy_counts(legs, tensor, t0)
+    pool = _POOLS.get(workers) or _POOLS.setdefault(workers, ProcessPoolExecutor(workers))
+    parts = np.array_split(legs, workers)
+    return np.concatenate(list(pool.map(_numpy_counts, parts, [tensor] * workers, [t0] * workers)))
 
 
 def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: int = 2, seed: int = 0) -> dict:
@@ -77,12 +114,13 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
         "count_batch, fresh": (lambda: batch.count_batch(legs, geometry, workers=workers), n),
         "solve_batch, out=": (lambda: batch.solve_batch(legs, geometry, workers=workers, out=solution), n),
         "kernel alone": (lambda: batch.count_batch_resolved(legs, geometry, workers=workers, exact=False), n),
-        "numpy eigvals": (lambda: numpy_counts(peer_rows, geometry), len(peer_rows)),
+        "numpy eigvals": (lambda: numpy_counts(peer_rows, geometry, workers), len(peer_rows)),
     }
     for run, _ in runs.values():
         run()  # warm-up: compiled code, caches, the per-geometry model
     samples: dict[str, list[float]] = {name: [] for name in runs}
     names = list(runs)
+    load_before = os.getloadavg()[0]
     for r in range(rounds):
         for k in range(len(names)):
             name = names[(k + r) % len(names)]
@@ -90,6 +128,7 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
             start = time.perf_counter()
             run()
             samples[name].append(time.perf_counter() - start)
+    load_after = os.getloadavg()[0]
     exact = batch.count_batch(legs, geometry, workers=workers)
     kernel, flagged = batch.count_batch_resolved(legs, geometry, workers=workers, exact=False)
     assert np.array_equal(buffer, exact) and np.array_equal(solution.count, exact)
@@ -108,8 +147,10 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
         },
         "n": n,
         "resolved": int(flagged.sum()),
-        "peer_disagrees": int(np.sum(numpy_counts(peer_rows, geometry) != exact[: len(peer_rows)])),
+        "peer_disagrees": int(np.sum(numpy_counts(peer_rows, geometry, workers) != exact[: len(peer_rows)])),
         "peer_rows": len(peer_rows),
+        "workers": workers,
+        "load": [round(load_before, 2), round(load_after, 2)],
     }
 
 
@@ -121,8 +162,8 @@ def table(rounds: int = ROUNDS, n: int = 10**6) -> dict[str, dict]:
 def markdown(result: dict[str, dict]) -> list[str]:
     """The table as Markdown lines (rates in triples/s, ``best / median``; ratios of medians to the peer)."""
     out = [
-        "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong |",
-        "|---" * (len(ROUTES) + 4) + "|",
+        "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong | load |",
+        "|---" * (len(ROUTES) + 5) + "|",
     ]
     for name, r in result.items():
         rates = r["rates"]
@@ -130,7 +171,7 @@ def markdown(result: dict[str, dict]) -> list[str]:
         speedup = rates["count_batch, out="]["median"] / rates["numpy eigvals"]["median"]
         out.append(
             f"| {name} | {r['resolved']} of {r['n']:,} | " + " | ".join(cells)
-            + f" | {speedup:.3g} | {r['peer_disagrees']} of {r['peer_rows']:,} |"
+            + f" | {speedup:.3g} | {r['peer_disagrees']} of {r['peer_rows']:,} | {r['load'][0]} -> {r['load'][1]} |"
         )
     return out
 

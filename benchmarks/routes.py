@@ -11,9 +11,9 @@ representation:
 - ``flint``: python-flint's ``fmpz_mpoly_vec.buchberger_naive()`` then
   ``autoreduction()``, over Q with a ninth generator ``I`` (lowest in the lex
   order) and ``I**2 + 1`` adjoined; FLINT keeps the polynomials primitive over Z;
-- ``Singular``: ``std`` with ``redSB``/``redTail`` in ``ring (0),(vars, I),lp``
-  with ``I^2 + 1`` adjoined, in a worker process (``singular_worker.py``) run by
-  a Python that has ``passagemath-singular``.
+- ``Singular``: ``std`` with ``redSB``/``redTail`` over Q(i) itself, the
+  number field (``ring (0,I),(vars),lp; minpoly = I^2+1``), in a worker process
+  (``singular_worker.py``) run by a Python that has ``passagemath-singular``.
 
 :func:`normal_form` turns every route's answer into the same object: a sorted
 tuple of monic polynomials over Q(i) in the eight variables, each a sorted
@@ -114,6 +114,16 @@ def adjoined_generators(ideal: PositionIdeal) -> list[dict[tuple[int, ...], int]
         den = lcm(*(v.denominator for v in raw.values()))
         gens.append({e: int(v * den) for e, v in raw.items()})
     gens.append({(0,) * N_VARS + (2,): 1, (0,) * (N_VARS + 1): 1})
+    return gens
+
+
+def gaussian_generators(ideal: PositionIdeal) -> list[dict[tuple[int, ...], tuple[Fraction, Fraction]]]:
+    """``f1..f8`` as dicts ``{exponents: (re, im)}`` over Q(i), in the eight variables."""
+    gens = []
+    for p in ideal.generators:
+        gens.append({e: (Fraction(int(c.x.numerator), int(c.x.denominator)),
+                         Fraction(int(c.y.numerator), int(c.y.denominator)))
+                     for e, c in p.as_dict(native=True).items()})
     return gens
 
 
