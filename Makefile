@@ -133,8 +133,7 @@ lowest:
 	python3.11 -m venv $(LOWEST)
 	$(LOWEST)/bin/pip install --disable-pip-version-check -q $$(python3 tests/lowest_requirements.py) \
 	  pytest hypothesis jsonschema
-	$(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps --no-build-isolation -e . || \
-	  $(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps -e .
+	$(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps -e .
 	$(LOWEST)/bin/pip list --disable-pip-version-check 2>/dev/null | \
 	  grep -iE '^(sympy|mpmath|numpy|matplotlib|python-flint|numba|tqdm|pyarrow|pandas|dask) '
 	$(LOWEST)/bin/python -m pytest -q -p no:cacheprovider -m "not slow and not browser" \

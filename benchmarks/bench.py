@@ -294,10 +294,16 @@ FIRST_CALL = (
 
 def first_call_table(rounds: int) -> dict:
     """The first batch call of a fresh process on a copy of the package, read-only, with a fresh home:
-    with no compiled cache (numba compiles), and with the cache a wheel ships (``_jitcache``, setup.py)."""
+    with no compiled cache (numba compiles), and with the cache a wheel ships (``_jitcache``, setup.py).
+
+    Each process runs as a user for whom the folders are read-only (``nobody``, when the bench runs as root).
+    """
     from rpr3.numeric.jit import SHIPPED
 
     root = Path(tempfile.mkdtemp(prefix="rpr3-first-call-"))
+    root.chmod(0o755)
+    # As root, read-only folders bind no one: the process runs as the user nobody (as tests/test_jit.py does).
+    user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] if os.geteuid() == 0 else []
     try:
         site = root / "site"
         shutil.copytree(ROOT / "rpr3", site / "rpr3", ignore=shutil.ignore_patterns("__pycache__", SHIPPED))
@@ -307,28 +313,30 @@ def first_call_table(rounds: int) -> dict:
         def run(home: Path) -> list[float]:
             home.mkdir(exist_ok=True)
             home.chmod(0o555)
-            done = subprocess.run([sys.executable, "-c", FIRST_CALL], env={**env, "HOME": str(home)}, cwd=root,
-                                  capture_output=True, text=True, check=True)
+            done = subprocess.run([*user, sys.executable, "-c", FIRST_CALL], env={**env, "HOME": str(home)},
+                                  cwd=root, capture_output=True, text=True, check=True)
             return json.loads(done.stdout.splitlines()[-1])
 
         out: dict[str, Any] = {"load": [round(os.getloadavg()[0], 2)]}
-        site.chmod(0o555)
-        (site / "rpr3").chmod(0o555)
+        _folders(site, 0o555)
         out["no cache (compiles)"] = [run(root / f"home-cold-{k}") for k in range(2)]
         # the wheel's build step: one call of each kernel from a writable tree fills _jitcache
-        (site / "rpr3").chmod(0o755)
+        _folders(site, 0o755)
         subprocess.run([sys.executable, "-c", "from rpr3.numeric.batch import compile_kernels; compile_kernels()"],
                        env={**env, "HOME": str(root / "home-build")}, cwd=root, check=True)
-        (site / "rpr3").chmod(0o555)
-        for folder in (site / "rpr3" / "numeric", site / "rpr3" / "numeric" / SHIPPED):
-            folder.chmod(0o555)
+        _folders(site, 0o555)
         out["the wheel's cache"] = [run(root / f"home-shipped-{k}") for k in range(rounds)]
         out["load"].append(round(os.getloadavg()[0], 2))
         return out
     finally:
-        for folder, _, _ in os.walk(root):
-            os.chmod(folder, 0o755)
+        _folders(root, 0o755)
         shutil.rmtree(root)
+
+
+def _folders(tree: Path, mode: int) -> None:
+    """Every folder of ``tree`` to ``mode`` (0o555: nothing can be written in it)."""
+    for folder, _, _ in os.walk(tree):
+        os.chmod(folder, mode)
 
 
 # -- report ------------------------------------------------------------------------------

@@ -175,7 +175,7 @@ def test_prog_name_follows_the_invocation():
 def test_help_lists_every_subcommand_in_plain_text(capsys):
     code, out, _ = run(capsys, "--help")
     assert code == 0 and "``" not in out and ":mod:" not in out
-    for command in ("solve", "basis", "count", "map"):
+    for command in ("solve", "basis", "count", "map", "batch"):
         assert command in out
         sub_code, sub_out, _ = run(capsys, command, "--help")
         assert sub_code == 0 and sub_out.startswith("usage: ") and f" {command} " in sub_out and "``" not in sub_out
