@@ -1,9 +1,29 @@
 import json
+from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from rpr3.cli import main
 from rpr3.paper.transcription import load_paper_values
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Test modules that read the book's sources (book/), which the sdist does not carry.
+NEED_THE_BOOK = {"test_browser.py", "test_explorer_data.py", "test_paper_figures.py"}
+
+# Tests do not time things: no hypothesis example fails for being slow on a shared machine.
+settings.register_profile("rpr3", deadline=None)
+settings.load_profile("rpr3")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Outside a checkout (the sdist's tests), skip what needs book/, saying so."""
+    if (ROOT / "book").is_dir():
+        return
+    skip = pytest.mark.skip(reason="needs book/ from a checkout of the repository (not in the sdist)")
+    for item in items:
+        if item.path.name in NEED_THE_BOOK:
+            item.add_marker(skip)
 
 
 @pytest.fixture(scope="session")

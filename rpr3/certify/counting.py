@@ -176,7 +176,7 @@ class ModeCount:
     method: str
     #: ``(P, m)``: the rational Cayley form whose real roots, and ``t = 1`` with multiplicity ``m``,
     #: are the circle roots; None when there are none to find.
-    cayley: tuple[fmpq_poly, int] | None = field(default=None, repr=False)
+    cayley: tuple[fmpq_poly, int] | None = field(default=None, repr=False, hash=False)
     #: ``(eliminant, separating)``, or a function that finds them (they cost more than the count).
     source: _Details | Callable[[], _Details] = field(default=(None, True), repr=False, compare=False)
 
