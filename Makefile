@@ -136,8 +136,10 @@ lowest:
 	$(LOWEST)/bin/pip install --disable-pip-version-check -q --no-deps -e .
 	$(LOWEST)/bin/pip list --disable-pip-version-check 2>/dev/null | \
 	  grep -iE '^(sympy|mpmath|numpy|matplotlib|python-flint|numba|tqdm|pyarrow|pandas|dask) '
+	@# the committed SVGs are byte-stable for the pinned matplotlib (requirements.txt) only
 	$(LOWEST)/bin/python -m pytest -q -p no:cacheprovider -m "not slow and not browser" \
-	  --ignore=tests/test_layers.py tests/
+	  --ignore=tests/test_layers.py \
+	  --deselect tests/test_paper_figures.py::test_committed_figure_is_what_the_code_draws tests/
 
 # Re-execute every chapter in place (stored outputs = a fresh run; no timing metadata).
 notebooks: $(STAMP)
