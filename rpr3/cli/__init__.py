@@ -30,7 +30,7 @@ import warnings
 from collections.abc import Callable, Sequence
 
 from .._version import __version__
-from ..errors import CertificationError, InputError, MissingDependency
+from ..errors import CertificationError, InputError, Rpr3Error
 from . import batch, exact, maps, singular, sweep
 from .common import OutputError, Parser, UsageError, clean
 
@@ -98,8 +98,8 @@ def _run(argv: Sequence[str] | None) -> int:
     except InputError as err:
         return _fail(str(err), args.subparser.format_usage(), 2)
     except CertificationError as err:
-        return _fail(f"the numeric root step failed: {err}", None, 1)
-    except MissingDependency as err:
+        return _fail(f"not proven: {err}", None, 1)
+    except Rpr3Error as err:  # a run that could not finish (a lost cluster, a missing optional library): one line
         return _fail(str(err), None, 1)
     except ModuleNotFoundError as err:
         extra = _EXTRAS.get((err.name or "").split(".")[0])
@@ -148,9 +148,11 @@ def _main(argv: Sequence[str] | None) -> int:
     except BrokenPipeError:  # the reader left (| head): stop quietly
         _mute_stdout()
         return 1
-    except OutputError as err:  # an output file, or standard output, failed while written
+    except OutputError as err:
+        if err.path is not None:  # an output file: standard output is fine
+            return _fail(str(err), None, 1)
         _mute_stdout()
-        return _fail(str(err), None, 1)
+        return _fail(f"cannot write to standard output: {err}", None, 1)
     except OSError as err:  # /dev/full and the like, at the final flush
         _mute_stdout()
         return _fail(f"cannot write to standard output: {err.strerror or err}", None, 1)

@@ -21,12 +21,12 @@ from ..core.numbers import positive_double
 from ..errors import InputError
 from .common import (
     GEOMETRY_HELP,
+    Progress,
     emit,
     emit_json,
     geometry_option,
     integer_option,
-    output_format,
-    progress,
+    output_file,
     workers_option,
     written,
 )
@@ -64,7 +64,7 @@ def _batch(args: argparse.Namespace) -> None:
     """Run ``batch``: check every option, then stream the table through the solver."""
     geometry = geometry_option(args.geometry)
     source_format = table_format(args.source, "--in")
-    fmt = output_format(args.out, "--out", TABLE_FORMATS)
+    fmt = output_file(args.out, "--out", tuple("." + f for f in TABLE_FORMATS)).lstrip(".")
     workers = workers_option(args.workers)
     chunk = integer_option(args.chunk, "--chunk", 1, MAX_CHUNK, "rows held in memory at once")
     chunks = read_legs(args.source, source_format, chunk)
@@ -80,7 +80,7 @@ def _batch(args: argparse.Namespace) -> None:
     with (
         written(args.out) as temporary,
         TableWriter(temporary, fmt, metadata) as table,
-        progress(count_rows(args.source, source_format), "triple", "batch") as bar,
+        Progress("batch", count_rows(args.source, source_format), "triple") as bar,
     ):
         for first, rows in chunks:
             legs, inexact, exact = _floats(rows, first)
@@ -99,7 +99,7 @@ def _batch(args: argparse.Namespace) -> None:
             rows_done += len(rows)
             resolved += int(solution.resolved.sum())
             continuum += int((solution.count == CONTINUUM).sum())
-            bar.update(len(rows))
+            bar.add(len(rows))
     summary = {str(k): int(v) for k, v in enumerate(histogram)}
     if args.json:
         emit_json(

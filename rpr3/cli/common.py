@@ -4,12 +4,13 @@ A command handler raises :class:`~rpr3.errors.InputError` for bad input (exit 2
 with the command's usage), :class:`~rpr3.errors.CertificationError` when a
 proof could not be completed (exit 1); :func:`emit` and :func:`emit_json` write
 standard output and turn a write failure into :class:`OutputError`, and
-:func:`written` writes a file whole or not at all (exit 1 when that fails after
-the work).  Every option is read by the package's grammar and checked before
-any long computation: numbers (:func:`integer_option`, :func:`option`),
-output files (:func:`output_format`: the folder exists and takes files, the
-file is not a folder, FIFO or device), worker counts (:func:`workers_option`).
-Long work shows a progress bar on a terminal (:func:`progress`, on standard error).
+:func:`written` and :func:`write_file` write a file whole or not at all (exit
+1 when that fails after the work).  Every option is read by the package's
+grammar and checked before any long computation: numbers
+(:func:`integer_option`, :func:`option`), output files (:func:`output_file`:
+the folder exists and takes files, the file is not a folder, FIFO or device),
+worker counts (:func:`workers_option`).  Long work shows a progress bar on a
+terminal (:class:`Progress`, on standard error).
 """
 
 from __future__ import annotations
@@ -24,8 +25,8 @@ import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any, TypeVar
 
-from ..core.designs import DESIGNS, geometry_named
-from ..core.geometry import GEOMETRIES, MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json, load_geometry
+from ..core.designs import NAMED, as_geometry
+from ..core.geometry import MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json
 from ..errors import InputError
 from ..schemas import SCHEMA_VERSION
 
@@ -46,9 +47,10 @@ __all__ = [
     "option",
     "integer_option",
     "workers_option",
-    "output_format",
+    "output_file",
     "written",
-    "progress",
+    "write_file",
+    "Progress",
 ]
 
 _T = TypeVar("_T")
@@ -58,10 +60,9 @@ DECIMALS = 4
 #: ``map`` output formats, chosen by the file's extension.
 FIGURE_FORMATS = ("svg", "png", "pdf")
 _MAX_MESSAGE = 300
-_GEOMETRY_NAMES = (*GEOMETRIES, *DESIGNS)
 GEOMETRY_HELP = (
     f'a JSON file {{"base": {{"A","B","C"}}, "platform": {{"a","b","c"}}}}, '
-    f"- to read it from standard input, or a name: {', '.join(_GEOMETRY_NAMES)} (default: paper)"
+    f"- to read it from standard input, or a name: {', '.join(NAMED)} (default: paper)"
 )
 
 
@@ -74,7 +75,11 @@ class UsageError(InputError):
 
 
 class OutputError(Exception):
-    """Standard output, or an output file, could not be written (after the work: exit 1)."""
+    """Standard output (or, with ``path`` set, an output file) could not be written (after the work: exit 1)."""
+
+    def __init__(self, message: str, path: str | None = None) -> None:
+        super().__init__(message)
+        self.path = path
 
 
 class Parser(argparse.ArgumentParser):
@@ -98,7 +103,7 @@ def emit(text: str) -> None:
     except BrokenPipeError:
         raise
     except OSError as err:
-        raise OutputError(f"cannot write to standard output: {err.strerror or err}") from None
+        raise OutputError(err.strerror or str(err)) from None
 
 
 def option(name: str, read: Callable[..., _T], *args: object) -> _T:
@@ -118,74 +123,12 @@ def option(name: str, read: Callable[..., _T], *args: object) -> _T:
         raise InputError(f"{name}: {err}") from None
 
 
-def integer_option(text: str, name: str, low: int, high: int, why: str = "") -> int:
-    """An integer option written in the digits 0-9, from ``low`` to ``high`` (``why`` says whence the bound).
-
-    Examples
-    --------
-    >>> integer_option("64", "--n", 2, 2000)
-    64
-    >>> integer_option("1_000", "--n", 2, 2000)
-    Traceback (most recent call last):
-        ...
-    rpr3.errors.InputError: --n must be an integer from 2 to 2000 written in the digits 0-9, got '1_000'
-    """
-    digits = text.strip(" ")
-    value = int(digits) if digits.isascii() and digits.isdigit() and len(digits) <= 12 else None
-    if value is None or not low <= value <= high:
-        reason = f" ({why})" if why and value is not None else ""
-        raise InputError(
-            f"{name} must be an integer from {low} to {high} written in the digits 0-9, got {text!r:.40}{reason}"
-        )
-    return value
-
-
 def workers_option(text: str | None, name: str = "--workers") -> int | None:
     """Threads for the batch kernel: an integer from 1 to the machine's processors; None when not given."""
     if text is None:
         return None
     cores = os.cpu_count() or 1
     return integer_option(text, name, 1, cores, f"this machine has {cores} processor{'s' if cores != 1 else ''}")
-
-
-def output_format(path: str, name: str, formats: Sequence[str]) -> str:
-    """The format of the output file ``path`` (its extension, one of ``formats``), after checking it can be made.
-
-    Checked before any work: the extension, that the folder exists and takes
-    a new file (one is made and removed), and that ``path`` is not a folder,
-    FIFO, device or other special file.  The file is then written beside it
-    and renamed over it, whole or not at all (:func:`written`), so an existing
-    read-only file in a writable folder is replaced, as ``mv`` would.
-
-    Examples
-    --------
-    >>> output_format("/tmp/map.csv", "--out", ("svg", "csv"))
-    'csv'
-    >>> output_format("/nonexistent/map.svg", "--out", ("svg", "csv"))
-    Traceback (most recent call last):
-        ...
-    rpr3.errors.InputError: --out: folder '/nonexistent' does not exist (it is not created)
-    """
-    fmt = os.path.splitext(path)[1].lower().lstrip(".")
-    if fmt not in formats:
-        names = ", ".join("." + f for f in formats)
-        raise InputError(f"{name}: cannot tell the format of {path!r:.80}: use a name ending in {names}")
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise InputError(f"{name}: folder {folder!r:.80} does not exist (it is not created)")
-    try:  # the test that counts: a file made there (permissions, a read-only mount, a full quota)
-        tempfile.TemporaryFile(dir=folder).close()
-    except OSError as err:
-        raise InputError(f"{name}: folder {folder!r:.80} does not take new files: {err.strerror or err}") from None
-    try:
-        mode = os.stat(path).st_mode
-    except FileNotFoundError:
-        return fmt
-    except OSError as err:
-        raise InputError(f"{name}: cannot use {path!r:.80}: {err.strerror or err}") from None
-    if not stat.S_ISREG(mode):
-        raise InputError(f"{name}: {path!r:.80} exists and is not a regular file (a folder, FIFO or device)")
-    return fmt
 
 
 @contextlib.contextmanager
@@ -200,24 +143,16 @@ def written(path: str) -> Iterator[str]:
     try:
         fd, temporary = tempfile.mkstemp(prefix=".rpr3-", suffix=os.path.splitext(path)[1], dir=folder)
     except OSError as err:
-        raise OutputError(f"cannot write {path!r:.80}: {err.strerror or err}") from None
+        raise OutputError(f"cannot write {path!r:.80}: {err.strerror or err}", path) from None
     os.close(fd)
     try:
         yield temporary
         os.replace(temporary, path)
     except OSError as err:
-        raise OutputError(f"cannot write {path!r:.80}: {err.strerror or err}") from None
+        raise OutputError(f"cannot write {path!r:.80}: {err.strerror or err}", path) from None
     finally:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(temporary)
-
-
-def progress(total: int, unit: str, desc: str) -> Any:
-    """A progress bar on standard error when it is a terminal (tqdm), silent otherwise."""
-    from tqdm import tqdm
-
-    quiet = sys.stderr is None or not sys.stderr.isatty()
-    return tqdm(total=total, unit=unit, desc=desc, disable=quiet, file=sys.stderr, leave=False, dynamic_ncols=True)
 
 
 def geometry_option(spec: str | None) -> Geometry:
@@ -227,7 +162,7 @@ def geometry_option(spec: str | None) -> Geometry:
 
 def _geometry(spec: str | None) -> Geometry:
     if spec is None:
-        return geometry_named("paper")
+        return as_geometry("paper")
     if spec == "-":
         if sys.stdin is None:
             raise InputError("--geometry -: standard input is closed")
@@ -236,9 +171,7 @@ def _geometry(spec: str | None) -> Geometry:
         except OSError as err:
             raise InputError(f"cannot read standard input: {err.strerror or err}") from None
         return geometry_from_json(raw, "standard input")
-    if spec in _GEOMETRY_NAMES:
-        return geometry_named(spec)
-    return load_geometry(spec)
+    return as_geometry(spec)
 
 
 def emit_json(command: str, payload: dict[str, object]) -> None:
@@ -260,3 +193,116 @@ def point(z: Any) -> str:
     """A point of the plane as ``(x, y)`` with :data:`DECIMALS` decimals."""
     z = complex(z)
     return f"({fixed(z.real)}, {fixed(z.imag)})"
+
+
+def integer_option(text: str, name: str, lo: int, hi: int, why: str = "") -> int:
+    """An integer option written in ASCII digits, from ``lo`` to ``hi`` (refused otherwise, before any work).
+
+    ``why`` says whence the bound, in the error.
+
+    Examples
+    --------
+    >>> integer_option("64", "--n", 2, 2000)
+    64
+    >>> integer_option("1_000", "--n", 2, 2000)
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: --n must be an integer written in the digits 0-9, got '1_000'
+    """
+    if not (text.isascii() and text.isdigit() and len(text) <= 12):
+        raise InputError(f"{name} must be an integer written in the digits 0-9, got {text!r:.40}")
+    value = int(text)
+    if not lo <= value <= hi:
+        raise InputError(f"{name} must be from {lo} to {hi}, got {value}" + (f" ({why})" if why else ""))
+    return value
+
+
+def output_file(path: str, name: str, suffixes: Sequence[str]) -> str:
+    """The suffix of an output file (one of ``suffixes``), after checking it can be written.
+
+    Checked before any long work, so a bad path never costs the
+    computation: the suffix, that the folder exists and takes a new file (one
+    is made and removed: permissions, a read-only mount, a full quota), and
+    that ``path`` is not a folder, FIFO, device or other special file.  The
+    file is then written beside it and renamed over it, whole or not at all
+    (:func:`written`), so an existing read-only file in a writable folder is
+    replaced, as ``mv`` would.
+
+    Examples
+    --------
+    >>> output_file("/tmp/map.CSV", "--out", (".svg", ".csv"))
+    '.csv'
+    >>> output_file("/nonexistent/map.svg", "--out", (".svg", ".csv"))
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: --out: folder '/nonexistent' does not exist (it is not created)
+    """
+    suffix = os.path.splitext(path)[1].lower()
+    if suffix not in suffixes:
+        raise InputError(f"{name} {path!r:.80}: the name must end in {', '.join(suffixes)}")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"{name}: folder {folder!r:.80} does not exist (it is not created)")
+    try:
+        tempfile.TemporaryFile(dir=folder).close()
+    except OSError as err:
+        raise InputError(f"{name}: folder {folder!r:.80} does not take new files: {err.strerror or err}") from None
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return suffix
+    except OSError as err:
+        raise InputError(f"{name}: cannot use {path!r:.80}: {err.strerror or err}") from None
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{name} {path!r:.80} exists and is not a regular file (a folder, FIFO or device)")
+    return suffix
+
+
+def write_file(path: str, data: str | bytes) -> None:
+    """Write ``path`` whole or not at all (:func:`written`)."""
+    with written(path) as temporary, open(temporary, "wb") as fh:
+        fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+
+
+class Progress:
+    """A progress bar on standard error (tqdm), shown only when standard error is a terminal.
+
+    Called with the fraction done; ``total`` and ``unit`` make it count items
+    (``bar.add(k)``) instead.  A context manager, or closed with :meth:`close`.
+    """
+
+    def __init__(self, what: str, total: int | None = None, unit: str = "it") -> None:
+        self.bar: Any = None
+        self.total = total
+        try:
+            tty = sys.stderr.isatty()
+        except (AttributeError, ValueError):  # no standard error, or a closed one
+            tty = False
+        if tty:
+            from tqdm import tqdm
+
+            if total is None:
+                self.bar = tqdm(
+                    total=1000, desc=what, file=sys.stderr, leave=False, bar_format="{l_bar}{bar}| {elapsed}"
+                )
+            else:
+                self.bar = tqdm(total=total, desc=what, unit=unit, file=sys.stderr, leave=False, dynamic_ncols=True)
+
+    def __call__(self, fraction: float) -> None:
+        if self.bar is not None:
+            self.bar.update(int(self.bar.total * fraction) - self.bar.n)
+
+    def add(self, done: int) -> None:
+        """``done`` more items (with ``total``)."""
+        if self.bar is not None:
+            self.bar.update(done)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+    def __enter__(self) -> Progress:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -14,12 +14,12 @@ from ..numeric.limits import LEG_RANGE, MAX_SAMPLES
 from .common import (
     FIGURE_FORMATS,
     GEOMETRY_HELP,
+    Progress,
     emit,
     emit_json,
     geometry_option,
     integer_option,
-    output_format,
-    progress,
+    output_file,
     written,
 )
 from .tables import TABLE_FORMATS, TableWriter, table_metadata
@@ -58,7 +58,7 @@ def _map_target(out: str, as_json: bool) -> str:
         if as_json:
             raise InputError("--out - puts the SVG on standard output; it cannot be combined with --json")
         return "svg"
-    return output_format(out, "--out", FIGURE_FORMATS + TABLE_FORMATS)
+    return output_file(out, "--out", tuple("." + f for f in FIGURE_FORMATS + TABLE_FORMATS)).lstrip(".")
 
 
 def _map(args: argparse.Namespace) -> None:
@@ -75,8 +75,8 @@ def _map(args: argparse.Namespace) -> None:
 
     from ..numeric.modemap import assembly_mode_counts
 
-    with progress(n * n, "triple", "map") as bar:
-        modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n, on_progress=bar.update)
+    with Progress("map", n * n, "triple") as bar:
+        modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n, on_progress=bar.add)
     echo = {
         "geometry": geometry.to_dict(),
         "sa": str(sa_exact),

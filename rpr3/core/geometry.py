@@ -15,6 +15,7 @@ import os
 import stat
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from decimal import Decimal
 from fractions import Fraction
 from typing import Any
 
@@ -26,12 +27,11 @@ __all__ = [
     "PAPER_GEOMETRY",
     "PAPER_EXAMPLES",
     "GEOMETRIES",
-    "geometry_by_name",
-    "as_geometry",
     "geometry_from_dict",
     "load_geometry",
     "read_regular_file",
     "parse_legs",
+    "read_json",
     "length_spread",
 ]
 
@@ -156,38 +156,10 @@ PAPER_EXAMPLES: dict[str, tuple[Fraction, Fraction, Fraction]] = {
 #: 13.236375+16.096707i.  With legs 14.98, 15.38, 12 it has six real postures.
 GSR_GEOMETRY = Geometry(A=0, B="15.91", C="10*I", a=0, b="17.04", c="13.236375+16.096707*I")
 
-#: Named geometries available to the command line and the book; more designs
-#: (six modes with integer data, a singular pose, ...) are in :mod:`rpr3.core.designs`.
+#: The paper's design and the classical six-mode design by name; every named design, and the one
+#: resolver of names, dicts, files and geometries, :func:`rpr3.core.designs.as_geometry`, are in
+#: :mod:`rpr3.core.designs`.
 GEOMETRIES: dict[str, Geometry] = {"paper": PAPER_GEOMETRY, "gsr": GSR_GEOMETRY}
-
-
-def geometry_by_name(name: str) -> Geometry:
-    """One of :data:`GEOMETRIES`, e.g. ``"paper"``."""
-    try:
-        return GEOMETRIES[name]
-    except (KeyError, TypeError):
-        raise InputError(f"unknown geometry {name!r:.60}; known: {', '.join(GEOMETRIES)}") from None
-
-
-def as_geometry(value: object) -> Geometry:
-    """A :class:`Geometry` from itself, a name of :data:`GEOMETRIES`, or the JSON-file dict.
-
-    Examples
-    --------
-    >>> as_geometry("paper") is PAPER_GEOMETRY
-    True
-    >>> as_geometry({"base": {"A": 0, "B": 6, "C": "8*I"}, "platform": {"a": 0, "b": 3, "c": "4*I"}}) == PAPER_GEOMETRY
-    True
-    """
-    if isinstance(value, Geometry):
-        return value
-    if isinstance(value, str):
-        return geometry_by_name(value)
-    if isinstance(value, Mapping):
-        return geometry_from_dict(value)
-    raise InputError(
-        f"geometry must be a Geometry, a name ({', '.join(GEOMETRIES)}) or a dict, got {type(value).__name__}"
-    )
 
 
 def geometry_from_dict(data: object) -> Geometry:
@@ -261,21 +233,43 @@ def load_geometry(path: str) -> Geometry:
 
 
 def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:
-    """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`).
+    """Parse the JSON text of a geometry file (at most :data:`MAX_GEOMETRY_FILE_BYTES`)."""
+    return geometry_from_dict(read_json(raw, source, MAX_GEOMETRY_FILE_BYTES))
 
-    Numbers are kept as their text and read by the package's grammar
-    (:func:`rpr3.core.numbers.gaussian`), exactly and within its bounds.
+
+def read_json(raw: bytes | str, source: str, limit: int, *, unique_keys: bool = False) -> Any:
+    """JSON text from outside, bounded: at most ``limit`` bytes, no NaN or infinities, no huge integers.
+
+    Floats stay their decimal text (for :func:`rpr3.core.numbers.gaussian`);
+    ``unique_keys`` refuses an object with a key twice.
+
+    Examples
+    --------
+    >>> read_json('{"x": 0.1}', "example", 100)
+    {'x': '0.1'}
     """
-    if len(raw) > MAX_GEOMETRY_FILE_BYTES:
-        raise InputError(f"{source} is larger than {MAX_GEOMETRY_FILE_BYTES} bytes")
+    if len(raw) > limit:
+        raise InputError(f"{source} is larger than {limit} bytes")
     try:
         text = raw.decode("utf-8") if isinstance(raw, bytes) else raw
-        data = json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant)
+        return json.loads(
+            text,
+            parse_int=_bounded_int,
+            parse_float=str,
+            parse_constant=_no_constant,
+            object_pairs_hook=_unique if unique_keys else None,
+        )
     except (UnicodeDecodeError, json.JSONDecodeError, InputError) as err:
         raise InputError(f"{source} is not valid JSON: {_one_line(err)}") from None
     except RecursionError:
         raise InputError(f"{source} is nested too deeply") from None
-    return geometry_from_dict(data)
+
+
+def _unique(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    keys = [k for k, _ in pairs]
+    if len(set(keys)) != len(keys):
+        raise InputError(f"key {next(k for k in keys if keys.count(k) > 1)!r:.40} appears twice")
+    return dict(pairs)
 
 
 def _one_line(err: Exception) -> str:
@@ -284,6 +278,12 @@ def _one_line(err: Exception) -> str:
 
 def _no_constant(name: str) -> object:
     raise InputError(f"{name} is not a number")
+
+
+def _bounded_int(text: str) -> int:
+    if len(text) > MAX_DIGITS:
+        raise InputError(f"number too long ({len(text)} digits, at most {MAX_DIGITS})")
+    return int(Decimal(text))  # exact, past Python's 4300-digit cap on int(str)
 
 
 def length_spread(legs: Sequence[Fraction], geometry: Geometry) -> float:

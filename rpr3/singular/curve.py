@@ -39,16 +39,20 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache
-from typing import TypeAlias
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
+from ..algebra.cayley import cayley
+from ..algebra.pair import GaussPair
 from ..algebra.sextic import _geometry_parts, _parts
 from ..certify.isolate import real_roots
 from ..core.convert import fraction_to_fmpq
-from ..core.geometry import Geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
+from ..errors import CertificationError
 
 __all__ = [
     "CTX",
@@ -68,55 +72,10 @@ LEG_CTX = fmpq_mpoly_ctx.get(("ua", "ub", "uc"), "lex")
 PLANE_CTX = fmpq_mpoly_ctx.get(("ub", "uc"), "lex")
 
 
-#: What a :class:`_Z` part can be built from.
-_Scalar: TypeAlias = "fmpq_mpoly | int | fmpz | fmpq"
-
-
-class _Z:
-    """``re + i im`` with ``re, im`` in ``CTX``: just enough ring for :func:`rpr3.algebra.sextic._parts`."""
-
-    __slots__ = ("im", "re")
-
-    def __init__(self, re: _Scalar, im: _Scalar = 0) -> None:
-        self.re = re if isinstance(re, fmpq_mpoly) else CTX.constant(re)
-        self.im = im if isinstance(im, fmpq_mpoly) else CTX.constant(im)
-
-    @staticmethod
-    def _of(o: _Z | _Scalar) -> _Z:
-        return o if isinstance(o, _Z) else _Z(o)
-
-    def __add__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re + o.re, self.im + o.im)
-
-    __radd__ = __add__
-
-    def __sub__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re - o.re, self.im - o.im)
-
-    def __rsub__(self, o: _Z | _Scalar) -> _Z:
-        return _Z._of(o) - self
-
-    def __mul__(self, o: _Z | _Scalar) -> _Z:
-        o = _Z._of(o)
-        return _Z(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
-
-    __rmul__ = __mul__
-
-
 def _primitive(f: fmpq_mpoly) -> fmpq_mpoly:
     """``f`` divided by its leading coefficient's sign and its rational content."""
     content = f.factor()[0]
     return f / content
-
-
-def _z_pair(pairs: tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]], conjugate: bool = False) -> tuple[_Z, _Z]:
-    """The two Gaussian rationals ``(re, im)`` of ``pairs`` as :class:`_Z`, conjugated if asked."""
-    (a, b), (c, e) = pairs
-    if conjugate:
-        return _Z(a, -b), _Z(c, -e)
-    return _Z(a, b), _Z(c, e)
 
 
 @lru_cache(maxsize=16)
@@ -130,34 +89,33 @@ def cayley_form(geometry: Geometry) -> fmpq_mpoly:
     >>> cayley_form(PAPER_GEOMETRY).degrees(), cayley_form(SIX_MODE_GEOMETRY).degrees()
     ((4, 2, 2, 2), (6, 2, 2, 2))
     """
-    p, d = _geometry_parts(geometry)
+    (pb, pc), (db, dc) = _geometry_parts(geometry)
     tau, ua, ub, uc = CTX.gens()
+
+    def pair(z: tuple[fmpq, fmpq], conjugate: bool = False) -> GaussPair:
+        return GaussPair(CTX.constant(z[0]), CTX.constant(-z[1] if conjugate else z[1]))
+
+    def lift(x: fmpq_mpoly) -> GaussPair:
+        return GaussPair(x, CTX.constant(0))
+
     S = _parts(
-        _Z(tau),
-        _z_pair(p),
-        _z_pair(d),
-        _z_pair(p, conjugate=True),
-        _z_pair(d, conjugate=True),
-        _Z(ua),
-        _Z(ub),
-        _Z(uc),
+        lift(tau),
+        (pair(pb), pair(pc)),
+        (pair(db), pair(dc)),
+        (pair(pb, True), pair(pc, True)),
+        (pair(db, True), pair(dc, True)),
+        lift(ua),
+        lift(ub),
+        lift(uc),
     )[0]
-    coeffs = [_Z(0) for _ in range(7)]  # S = sum_k coeffs[k] t**k, coeffs[k] free of tau
+    coeffs = [GaussPair(CTX.constant(0), CTX.constant(0)) for _ in range(7)]  # S = sum_k coeffs[k] t**k
     for part, poly in (("re", S.re), ("im", S.im)):
         for mono, c in zip(poly.monoms(), poly.coeffs()):
             z = coeffs[mono[0]]
             setattr(z, part, getattr(z, part) + CTX.from_dict({(0,) + tuple(mono[1:]): c}))
-    minus, plus = _Z(tau, -1), _Z(tau, 1)
-    R = _Z(0)
-    for k, c in enumerate(coeffs):
-        term = c
-        for _ in range(k):
-            term = term * minus
-        for _ in range(6 - k):
-            term = term * plus
-        R = R + term
+    R = cayley(coeffs, tau, 6)
     if not R.im.is_zero():  # cannot happen: S* = S exactly (rpr3.algebra.sextic)
-        raise ArithmeticError("the Cayley form of S is not real")
+        raise CertificationError("the Cayley form of S is not real")
     out = CTX.constant(1)
     for factor, mult in R.re.factor()[1]:
         if any(factor.degrees()[1:]):
@@ -212,13 +170,68 @@ class SingularCurve:
         Examples
         --------
         >>> from rpr3.core.geometry import PAPER_GEOMETRY
-        >>> [round(x, 6) for x in singular_curve(2, PAPER_GEOMETRY).crossings(4)]
+        >>> [round(x, 6) for x in singular_curve(2, geometry=PAPER_GEOMETRY).crossings(4)]
         [2.123221, 5.957511]
         """
-        ub = fraction_to_fmpq(positive_rational(sb)) ** 2
+        return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(self.line(sb), positive=True)]
+
+    def line(self, sb: object) -> fmpq_poly:
+        """``Delta`` on the vertical line ``s_b = sb``, a polynomial in ``u_c = s_c**2`` (exact).
+
+        A root of multiplicity two or more is a point where branches of the curve
+        meet the line together (a node on it) or touch it.
+
+        Examples
+        --------
+        >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
+        >>> [m for f, m in singular_curve(15, geometry=SIX_MODE_GEOMETRY).line(14).factor()[1] if f.degree() == 1]
+        [2]
+        """
+        ub = fraction_to_fmpq(positive_rational(sb, "s_b")) ** 2
         line = self.polynomial.subs({"ub": ub})
         coeffs = [fmpq(0)] * (line.degrees()[1] + 1)
         for (_, k), c in zip(line.monoms(), line.coeffs()):
+            coeffs[k] = c
+        return fmpq_poly(coeffs)
+
+    def circle_crossings(self, centre: tuple[Fraction, Fraction], radius: Fraction) -> list[tuple[fmpq, fmpq]]:
+        """Where the curve meets the circle of legs ``centre + radius ((1 - t**2), 2 t) / (1 + t**2)``.
+
+        Isolating rational intervals of the parameters ``t`` (exact; the point
+        ``t = oo``, the circle's leftmost point, is not a parameter).  Between two
+        consecutive crossings no leg triple of the circle is on the curve.
+
+        Examples
+        --------
+        >>> from fractions import Fraction
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> len(singular_curve(2, geometry=PAPER_GEOMETRY).circle_crossings((Fraction(4), Fraction(4)), Fraction(2)))
+        2
+        """
+        b0, c0, r = (fraction_to_fmpq(Fraction(v)) for v in (*centre, radius))
+        t = fmpq_poly([0, 1])
+        d = 1 + t * t
+        sb, sc = b0 * d + r * (1 - t * t), c0 * d + r * 2 * t  # the legs times (1 + t**2)
+        ub, uc = sb * sb, sc * sc  # the squared legs times (1 + t**2)**2
+        n = self.degree
+        total = fmpq_poly([0])
+        for (i, j), c in zip(self.polynomial.monoms(), self.polynomial.coeffs()):
+            total += c * ub ** int(i) * uc ** int(j) * d ** (2 * (n - int(i) - int(j)))
+        return real_roots(total)
+
+    def crossings_at_sc(self, sc: object) -> list[float]:
+        """The legs ``s_b > 0`` where the curve meets the line ``s_c = sc`` (certified, as :meth:`crossings`).
+
+        Examples
+        --------
+        >>> from rpr3.core.geometry import PAPER_GEOMETRY
+        >>> len(singular_curve(2, geometry=PAPER_GEOMETRY).crossings_at_sc(4))
+        2
+        """
+        uc = fraction_to_fmpq(positive_rational(sc, "s_c")) ** 2
+        line = self.polynomial.subs({"uc": uc})
+        coeffs = [fmpq(0)] * (line.degrees()[0] + 1)
+        for (k, _), c in zip(line.monoms(), line.coeffs()):
             coeffs[k] = c
         return [float((lo + hi) / 2) ** 0.5 for lo, hi in real_roots(fmpq_poly(coeffs), positive=True)]
 
@@ -227,17 +240,17 @@ class SingularCurve:
         return [(float(fraction_to_fmpq(positive_rational(b))), c) for b in sb_values for c in self.crossings(b)]
 
 
-def singular_curve(sa: object, geometry: Geometry) -> SingularCurve:
+def singular_curve(sa: object, *, geometry: object = PAPER_GEOMETRY) -> SingularCurve:
     """The curve ``Delta(s_a**2, u_b, u_c) = 0`` of the plane of the two other legs.
 
     Examples
     --------
     >>> from rpr3.core.designs import SIX_MODE_GEOMETRY
-    >>> curve = singular_curve(15, SIX_MODE_GEOMETRY)
+    >>> curve = singular_curve(15, geometry=SIX_MODE_GEOMETRY)
     >>> curve.degree
     12
     """
-    a = fraction_to_fmpq(positive_rational(sa))
-    f = singular_polynomial(geometry).subs({"ua": a * a})
+    a = fraction_to_fmpq(positive_rational(sa, "s_a"))
+    f = singular_polynomial(as_geometry(geometry)).subs({"ua": a * a})
     poly = PLANE_CTX.from_dict({m[1:]: c for m, c in zip(f.monoms(), f.coeffs())})
     return SingularCurve(a, poly)
