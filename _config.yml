@@ -14,6 +14,8 @@ exclude_patterns:
   - .venv/**
   - .bench-venv
   - .bench-venv/**
+  - .lowest-venv
+  - .lowest-venv/**
   - _build
   - _build/**
   - tests
