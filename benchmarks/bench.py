@@ -361,6 +361,11 @@ def ratio(a: dict[str, float] | None, b: dict[str, float] | None) -> str:
     return "—" if a is None or b is None else f"{a['median'] / b['median']:.3g}"
 
 
+def captioned(caption: str, table: list[str]) -> list[str]:
+    """A Markdown table as a MyST ``{table}`` with its caption (the book numbers it)."""
+    return ["```{table} " + caption, *table, "```"]
+
+
 def markdown(result: dict) -> str:
     out = ["# rpr3 benchmarks", "", "Machine: " + ", ".join(f"{k} {v}" for k, v in result["machine"].items()), ""]
     out += ["## Reduced lex basis over Q(i)", "",
@@ -372,46 +377,51 @@ def markdown(result: dict) -> str:
     if result["notes"]:
         out += [f"Note: {n}" for n in result["notes"]] + [""]
     cols = ["rpr3", "rpr3 -> sympy", "sympy", "flint", "Singular"]
-    out.append("| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal | load |")
-    out.append("|---" * (len(cols) + 6) + "|")
+    table = ["| case | " + " | ".join(cols) + " | rpr3/flint | rpr3/Singular | rpr3/sympy | equal | load |",
+             "|---" * (len(cols) + 6) + "|"]
     for row in result["basis"]:
         r = row["routes"]
         cells = [ms(r.get(c)) for c in cols]
         cells += [ratio(r["rpr3"], r.get("flint")), ratio(r["rpr3"], r.get("Singular")),
                   ratio(r["rpr3"], r.get("sympy")), "yes" if row["equal"] else "**NO**",
                   f"{row['load'][0]} -> {row['load'][1]}"]
-        out.append(f"| {row['case']} | " + " | ".join(cells) + " |")
+        table.append(f"| {row['case']} | " + " | ".join(cells) + " |")
+    out += captioned("The reduced lex basis by each route, ms per basis", table)
     out += ["", "## End to end: the real postures of one triple", "",
             "`rpr3.solve` (closed-form basis, certified roots and postures) against the same task in sympy: "
             "lex `groebner`, the eliminant's roots (`nroots`), those within 1e-9 of the unit circle, every "
-            "coordinate from the shape basis (uncertified). ms, `min / median`; ratio of medians "
-            "(target <= 0.15); the load average before -> after.", "",
-            "| case | rpr3.solve | sympy basis + roots + postures | ratio | same count | load |",
-            "|---|---|---|---|---|---|"]
+            "coordinate from the shape basis (uncertified). ms, `min / median`; ratio of medians (below one: "
+            "`rpr3` is faster); the load average before -> after.", ""]
+    table = ["| case | rpr3.solve | sympy basis + roots + postures | ratio | same count | load |",
+             "|---|---|---|---|---|---|"]
     for row in result["solve"]:
         a, b = row["routes"]["rpr3.solve"], row["routes"]["sympy basis + roots + postures"]
-        out.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} | {'yes' if row['same_count'] else '**NO**'} "
-                   f"| {row['load'][0]} -> {row['load'][1]} |")
+        table.append(f"| {row['case']} | {ms(a)} | {ms(b)} | {ratio(a, b)} | "
+                     f"{'yes' if row['same_count'] else '**NO**'} | {row['load'][0]} -> {row['load'][1]} |")
+    out += captioned("All real postures of one triple: rpr3.solve and a sympy pipeline, ms per problem", table)
     out += ["", "## The exact count of one triple", "",
             "`count_real_postures` (the count: the Cayley form of the sextic from the legs, Sturm over Q), the "
             "same with its circle roots isolated and its eliminant built (`.to_dict()`, what `rpr3 count "
             "--json` prints), `exact_count` (the batch solver's re-solve), and sympy's route (lex `groebner`, "
             "then the Sturm count of the eliminant's Cayley form). ms, `min / median`; ratio of medians to "
-            "`exact_count` (target <= 2).", "",
-            "| case | count_real_postures | ... with roots and eliminant | exact_count | sympy basis + Sturm "
-            "| count / exact_count | equal | load |", "|---|---|---|---|---|---|---|---|"]
+            "`exact_count`.", ""]
+    table = ["| case | count_real_postures | ... with roots and eliminant | exact_count | sympy basis + Sturm "
+             "| count / exact_count | equal | load |", "|---|---|---|---|---|---|---|---|"]
     for row in result["count"]:
         r = row["routes"]
-        out.append(f"| {row['case']} | {ms(r['count_real_postures'])} | {ms(r['... with roots and eliminant'])} | "
-                   f"{ms(r['exact_count'])} | {ms(r['sympy basis + Sturm'])} | "
-                   f"{ratio(r['count_real_postures'], r['exact_count'])} | {'yes' if row['equal'] else '**NO**'} "
-                   f"| {row['load'][0]} -> {row['load'][1]} |")
+        table.append(f"| {row['case']} | {ms(r['count_real_postures'])} | {ms(r['... with roots and eliminant'])} | "
+                     f"{ms(r['exact_count'])} | {ms(r['sympy basis + Sturm'])} | "
+                     f"{ratio(r['count_real_postures'], r['exact_count'])} | {'yes' if row['equal'] else '**NO**'} "
+                     f"| {row['load'][0]} -> {row['load'][1]} |")
+    out += captioned("The exact count of one triple by four routes, ms per problem", table)
     cli = result["cli"]["routes"]
-    out += ["", "## Whole process, ms", "",
-            "Targets: `solve` within 2x of importing numpy and flint; `count` within 1.2x of `solve`.", "",
-            "| command | min / median |", "|---|---|"]
+    out += ["", "## A whole command from start to finish, ms", "",
+            "`rpr3 solve` and `rpr3 count` as processes, beside a process that only imports the libraries "
+            "they need.", ""]
+    table = ["| command | min / median |", "|---|---|"]
     for name, s in cli.items():
-        out.append(f"| `{name}` | {ms(s)} |")
+        table.append(f"| `{name}` | {ms(s)} |")
+    out += captioned("Whole rpr3 solve and rpr3 count processes and the imports alone, ms", table)
     solve_s, count_s, imports = cli.values()
     out += ["", f"Ratios of medians: solve / imports {ratio(solve_s, imports)}, "
             f"count / solve {ratio(count_s, solve_s)}; load {result['cli']['load'][0]} -> {result['cli']['load'][1]}.",
@@ -422,13 +432,14 @@ def markdown(result: dict) -> str:
             "process on a read-only copy of the package with a read-only, empty home folder: with no compiled "
             "cache (numba compiles every kernel function), and with the cache a wheel carries "
             "(`rpr3/numeric/_jitcache`, filled by `setup.py` when the wheel is built). Seconds, each run "
-            "`import + first calls`.", "",
-            "| cache | runs (import + first calls, s) |", "|---|---|"]
+            "`import + first calls`.", ""]
+    table = ["| cache | runs (import + first calls, s) |", "|---|---|"]
     for name in ("no cache (compiles)", "the wheel's cache"):
         runs = ", ".join(f"{a:.2f} + {b:.2f}" for a, b in first[name])
-        out.append(f"| {name} | {runs} |")
+        table.append(f"| {name} | {runs} |")
+    out += captioned("The first batch call of a fresh read-only process, s", table)
     out += ["", f"Load {first['load'][0]} -> {first['load'][1]}.", ""]
-    out += ["## Batch: exact counts of 1e6 leg triples on 2 cores (target >= 1e6 triples/s)", "",
+    out += ["## Batch: exact counts of a million leg triples on 2 cores, in triples per second", "",
             "Triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
             f"the tables above) and of the median one, over {bench_batch.ROUNDS} interleaved rounds "
             "(`benchmarks/bench_batch.py`): "
@@ -437,7 +448,8 @@ def markdown(result: dict) -> str:
             "`| |z| - 1 | < 1e-6`; on 1e5 of the rows), on 2 processes as the kernel runs on 2 threads, with "
             "a congruent design's double root (no posture, shared by every triple) divided out as the kernel "
             "does; `numpy wrong` counts its rows whose count differs from the exact one.", ""]
-    out += bench_batch.markdown(result["batch"]) + [""]
+    out += captioned("Exact counts per second, by geometry, against numpy's eigenvalues",
+                     bench_batch.markdown(result["batch"])) + [""]
     return "\n".join(out)
 
 

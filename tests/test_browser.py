@@ -1,7 +1,9 @@
 """Open every page of the built book in headless Chromium and check it.
 
-The book must work with no network at all. For each page in ``_build/html``
-(served on 127.0.0.1 by a thread in this process) the test checks that
+The book must work with no network at all. Every page in ``_build/html``
+(served on 127.0.0.1 by a thread in this process) is loaded once, in one
+browser context, measured at 1280 px and then at 390 px (a phone), and the
+tests read the measurements:
 
 * no request goes to a host other than 127.0.0.1 / localhost (``data:`` and
   ``blob:`` are fine); such requests are also aborted, so none leaves;
@@ -11,13 +13,25 @@ The book must work with no network at all. For each page in ``_build/html``
   ``mjx-container``, shows no raw ``\\(``/``\\[``/``$$`` and no ``mjx-merror``;
 * every ``<img>`` has loaded with a non-zero natural size, every ``<object>``
   has a non-empty box, and every ``<svg>`` inside a figure or cell output has
-  a non-empty box.
+  a non-empty box; no character of the text lacks a glyph in its font;
+* at 1280 px nothing in a page's main column scrolls sideways; at 390 px the
+  page does not, every figure spans the column (a figure's phone variant
+  replaces it there), and a table, equation or code block that scrolls in its
+  box shows a hint, while stacked tables (the concordance) do not scroll;
+* the smallest label of every figure is at least 9 px high at 1280 px and 7 px
+  at 390 px, measured on the rendered glyph boxes (``_build/figure-labels.json``
+  has every figure's smallest label at both widths);
+* every figure has alt text that describes it.
 
-At 1280 px nothing in a page's main column scrolls sideways (code, tables,
-display math, cell outputs). At 390 px (a phone) the page itself does not
-scroll sideways and every figure spans the column. Full-page screenshots of
-every page at both widths go to ``_build/screenshots/`` (``NAME-1280.png``,
-``NAME-390.png``).
+Static checks of the HTML: cross-references print their numbers, the index
+of results shows titles, tables have captions, nothing external is loaded;
+the PDF of the book has every chapter in order with embedded fonts. The
+explorer is driven through ``window.rpr3Explorer.solve`` and its inputs and
+compared with ``rpr3.certify.postures.solve`` (``_build/explorer-comparison.json``).
+Screenshots of every page at both widths go to ``_build/screenshots/``
+(``NAME-1280.png``, ``NAME-390.png``). The chapter the lead rewrites
+(singularities) is expected to fail the label, caption and 1280 px overflow
+checks: those cases are marked ``xfail(strict=True)``.
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -27,9 +41,12 @@ skip otherwise).
 from __future__ import annotations
 
 import functools
+import html
 import http.server
+import json
 import os
 import re
+import sys
 import threading
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -77,10 +94,16 @@ PAGES = _pages()
 NO_BUILD = "no built book in _build/html: run `make book` first"
 
 
+#: Pages taller than this (the API reference) are shot one screen high: a full
+#: shot of them takes longer than the rest of the survey.
+FULL_SHOT_MAX_PX = 20_000
+
+
 def _shot(page, page_path: str, width: int) -> None:
     SHOTS.mkdir(parents=True, exist_ok=True)
     name = page_path.replace("/", "_").removesuffix(".html") + f"-{width}.png"
-    page.screenshot(path=str(SHOTS / name), full_page=True)
+    tall = page.evaluate("() => document.documentElement.scrollHeight") > FULL_SHOT_MAX_PX
+    page.screenshot(path=str(SHOTS / name), full_page=not tall, timeout=TIMEOUT_MS)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -207,8 +230,10 @@ _CHECK_OVERFLOW = """
 }
 """
 
-# At phone width: the page does not scroll sideways, and each figure image is
-# as wide as the column it sits in (to 2 px).
+# At phone width: the page does not scroll sideways, and each figure image
+# that is shown is as wide as the column it sits in (to 2 px). A figure may
+# carry a variant drawn for a narrow column (class rpr3-phone): at each width
+# exactly one of the two is shown.
 _CHECK_PHONE = """
 () => {
   const bad = [];
@@ -216,103 +241,280 @@ _CHECK_PHONE = """
   if (doc.scrollWidth > window.innerWidth + 1)
     bad.push(`page scrolls sideways: ${doc.scrollWidth} > ${window.innerWidth} px`);
   for (const img of document.querySelectorAll('main figure img')) {
+    if (!img.checkVisibility()) continue;
     const fig = img.closest('figure'), style = getComputedStyle(fig);
     const column = fig.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
     const w = img.getBoundingClientRect().width;
     if (w < column - 2) bad.push(`figure narrower than the column (${w} < ${column} px): ${img.getAttribute('src')}`);
+  }
+  for (const fig of document.querySelectorAll('main figure')) {
+    const shown = Array.from(fig.querySelectorAll('img')).filter((i) => i.checkVisibility());
+    if (fig.querySelector('img') && shown.length !== 1)
+      bad.push(`figure ${fig.id} shows ${shown.length} images`);
+  }
+  return bad;
+}
+"""
+
+# The smallest label of every figure that is shown, in CSS px: the height of
+# each text's rendered glyph box across its baseline (its width for a text
+# turned by 90 degrees). The SVG is laid out again, inline and hidden, at the
+# size the <img> has; matplotlib writes each text as a group "text_N" of glyphs.
+_MEASURE_LABELS = """
+async () => {
+  const out = [];
+  for (const img of document.querySelectorAll('main img')) {
+    if (!/\\.svg$/.test(img.getAttribute('src') || '') || !img.checkVisibility()) continue;
+    const r = img.getBoundingClientRect();
+    const text = await (await fetch(img.src)).text();
+    const svg = new DOMParser().parseFromString(text, 'image/svg+xml').documentElement;
+    const box = document.createElement('div');
+    box.style.cssText = `position:absolute;left:0;top:0;width:${r.width}px;height:${r.height}px;visibility:hidden`;
+    svg.setAttribute('width', r.width);
+    svg.setAttribute('height', r.height);
+    box.appendChild(document.importNode(svg, true));
+    document.body.appendChild(box);
+    let smallest = Infinity, which = '', count = 0;
+    for (const g of box.querySelectorAll('g[id^="text_"]')) {
+      if (g.parentElement.closest('g[id^="text_"]')) continue;
+      const b = g.getBoundingClientRect();
+      if (!(b.width > 0 && b.height > 0)) continue;
+      const inner = g.querySelector('g[transform]');
+      const turned = inner && /rotate\\(\\s*-?90\\b/.test(inner.getAttribute('transform') || '');
+      const size = turned ? b.width : b.height;
+      count += 1;
+      if (size < smallest) {
+        smallest = size;
+        const note = Array.from(g.childNodes).find((n) => n.nodeType === 8);
+        which = note ? note.textContent.trim() : g.id;
+      }
+    }
+    box.remove();
+    if (count) out.push({figure: img.getAttribute('src').split('/').pop(), width: r.width, smallest, which, count});
+  }
+  return out;
+}
+"""
+
+# Characters the page's fonts cannot draw: each distinct character of the
+# text is drawn in the font of the element that holds it and compared with a
+# character no font has (a private-use code point), which every browser draws
+# as the same empty box.
+_MISSING_GLYPHS = """
+() => {
+  const canvas = document.createElement('canvas');
+  canvas.width = 48; canvas.height = 48;
+  const ctx = canvas.getContext('2d', {willReadFrequently: true});
+  const draw = (font, ch) => {
+    ctx.clearRect(0, 0, 48, 48);
+    ctx.font = font;
+    ctx.fillText(ch, 4, 36);
+    return ctx.getImageData(0, 0, 48, 48).data.join(',');
+  };
+  const seen = new Map();
+  const walker = document.createTreeWalker(document.querySelector('main') || document.body, NodeFilter.SHOW_TEXT);
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const el = node.parentElement;
+    if (!el || el.closest('mjx-container, script, style') || !el.checkVisibility()) continue;
+    const family = getComputedStyle(el).fontFamily;
+    for (const ch of node.textContent) {
+      if (/\\s/.test(ch) || ch.codePointAt(0) < 33) continue;
+      const key = family + '\\u0000' + ch;
+      if (!seen.has(key)) seen.set(key, [family, ch]);
+    }
+  }
+  const missing = [];
+  const boxes = new Map();
+  for (const [family, ch] of seen.values()) {
+    const font = `32px ${family}`;
+    if (!boxes.has(font)) boxes.set(font, draw(font, '\\u{10FFFD}'));
+    if (draw(font, ch) === boxes.get(font)) missing.push(`U+${ch.codePointAt(0).toString(16).toUpperCase()} '${ch}' in ${family}`);
+  }
+  return missing;
+}
+"""
+
+# Images without a description: every figure image needs alt text that says
+# what it shows (a few words, not its file name).
+_CHECK_ALT = """
+() => Array.from(document.querySelectorAll('main figure img, main .cell_output img')).map((img) => {
+  const alt = (img.getAttribute('alt') || '').trim();
+  const src = img.getAttribute('src') || '';
+  const name = src.split('/').pop();
+  if (alt.split(/\\s+/).length < 4 || /\\.(svg|png|jpe?g)\\b/i.test(alt) || alt.includes('/') || alt === name)
+    return `${name}: alt text ${JSON.stringify(alt)}`;
+  return null;
+}).filter(Boolean)
+"""
+
+# At phone width: a table, display equation or code block that scrolls sideways
+# must show the scroll hint (class rpr3-scrolls, whose ::before says so), and a
+# stacked table (rpr3-stack) must not scroll at all.
+_CHECK_PHONE_BOXES = """
+() => {
+  if (window.rpr3Layout) window.rpr3Layout.markScrolling();
+  const bad = [];
+  const sel = 'main .pst-scrollable-table-container, main div.math, main mjx-container[display="true"], main div.highlight';
+  for (const box of document.querySelectorAll(sel)) {
+    if (!box.checkVisibility() || box.parentElement.closest(sel)) continue;
+    if (box.scrollWidth <= box.clientWidth + 1) continue;
+    const what = (box.innerText || box.tagName).trim().replace(/\\s+/g, ' ').slice(0, 50);
+    if (box.querySelector('table.rpr3-stack')) bad.push(`stacked table scrolls: "${what}"`);
+    const hint = getComputedStyle(box, '::before').content;
+    if (!box.classList.contains('rpr3-scrolls') || !hint || hint === 'none')
+      bad.push(`scrolls sideways without a hint (${box.scrollWidth} > ${box.clientWidth} px): "${what}"`);
+  }
+  for (const cell of document.querySelectorAll('main table.rpr3-stack td')) {
+    const r = cell.getBoundingClientRect();
+    if (r.right > window.innerWidth + 1 || r.left < -1) bad.push(`stacked cell off-screen: "${cell.innerText.slice(0, 40)}"`);
   }
   return bad;
 }
 """
 
 
-@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
-def test_page_is_offline_and_renders(page_path, server, browser):
-    if page_path is None:
-        pytest.fail(NO_BUILD)
+def _open(page, server, page_path: str) -> str:
+    """Go to ``page_path``, follow a meta refresh, let MathJax finish; returns MathJax's state."""
+    page.goto(f"{server}/{page_path}", wait_until="load")
+    raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
+    redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
+    if redirect:
+        # index.html: a meta refresh to the root page; check where it lands.
+        page.wait_for_url(f"**/{redirect.group(1)}")
+        page.wait_for_load_state("load")
+    state = "none"
+    if page.locator(".math").count() or "mathjax" in raw:
+        state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
+    return state
 
-    context = browser.new_context(viewport={"width": WIDE, "height": 900})
+
+@pytest.fixture(scope="module")
+def survey(server, browser) -> dict[str, dict]:
+    """Every page loaded once, in one context, and measured at 1280 px and at 390 px."""
+    context = browser.new_context(viewport={"width": WIDE, "height": 900}, device_scale_factor=1)
     page = context.new_page()
     page.set_default_timeout(TIMEOUT_MS)
-    external: list[str] = []
-    failed: list[str] = []
-    js_errors: list[str] = []
+    seen: dict[str, list[str]] = {"external": [], "failed": [], "js": []}
 
     def route(r):
         if _is_local(r.request.url):
             r.continue_()
         else:
-            external.append(r.request.url)
+            seen["external"].append(r.request.url)
             r.abort()
 
     def on_response(resp):
         if resp.status >= 400 and _is_local(resp.url) and not resp.url.endswith("/favicon.ico"):
-            failed.append(f"{resp.status} {resp.url}")
+            seen["failed"].append(f"{resp.status} {resp.url}")
 
     def on_failed(req):
         if _is_local(req.url):
-            failed.append(f"{req.failure} {req.url}")
+            seen["failed"].append(f"{req.failure} {req.url}")
 
     context.route("**/*", route)
-    page.on("request", lambda req: None if _is_local(req.url) else external.append(req.url))
+    page.on("request", lambda req: None if _is_local(req.url) else seen["external"].append(req.url))
     page.on("response", on_response)
     page.on("requestfailed", on_failed)
-    page.on("pageerror", lambda exc: js_errors.append(str(exc)))
-
+    page.on("pageerror", lambda exc: seen["js"].append(str(exc)))
+    results = {}
     try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
-        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
-        if redirect:
-            # index.html: a meta refresh to the root page; check where it lands.
-            page.wait_for_url(f"**/{redirect.group(1)}")
-            page.wait_for_load_state("load")
-
-        math = {"count": 0, "typeset": 0, "bad": []}
-        if page.locator(".math").count() or "mathjax" in raw:
-            state = page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
-            math = page.evaluate(_CHECK_MATH)
-            if math["count"] and state != "ok":
-                math["bad"].insert(0, f"page has math but MathJax did not finish: {state}")
-        media = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
-        overflow = page.evaluate(_CHECK_OVERFLOW)
-        _shot(page, page_path, WIDE)
+        for page_path in PAGES:
+            for v in seen.values():
+                v.clear()
+            page.set_viewport_size({"width": WIDE, "height": 900})
+            r: dict = {"mathjax": _open(page, server, page_path)}
+            r["math"] = page.evaluate(_CHECK_MATH) if r["mathjax"] != "none" else {"count": 0, "typeset": 0, "bad": []}
+            r["media"] = page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+            r["overflow"] = page.evaluate(_CHECK_OVERFLOW)
+            r["labels_wide"] = page.evaluate(_MEASURE_LABELS)
+            r["glyphs"] = page.evaluate(_MISSING_GLYPHS)
+            r["alt"] = page.evaluate(_CHECK_ALT)
+            _shot(page, page_path, WIDE)
+            page.set_viewport_size({"width": PHONE, "height": 844})
+            page.evaluate("() => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)))")
+            page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
+            r["phone"] = page.evaluate(_CHECK_PHONE)
+            r["phone_boxes"] = page.evaluate(_CHECK_PHONE_BOXES)
+            r["labels_phone"] = page.evaluate(_MEASURE_LABELS)
+            _shot(page, page_path, PHONE)
+            r.update({k: list(v) for k, v in seen.items()})
+            results[page_path] = r
     finally:
         context.close()
-
-    problems = []
-    problems += [f"request leaves the machine: {u}" for u in sorted(set(external))]
-    problems += [f"local request failed: {f}" for f in failed]
-    problems += [f"JavaScript error: {e}" for e in js_errors]
-    problems += math["bad"] + media["bad"] + overflow
-    assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
-    if math["count"]:
-        assert math["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+    LABELS.parent.mkdir(parents=True, exist_ok=True)
+    LABELS.write_text(json.dumps({p: {"1280": r["labels_wide"], "390": r["labels_phone"]} for p, r in results.items()
+                                  if r["labels_wide"] or r["labels_phone"]}, indent=1), encoding="utf-8")
+    return results
 
 
-@pytest.mark.parametrize("page_path", PAGES or [pytest.param(None, id="no-built-book")])
-def test_page_fits_a_phone(page_path, server, browser):
+#: Smallest label of a figure, in CSS px, at 1280 px and at 390 px.
+MIN_LABEL_WIDE, MIN_LABEL_PHONE = 9.0, 7.0
+LABELS = ROOT / "_build" / "figure-labels.json"
+#: The chapter the lead rewrites; its failures of these checks are expected and reported.
+LEAD_CHAPTER = "book/singularities.html"
+
+
+def _per_page(xfail: dict[str, str] | None = None):
+    """PAGES as parameters, with the pages of ``xfail`` marked xfail(strict=True, reason)."""
+    if not PAGES:
+        return [pytest.param(None, id="no-built-book")]
+    xfail = xfail or {}
+    return [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=xfail[p])) if p in xfail else p for p in PAGES]
+
+
+@pytest.mark.parametrize("page_path", _per_page())
+def test_page_is_offline_and_renders(page_path, survey):
     if page_path is None:
         pytest.fail(NO_BUILD)
-    context = browser.new_context(viewport={"width": PHONE, "height": 844}, device_scale_factor=1)
-    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
-    page = context.new_page()
-    page.set_default_timeout(TIMEOUT_MS)
-    try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        raw = (HTML / page_path).read_text(encoding="utf-8", errors="replace")
-        redirect = re.search(r'http-equiv="refresh"[^>]*url=([^"\s>]+)', raw, re.I)
-        if redirect:
-            page.wait_for_url(f"**/{redirect.group(1)}")
-            page.wait_for_load_state("load")
-        if page.locator(".math").count():
-            page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS)
-        page.evaluate(_CHECK_MEDIA, EVENT_LIMIT_MS)
-        bad = page.evaluate(_CHECK_PHONE)
-        _shot(page, page_path, PHONE)
-    finally:
-        context.close()
+    r = survey[page_path]
+    problems = []
+    problems += [f"request leaves the machine: {u}" for u in sorted(set(r["external"]))]
+    problems += [f"local request failed: {f}" for f in r["failed"]]
+    problems += [f"JavaScript error: {e}" for e in r["js"]]
+    if r["math"]["count"] and r["mathjax"] != "ok":
+        problems.append(f"page has math but MathJax did not finish: {r['mathjax']}")
+    problems += r["math"]["bad"] + r["media"]["bad"]
+    problems += [f"missing glyph: {g}" for g in r["glyphs"]]
+    assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
+    if r["math"]["count"]:
+        assert r["math"]["typeset"] >= 1, f"{page_path}: no mjx-container on a page with math"
+
+
+@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: code lines wider than the column"}))
+def test_nothing_scrolls_sideways_at_1280(page_path, survey):
+    """At 1280 px no code, table, display equation, cell output or figure is wider than the main column."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    bad = survey[page_path]["overflow"]
+    assert not bad, f"{page_path} at {WIDE} px:\n  " + "\n  ".join(bad)
+
+
+@pytest.mark.parametrize("page_path", _per_page())
+def test_page_fits_a_phone(page_path, survey):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    bad = survey[page_path]["phone"] + survey[page_path]["phone_boxes"]
     assert not bad, f"{page_path} at {PHONE} px:\n  " + "\n  ".join(bad)
+
+
+@pytest.mark.parametrize("page_path", _per_page({LEAD_CHAPTER: "the lead's chapter: figure labels below 9 px at 1280 px and 7 px at 390 px"}))
+def test_figure_labels_are_legible(page_path, survey):
+    """The smallest label of every figure shown is at least 9 px high at 1280 px and 7 px at 390 px."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    r = survey[page_path]
+    small = [f"{f['figure']} at {WIDE} px: {f['smallest']:.1f} px ({f['which']})" for f in r["labels_wide"]
+             if f["smallest"] < MIN_LABEL_WIDE]
+    small += [f"{f['figure']} at {PHONE} px: {f['smallest']:.1f} px ({f['which']})" for f in r["labels_phone"]
+              if f["smallest"] < MIN_LABEL_PHONE]
+    assert not small, f"{page_path}: labels too small:\n  " + "\n  ".join(small)
+
+
+@pytest.mark.parametrize("page_path", _per_page())
+def test_figures_have_alt_text(page_path, survey):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    assert not survey[page_path]["alt"], f"{page_path}:\n  " + "\n  ".join(survey[page_path]["alt"])
 
 
 def test_intro_math_is_typeset(server, browser):
@@ -368,68 +570,337 @@ def test_built_files_reference_nothing_external():
     assert not problems, "external references in the built book:\n  " + "\n  ".join(problems)
 
 
-# Leg triples the explorer is checked on: (design, legs). They avoid singular
-# configurations, and give 2 and 4 (paper's design) and 2, 4, 6 (six-mode).
-EXPLORER_CASES = [
-    ("paper", (2.0, 3.5, 2.5)),
-    ("paper", (3.5, 6.0, 7.5)),
-    ("paper", (4.0, 5.0, 6.0)),
-    ("six-mode", (15.0, 16.0, 17.0)),
-    ("six-mode", (12.0, 20.0, 25.0)),
-    ("six-mode", (10.0, 14.5, 18.0)),
-]
+_BOOK_PAGES = [p for p in PAGES if p.startswith("book/")]
+_KINDS = r"(?:Theorem|Proposition|Corollary|Definition|Lemma|Remark|Fig\.|Figure|Table|Equation|Eq\.)"
+_LINK = re.compile(r'<a class="reference internal"[^>]*>(.*?)</a>', re.S)
+_TAG = re.compile(r"<[^>]+>")
 
-_SET_EXPLORER = """
-([design, legs]) => {
-  const select = document.getElementById('rpr3-design');
-  if (select.value !== design) {
-    select.value = design;
-    select.dispatchEvent(new Event('change'));
-  }
-  ['a', 'b', 'c'].forEach((k, i) => {
-    const s = document.getElementById('rpr3-leg-' + k);
-    s.value = String(legs[i]);
-    s.dispatchEvent(new Event('input'));
-  });
-  return window.rpr3Explorer.state;
+
+def _text(fragment: str) -> str:
+    return html.unescape(_TAG.sub("", fragment)).strip()
+
+
+@pytest.mark.parametrize("page_path", _BOOK_PAGES or [pytest.param(None, id="no-built-book")])
+def test_cross_references_print_their_numbers(page_path):
+    """No link reads "Theorem " (or Proposition, Fig., Table, ...) without the number or name after it."""
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    text = (HTML / page_path).read_text(encoding="utf-8")
+    bad = []
+    for m in _LINK.finditer(text):
+        label = _text(m.group(1))
+        if re.fullmatch(_KINDS, label) or re.search(_KINDS + r"\s*$", label) or re.search(_KINDS + r"\s+(?![A-Z]?\d)", label):
+            bad.append(label or m.group(0)[:80])
+    assert not bad, f"{page_path}: cross-references without a number: {bad}"
+
+
+def test_proof_index_shows_titles_not_labels():
+    path = HTML / "prf-prf.html"
+    if not path.is_file():
+        pytest.fail(NO_BUILD)
+    text = path.read_text(encoding="utf-8")
+    main = text[text.index("<main"):text.index("</main>")]
+    visible = _text(main)
+    labels = sorted(set(re.findall(r'href="[^"#]*#((?:thm|prop|cor|def|lem)-[a-z0-9-]+)"', main)))
+    assert labels, "the index links to no result"
+    raw = [label for label in labels if re.search(rf"(?<![\w-]){re.escape(label)}(?![\w-])", visible)]
+    assert not raw, f"raw labels shown in the index: {raw}"
+    assert "Theorem" in visible and "no. 1 of the paper: inversion in a circle" in visible
+
+
+@pytest.mark.parametrize(
+    "page_path",
+    [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="the lead's chapter: tables without captions"))
+     if p == LEAD_CHAPTER else p for p in _BOOK_PAGES] or [pytest.param(None, id="no-built-book")],
+)
+def test_tables_have_captions(page_path):
+    if page_path is None:
+        pytest.fail(NO_BUILD)
+    text = (HTML / page_path).read_text(encoding="utf-8")
+    bare = [_text(t)[:60] for t in re.findall(r"<table\b.*?</table>", text, re.S) if "<caption" not in t]
+    assert not bare, f"{page_path}: {len(bare)} tables without a caption, e.g. {bare[:3]}"
+
+
+PDF = HTML / "rpr3-gauss-book.pdf"
+
+
+def test_pdf_of_the_whole_book():
+    """The PDF holds every chapter in the order of the table of contents, in embedded fonts, with no lost character."""
+    if not PDF.is_file():
+        pytest.fail(f"{PDF} missing: `make book` prints it (book/_ext/pdf.py)")
+    from pypdf import PdfReader
+
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    try:
+        from pdf import toc_pages
+    finally:
+        sys.path.pop(0)
+    reader = PdfReader(PDF)
+    pages = toc_pages(ROOT / "_toc.yml")
+    titles = []
+    for name in pages:
+        head = re.search(r"<h1[^>]*>(.*?)</h1>", (HTML / f"{name}.html").read_text(encoding="utf-8"), re.S)
+        titles.append(_text(head.group(1)).replace("#", "").strip())
+    assert [o.title for o in reader.outline] == titles
+    # a chapter starts on a new sheet: at least one page each, and the long API reference many
+    assert len(reader.pages) >= len(pages) + 20
+    problems = []
+    for k, sheet in enumerate(reader.pages, start=1):
+        text = sheet.extract_text() or ""
+        if "\ufffd" in text:
+            problems.append(f"page {k}: a character with no Unicode mapping")
+        fonts = (sheet.get("/Resources") or {}).get("/Font") or {}
+        for ref in fonts.values():
+            font = ref.get_object()
+            if font.get("/Subtype") == "/Type3":
+                continue  # glyphs drawn by procedures inside the file
+            descendants = font.get("/DescendantFonts")
+            desc = (descendants[0].get_object() if descendants else font).get("/FontDescriptor")
+            desc = desc.get_object() if desc is not None else None
+            if desc is None or not any(key in desc for key in ("/FontFile", "/FontFile2", "/FontFile3")):
+                problems.append(f"page {k}: font {font.get('/BaseFont')} not embedded")
+    first = reader.pages[0].extract_text()
+    assert "Gauss" in first and "rpr3" in first
+    assert not problems, "\n".join(sorted(set(problems))[:20])
+
+
+# Leg triples the explorer is checked on: (design, legs, kind), legs as the
+# exact strings typed. Generic triples of every named design; exactly singular
+# ones (rational legs on the singular curve of the paper's design, found with
+# rpr3.singular.curve.singular_polynomial, and the singular design's own);
+# near-singular ones (a leg moved by 1e-6 off those); cusp-near ones (legs
+# within 1e-6 of points of `rpr3 cusps --sa 15 --geometry six-mode`); and the
+# non-separating design's legs, where two postures share one orientation.
+EXPLORER_CASES = [
+    ("paper", ("2", "7/2", "5/2"), "generic"),
+    ("paper", ("7/2", "6", "15/2"), "generic"),
+    ("paper", ("4", "5", "6"), "generic"),
+    ("paper", ("3.3", "4.71", "2.05"), "generic"),
+    ("gsr", ("14.98", "15.38", "12"), "generic"),
+    ("gsr", ("13", "15", "14"), "generic"),
+    ("six-mode", ("15", "16", "17"), "generic"),
+    ("six-mode", ("12", "20", "25"), "generic"),
+    ("six-mode", ("10", "14.5", "18"), "generic"),
+    ("singular", ("5", "7", "6"), "generic"),
+    ("non-separating", ("3", "5", "5.5"), "generic"),
+    ("non-separating", ("4", "5", "6"), "generic"),
+    ("general", ("5/2", "3", "7/2"), "generic"),
+    ("general", ("3", "3", "3"), "generic"),
+    ("paper", ("5", "4", "3"), "exactly singular"),
+    ("paper", ("1.76", "1.4", "4.8"), "exactly singular"),
+    ("paper", ("0.9", "2.1", "4.1"), "exactly singular"),
+    ("paper", ("1.25", "3.25", "5.25"), "exactly singular"),
+    ("paper", ("2.5", "2.5", "2.5"), "exactly singular"),
+    ("paper", ("0.55", "3.05", "4.55"), "exactly singular"),
+    ("paper", ("3", "6", "5"), "exactly singular"),
+    ("paper", ("7/2", "11/2", "25/2"), "exactly singular"),
+    ("paper", ("2.46", "5.34", "3.74"), "exactly singular"),
+    ("paper", ("0.95", "9.05", "11.05"), "exactly singular"),
+    ("singular", ("4", "7", "6"), "exactly singular"),
+    ("paper", ("5", "4", "3.000001"), "near-singular"),
+    ("paper", ("5", "4", "2.999999"), "near-singular"),
+    ("paper", ("0.9", "2.1", "4.100001"), "near-singular"),
+    ("paper", ("1.25", "3.250001", "5.25"), "near-singular"),
+    ("paper", ("2.5", "2.5", "2.500001"), "near-singular"),
+    ("paper", ("3", "6", "4.999999"), "near-singular"),
+    ("singular", ("4", "7", "6.000001"), "near-singular"),
+    ("singular", ("4", "7", "5.999999"), "near-singular"),
+    ("six-mode", ("15", "0.921755", "4.014566"), "cusp-near"),
+    ("six-mode", ("15", "0.972877", "4.024711"), "cusp-near"),
+    ("six-mode", ("15", "14.002962", "6.195133"), "cusp-near"),
+    ("six-mode", ("15", "14.003172", "6.488048"), "cusp-near"),
+    ("six-mode", ("15", "15.914661", "29.348405"), "cusp-near"),
+    ("six-mode", ("15", "15.934213", "27.771634"), "cusp-near"),
+    ("six-mode", ("15", "18.021333", "26.39551"), "cusp-near"),
+    ("six-mode", ("15", "25.080348", "22.507972"), "cusp-near"),
+    ("six-mode", ("15", "30.368847", "26.409292"), "cusp-near"),
+    ("six-mode", ("15", "31.402506", "15.931728"), "cusp-near"),
+    ("non-separating", ("3", "5", "5"), "one orientation, two postures"),
+]
+#: What the explorer promises for every angle (degrees) and joint.
+EXPLORER_TOLERANCE = 1e-9
+COMPARISON = ROOT / "_build" / "explorer-comparison.json"
+
+
+def _angle_gap(a: float, b: float) -> float:
+    d = abs(a - b) % 360.0
+    return min(d, 360.0 - d)
+
+
+def _posture_gap(p: dict, q) -> float:
+    angles = max(_angle_gap(p[k], getattr(q, k)) for k in ("alpha", "theta_a", "theta_b", "theta_c"))
+    joints = max(abs(complex(*z) - w) for z, w in zip(p["platform"], q.platform))
+    return max(angles, joints)
+
+
+def _explorer_page(browser, server, width=WIDE):
+    page_path = "book/explorer.html"
+    if not (HTML / page_path).is_file():
+        pytest.fail(f"{page_path} missing: run `make book` first")
+    context = browser.new_context(viewport={"width": width, "height": 900})
+    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
+    page = context.new_page()
+    page.set_default_timeout(TIMEOUT_MS)
+    errors: list[str] = []
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    page.goto(f"{server}/{page_path}", wait_until="load")
+    page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
+    return context, page, errors
+
+
+def test_explorer_matches_rpr3(server, browser):
+    """window.rpr3Explorer.solve agrees with rpr3.certify.postures.solve on every case.
+
+    Counts, multiplicities and singular flags exactly; angles and platform
+    joints to EXPLORER_TOLERANCE. The worst difference and the number of
+    mismatches are written to _build/explorer-comparison.json.
+    """
+    from rpr3.certify.postures import solve
+    from rpr3.display.explorer import EXPLORER_DESIGNS
+
+    assert len(EXPLORER_CASES) >= 40
+    assert {d for d, _, _ in EXPLORER_CASES} == set(EXPLORER_DESIGNS)
+    context, page, errors = _explorer_page(browser, server)
+    problems, worst, rows = [], 0.0, []
+    try:
+        for design, legs, kind in EXPLORER_CASES:
+            got = page.evaluate("([d, legs]) => window.rpr3Explorer.solve(d, legs)", [design, list(legs)])
+            want = solve(list(legs), EXPLORER_DESIGNS[design][1])
+            tag = f"{design} {legs} ({kind})"
+            # The page decides in exact arithmetic, or, where the orientation does not
+            # separate two real postures, takes the table rpr3 wrote for the design's legs.
+            in_table = [list(legs)] == [e["legs"] for e in page.evaluate(
+                "(d) => window.RPR3_DESIGNS.designs[d].table", design)]
+            if got["source"] != ("table" if in_table else "exact"):
+                problems.append(f"{tag}: answer from {got['source']}")
+            if kind.startswith("one orientation") and got["source"] != "table":
+                problems.append(f"{tag}: two postures share one orientation, yet the page decided in the closed form")
+            if got["count"] != len(want.postures):
+                problems.append(f"{tag}: {got['count']} postures, rpr3 {len(want.postures)}")
+                rows.append({"design": design, "legs": legs, "kind": kind, "count_mismatch": True})
+                continue
+            if got["singular"] != want.singular:
+                problems.append(f"{tag}: singular {got['singular']}, rpr3 {want.singular}")
+            if got["source"] == "exact" and got["complex_solutions"] != len(want.variety):
+                problems.append(f"{tag}: {got['complex_solutions']} complex solutions, rpr3 {len(want.variety)}")
+            left = list(got["postures"])
+            gap = 0.0
+            for q in want.postures:
+                best = min(left, key=lambda p: _posture_gap(p, q))
+                left.remove(best)
+                g = _posture_gap(best, q)
+                gap = max(gap, g)
+                if best["multiplicity"] != q.multiplicity or best["singular"] != q.singular:
+                    problems.append(f"{tag}: multiplicity {best['multiplicity']}, rpr3 {q.multiplicity}")
+            if gap > EXPLORER_TOLERANCE:
+                problems.append(f"{tag}: postures differ by {gap:.3g}")
+            if got["source"] == "exact" and not got["accuracy"] <= 1e-11:
+                problems.append(f"{tag}: claimed accuracy {got['accuracy']}")
+            worst = max(worst, gap)
+            rows.append({"design": design, "legs": legs, "kind": kind, "count": got["count"],
+                         "worst_difference": gap, "near": got["near"], "source": got["source"]})
+    finally:
+        context.close()
+    COMPARISON.parent.mkdir(parents=True, exist_ok=True)
+    COMPARISON.write_text(json.dumps({"triples": len(EXPLORER_CASES), "worst_difference": worst,
+                                      "count_mismatches": sum(r.get("count_mismatch", False) for r in rows),
+                                      "cases": rows}, indent=1), encoding="utf-8")
+    problems += [f"JavaScript error: {e}" for e in errors]
+    assert not problems, "\n".join(problems)
+
+
+_TYPE_LEG = """
+([id, text]) => {
+  const box = document.getElementById(id);
+  box.value = text;
+  box.dispatchEvent(new Event('input'));
+  return new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(() => res({
+    invalid: box.getAttribute('aria-invalid'),
+    message: document.getElementById('rpr3-message').hidden ? '' : document.getElementById('rpr3-message').textContent,
+    legs: window.rpr3Explorer.state.legs,
+    count: window.rpr3Explorer.state.result.count,
+    summary: document.getElementById('rpr3-summary').textContent,
+  }))));
 }
 """
 
 
-def test_explorer_matches_rpr3(server, browser):
-    """The explorer page, driven through its sliders, agrees with rpr3.solve."""
-    page_path = "book/explorer.html"
-    if not (HTML / page_path).is_file():
-        pytest.fail(f"{page_path} missing: run `make book` first")
-    import rpr3
-    from rpr3.display.explorer import EXPLORER_DESIGNS
-
-    context = browser.new_context(viewport={"width": WIDE, "height": 900})
-    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
-    page = context.new_page()
-    page.set_default_timeout(TIMEOUT_MS)
-    problems = []
+def test_explorer_inputs_are_validated(server, browser):
+    """Typed legs are read exactly or refused with a visible message, never replaced."""
+    context, page, errors = _explorer_page(browser, server)
     try:
-        page.goto(f"{server}/{page_path}", wait_until="load")
-        page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
-        for design, legs in EXPLORER_CASES:
-            state = page.evaluate(_SET_EXPLORER, [design, list(legs)])
-            assert state["design"] == design and state["legs"] == list(legs)
-            solution = rpr3.solve([str(s) for s in legs], EXPLORER_DESIGNS[design][1])
-            want = [complex(r) for r in solution.roots if abs(abs(complex(r)) - 1) < 1e-7]
-            got = [complex(*t) for t in state["circleRoots"]]
-            # pair each of rpr3's roots with the page's nearest one
-            got = [min(got, key=lambda z, w=w: abs(z - w)) for w in want] if len(got) == len(want) else got
-            if state["count"] != len(solution.postures):
-                problems.append(f"{design} {legs}: {state['count']} postures, rpr3 {len(solution.postures)}")
-            if len(got) != len(want) or any(abs(a - b) > 1e-9 for a, b in zip(got, want)):
-                problems.append(f"{design} {legs}: circle roots {got} != rpr3 {want}")
-            alphas = sorted(p.alpha for p in solution.postures)
-            if len(alphas) == len(state["alphas"]) and any(
-                    abs(a - b) > 1e-7 for a, b in zip(sorted(state["alphas"]), alphas)):
-                problems.append(f"{design} {legs}: alpha {state['alphas']} != rpr3 {alphas}")
-            if (design, legs) == EXPLORER_CASES[-3]:
-                _shot(page, page_path.replace(".html", "-six-modes.html"), WIDE)
+        page.select_option("#rpr3-design", "paper")
+        start = page.evaluate("() => window.rpr3Explorer.state.legs")
+        for text, reason in [("", "empty"), ("abc", "not a rational"), ("-3", "must be positive"),
+                             ("0", "must be positive"), ("1/0", "zero denominator"), ("1e99", "exponent")]:
+            out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", text])
+            assert out["invalid"] == "true", (text, out)
+            assert reason in out["message"], (text, out)
+            assert out["legs"] == start, (text, out)
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "5"])
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-b-text", "4"])
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-c-text", "3"])
+        assert out["message"] == "" and out["legs"] == ["5", "4", "3"], out
+        assert out["count"] == 1 and "multiplicity 4" in out["summary"], out
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "1e9"])
+        assert out["legs"][0] == "1000000000" and out["count"] == 0, out
+        assert float(page.get_attribute("#rpr3-leg-a", "max")) >= 1e9
+        with pytest.raises(Exception, match="must be positive"):
+            page.evaluate("() => window.rpr3Explorer.solve('paper', ['-1', '2', '3'])")
+        with pytest.raises(Exception, match="unknown design"):
+            page.evaluate("() => window.rpr3Explorer.solve('nope', ['1', '2', '3'])")
+        names = page.evaluate("() => Array.from(document.querySelectorAll('#rpr3-design option'), o => o.value)")
+        from rpr3.core.designs import DESIGNS
+        from rpr3.core.geometry import GEOMETRIES
+
+        assert sorted(names) == sorted([*GEOMETRIES, *DESIGNS])
     finally:
         context.close()
-    assert not problems, "\n".join(problems)
+    assert not errors, errors
+
+
+def _luminance(rgb: str) -> float:
+    parts = [float(v) for v in re.findall(r"[\d.]+", rgb)[:3]]
+
+    def channel(c: float) -> float:
+        c /= 255
+        return c / 12.92 if c <= 0.03928 else ((c + 0.055) / 1.055) ** 2.4
+
+    r, g, b = (channel(c) for c in parts)
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+def _contrast(a: str, b: str) -> float:
+    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
+_EXPLORER_COLOURS = """
+() => {
+  const svg = document.querySelector('#rpr3-circle svg');
+  const bg = getComputedStyle(document.body).backgroundColor;
+  const colour = (sel, prop) => { const e = document.querySelector(sel); return e ? getComputedStyle(e)[prop] : null; };
+  return {
+    background: bg,
+    circle: colour('#rpr3-circle .rpr3-unit-circle', 'stroke'),
+    root: colour('#rpr3-circle .rpr3-root-real', 'fill'),
+    joint: colour('#rpr3-postures .rpr3-base-joint', 'fill'),
+    leg: colour('#rpr3-postures .rpr3-leg', 'stroke'),
+  };
+}
+"""
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_explorer_drawings_contrast(server, browser, theme):
+    """The unit circle, the roots, the legs and the base joints stand out in both themes (contrast >= 3)."""
+    context, page, _ = _explorer_page(browser, server)
+    try:
+        page.evaluate("(t) => document.documentElement.setAttribute('data-theme', t)", theme)
+        colours = page.evaluate(_EXPLORER_COLOURS)
+    finally:
+        context.close()
+    bg = colours.pop("background")
+    low = {k: round(_contrast(v, bg), 2) for k, v in colours.items() if v and _contrast(v, bg) < 3}
+    assert all(colours.values()), colours
+    assert not low, f"{theme} theme, contrast against {bg}: {low}"
