@@ -10,6 +10,7 @@ import sympy
 from rpr3._version import __version__
 from rpr3.cli import build_parser, main
 from rpr3.core.ideal import VARIABLE_NAMES
+from rpr3.core.numbers import MAX_DIGITS
 
 
 def assert_usage_error(code, out, err):
@@ -91,7 +92,7 @@ BAD_GEOMETRIES = [
     '{"base": {"A": "0", "B": "6", "C": "8*I"}}',
     '{"base": {"A": "0", "B": "6", "C": "8*I"}, "platform": {"a": "0", "b": "0", "c": "4*I"}}',
     '{"base": {"A": "0", "B": "os.system(1)", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
-    '{"base": {"A": "0", "B": "' + "7" * 10000 + '", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
+    '{"base": {"A": "0", "B": "' + "7" * (MAX_DIGITS + 1) + '", "C": "8*I"}, "platform": {"a": "0", "b": "3", "c": "4*I"}}',
 ]
 
 
@@ -174,7 +175,7 @@ def test_prog_name_follows_the_invocation():
 def test_help_lists_every_subcommand_in_plain_text(capsys):
     code, out, _ = run(capsys, "--help")
     assert code == 0 and "``" not in out and ":mod:" not in out
-    for command in ("solve", "basis", "count", "map"):
+    for command in ("solve", "basis", "count", "map", "batch"):
         assert command in out
         sub_code, sub_out, _ = run(capsys, command, "--help")
         assert sub_code == 0 and sub_out.startswith("usage: ") and f" {command} " in sub_out and "``" not in sub_out
@@ -243,3 +244,23 @@ def test_basis_does_not_solve(capsys, monkeypatch):
     monkeypatch.setattr(postures, "solve", lambda *a, **k: pytest.fail("basis ran the posture solve"))
     code, out, _ = run(capsys, "basis", "--legs", "2", "7/2", "5/2", "--json")
     assert code == 0 and json.loads(out)["status"] == "finite"
+
+
+def test_count_does_not_load_sympy():
+    """count takes the certified FLINT route of solve: sympy only where the closed form cannot decide."""
+    assert "'sympy'" not in _modules_loaded_by("count", "--legs", "2", "7/2", "5/2", "--json")
+
+
+def test_a_missing_optional_library_names_its_extra(capsys, monkeypatch):
+    """A command that imports a missing optional library (dask: the sweep extra) says how to install it, in one line."""
+    import rpr3.cli
+
+    def needs_dask(args):
+        import dask.distributed  # noqa: F401
+
+    for name in ("dask", "dask.distributed", "distributed"):
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(rpr3.cli._COMMANDS, "solve", needs_dask)
+    code = main(["solve", "--legs", "2", "3", "4"])
+    err = capsys.readouterr().err
+    assert code == 1 and err.count("\n") == 1 and "pip install 'rpr3-gauss[sweep]'" in err, err

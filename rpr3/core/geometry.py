@@ -10,8 +10,12 @@ from base joint ``K`` to ``O_k`` with length ``s_k``.
 from __future__ import annotations
 
 import json
+import math
+import os
+import stat
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from decimal import Decimal
 from fractions import Fraction
 from typing import Any
 
@@ -25,14 +29,17 @@ __all__ = [
     "GEOMETRIES",
     "geometry_from_dict",
     "load_geometry",
+    "read_regular_file",
     "parse_legs",
     "read_json",
+    "length_spread",
 ]
 
 _BASE_KEYS = ("A", "B", "C")
 _PLATFORM_KEYS = ("a", "b", "c")
-#: Refuse geometry files larger than this before parsing them.
-MAX_GEOMETRY_FILE_BYTES = 4096
+#: Refuse geometry files larger than this before parsing them: room for six joints of
+#: :data:`~rpr3.core.numbers.MAX_DIGITS` characters each, as strings with two parts.
+MAX_GEOMETRY_FILE_BYTES = 12 * MAX_DIGITS + 4096
 
 
 @dataclass(frozen=True, init=False)
@@ -188,14 +195,41 @@ def geometry_from_dict(data: object) -> Geometry:
     return Geometry(**values)
 
 
-def load_geometry(path: str) -> Geometry:
-    """Read a geometry JSON file (see :func:`geometry_from_dict`)."""
+def read_regular_file(path: str, limit: int, what: str) -> bytes:
+    """At most ``limit + 1`` bytes of the regular file ``path``; a FIFO, device or folder is refused.
+
+    The file is opened without blocking (a FIFO with no writer would wait
+    forever) and checked to be a regular file before anything is read.
+
+    Examples
+    --------
+    >>> read_regular_file("/dev/null", 10, "geometry file")
+    Traceback (most recent call last):
+        ...
+    rpr3.errors.InputError: geometry file '/dev/null' is not a regular file (a character device)
+    """
     try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_GEOMETRY_FILE_BYTES + 1)
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except OSError as err:
-        raise InputError(f"cannot read geometry file {path!r}: {err.strerror or err}") from None
-    return geometry_from_json(raw, repr(path))
+        raise InputError(f"cannot read {what} {path!r}: {err.strerror or err}") from None
+    try:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            kinds = [(stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                     (stat.S_ISDIR, "a folder"), (stat.S_ISSOCK, "a socket")]
+            kind = next((name for test, name in kinds if test(mode)), "a special file")
+            raise InputError(f"{what} {path!r} is not a regular file ({kind})")
+        with os.fdopen(fd, "rb", closefd=False) as fh:
+            return fh.read(limit + 1)
+    except OSError as err:
+        raise InputError(f"cannot read {what} {path!r}: {err.strerror or err}") from None
+    finally:
+        os.close(fd)
+
+
+def load_geometry(path: str) -> Geometry:
+    """Read a geometry JSON file (see :func:`geometry_from_dict`); a FIFO or device is refused."""
+    return geometry_from_json(read_regular_file(path, MAX_GEOMETRY_FILE_BYTES, "geometry file"), repr(path))
 
 
 def geometry_from_json(raw: bytes | str, source: str = "geometry") -> Geometry:
@@ -248,8 +282,31 @@ def _no_constant(name: str) -> object:
 
 def _bounded_int(text: str) -> int:
     if len(text) > MAX_DIGITS:
-        raise InputError(f"number too long ({len(text)} digits)")
-    return int(text)
+        raise InputError(f"number too long ({len(text)} digits, at most {MAX_DIGITS})")
+    return int(Decimal(text))  # exact, past Python's 4300-digit cap on int(str)
+
+
+def length_spread(legs: Sequence[Fraction], geometry: Geometry) -> float:
+    """Decimal orders of magnitude from the shortest to the longest length of a question.
+
+    The lengths are the legs and the sides of the base and platform
+    triangles; a scaled design has the same spread.  The certified solve
+    isolates roots whose distances shrink with it (its cost grows about as
+    its fourth power), so the command line bounds it.
+
+    Examples
+    --------
+    >>> round(length_spread((Fraction(2), Fraction(7, 2), Fraction(5, 2)), PAPER_GEOMETRY), 3)
+    0.699
+    """
+    squares = [s * s for s in legs]
+    for p, q, r in (geometry.base, geometry.platform):
+        squares += [(q - p).abs2(), (r - p).abs2(), (r - q).abs2()]
+    squares = [x for x in squares if x > 0]
+    top, bottom = max(squares), min(squares)
+    log10 = math.log10  # of Python ints of any size
+    ratio = log10(top.numerator) - log10(top.denominator) - log10(bottom.numerator) + log10(bottom.denominator)
+    return ratio / 2
 
 
 def parse_legs(values: Sequence[object]) -> tuple[Fraction, Fraction, Fraction]:

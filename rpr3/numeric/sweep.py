@@ -81,6 +81,7 @@ from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError, Rpr3Error
 from .dataset import Dataset, arrow_table
 from .family import JOINTS, Family
+from .limits import LEG_RANGE
 
 __all__ = [
     "FEATURES",
@@ -165,6 +166,17 @@ def available_features() -> tuple[str, ...]:
     return tuple(out)
 
 
+
+
+def _kernel_leg(value: Fraction, option: str) -> Fraction:
+    """``value``, refused outside the batch kernel's range (its doubles' fourth powers)."""
+    low, high = LEG_RANGE
+    if not low <= value <= high:
+        shown = f"{float(value):g}" if value < 1e300 else "more than 1e300"
+        raise InputError(f"{option} must lie within {low:g} .. {high:g} (the batch kernel's doubles), got {shown}")
+    return value
+
+
 @dataclass(frozen=True)
 class LegGrid:
     """A fixed ``s_a`` and the ``n x n`` grid of exact legs ``s_b, s_c`` over two ranges, ends included.
@@ -182,12 +194,12 @@ class LegGrid:
     n: int
 
     def __init__(self, sa: object, sb_range: Sequence[object], sc_range: Sequence[object], n: int) -> None:
-        object.__setattr__(self, "sa", positive_rational(sa, "--sa"))
+        object.__setattr__(self, "sa", _kernel_leg(positive_rational(sa, "--sa"), "--sa"))
         for name, given in (("sb_range", sb_range), ("sc_range", sc_range)):
             option = "--" + name.replace("_", "-")
             if len(given) != 2:
                 raise InputError(f"{option} needs two values LO HI")
-            lo, hi = (positive_rational(v, option) for v in given)
+            lo, hi = (_kernel_leg(positive_rational(v, option), option) for v in given)
             if not lo < hi:
                 raise InputError(f"{option} must be increasing, got {lo} {hi}")
             object.__setattr__(self, name, (lo, hi))
