@@ -55,14 +55,28 @@ def assert_matches_exact(batch, row: int, solution) -> None:
     assert np.all(np.isnan(batch.alpha[row, n:]))
 
 
-@settings(max_examples=25, deadline=None)
-@given(geometry_and_legs())
-def test_agrees_with_the_exact_solver(case) -> None:
-    geometry, legs = case
-    batch = solve_batch([floats(legs)], geometry)
-    if batch.flagged[0]:   # within ~1e-13 of a singular configuration: nothing to compare
-        return
-    assert_matches_exact(batch, 0, solve(legs, geometry))
+#: At most this share of random poses' legs may be flagged by the kernel: about 1 in 600 is
+#: (measured over 600 examples of geometry_and_legs); 3 or more of 25 then has a chance of about 1e-5.
+FLAGGED_SHARE = 0.1
+
+
+def test_agrees_with_the_exact_solver() -> None:
+    """Unflagged rows match the exact solver; flagged ones are re-solved by it, so only their share is checked."""
+    seen = {"examples": 0, "flagged": 0}
+
+    @settings(max_examples=25, deadline=None)
+    @given(geometry_and_legs())
+    def agrees(case) -> None:
+        geometry, legs = case
+        batch = solve_batch([floats(legs)], geometry)
+        seen["examples"] += 1
+        if batch.flagged[0]:   # within ~1e-13 of a singular configuration: its postures are solve's own
+            seen["flagged"] += 1
+            return
+        assert_matches_exact(batch, 0, solve(legs, geometry))
+
+    agrees()
+    assert seen["flagged"] <= FLAGGED_SHARE * seen["examples"], seen
 
 
 def test_paper_examples_and_six_modes() -> None:

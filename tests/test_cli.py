@@ -1,4 +1,5 @@
 import json
+import math
 import os
 import subprocess
 import sys
@@ -47,8 +48,11 @@ def test_solve_json_contract(capsys):
     assert data["eliminant"]["variable"] == "cisbar_alpha"
     assert data["eliminant"]["coefficients"] == ["1", "-131/100", "12409/14400", "-131/100", "1"]
     assert data["self_inversive"] is True
-    assert data["certified"] is True
     assert len(data["roots"]) == 4 and all(len(r["value"]) == 2 and r["on_unit_circle"] for r in data["roots"])
+    # each posture's alpha is -arg of a root cisbar_alpha of the printed eliminant, to the printed accuracy
+    arguments = [-math.degrees(math.atan2(r["value"][1], r["value"][0])) for r in data["roots"]]
+    for p in data["postures"]:
+        assert min(abs((p["alpha"] - a + 180) % 360 - 180) for a in arguments) < 1e-9
     assert len(data["postures"]) == 4
     for p in data["postures"]:
         assert {"theta_a", "theta_b", "theta_c", "alpha", "platform", "multiplicity", "enclosure_radius"} <= set(p)

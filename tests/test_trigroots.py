@@ -64,17 +64,37 @@ def known_roots(draw: st.DrawFn) -> tuple[list[float], list[tuple[float, float]]
     return roots, pairs
 
 
-@settings(max_examples=60, deadline=None)
-@given(known_roots())
-def test_isolated_roots_are_the_known_ones(case) -> None:
-    roots, pairs = case
-    c = coefficients(roots, pairs)
+#: At most this share of the examples may be flagged: roots 1e-3 apart or more are isolated on the
+#: grid; none of 600 examples of known_roots was flagged, so 7 or more of 60 is a broken isolation.
+FLAGGED_SHARE = 0.1
+
+
+def test_isolated_roots_are_the_known_ones() -> None:
+    """Every known root is found once, unless the polynomial is flagged (rarely: the share is checked)."""
+    seen = {"examples": 0, "flagged": 0}
     points, tabs = grid_tables(GRID)
-    polished, _, flagged = _isolate(c, 1e-13, tabs, points, True)
-    counted, count_brackets, count_flagged = _isolate(c, 1e-13, tabs, points, False)
-    assert flagged == count_flagged and len(polished) == len(counted)
-    if flagged:
-        return
+
+    @settings(max_examples=60, deadline=None)
+    @given(known_roots())
+    def found_once(case) -> None:
+        roots, pairs = case
+        c = coefficients(roots, pairs)
+        polished, _, flagged = _isolate(c, 1e-13, tabs, points, True)
+        counted, count_brackets, count_flagged = _isolate(c, 1e-13, tabs, points, False)
+        assert flagged == count_flagged and len(polished) == len(counted)
+        seen["examples"] += 1
+        if flagged:
+            seen["flagged"] += 1
+            return
+        assert_found(c, roots, polished, counted, count_brackets, points)
+
+    found_once()
+    assert seen["flagged"] <= FLAGGED_SHARE * seen["examples"], seen
+
+
+def assert_found(c: np.ndarray, roots: list[float], polished: np.ndarray, counted: np.ndarray,
+                 count_brackets: np.ndarray, points: np.ndarray) -> None:
+    """The polished roots are the known ones, and each unpolished estimate sits in a bracket holding one."""
     assert len(polished) == len(roots)
     found = np.sort(polished % (2 * math.pi))
     for r in roots:  # each known root is found, to the accuracy the fitted coefficients allow
