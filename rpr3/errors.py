@@ -7,8 +7,13 @@ so a caller can catch them all in one place::
     ├── InputError            a value from outside is not a valid datum (also a ValueError)
     ├── MissingDependency     an optional library a feature needs is not installed (also an ImportError)
     ├── CertificationError    a proof could not be completed within the precision cap
-    │   └── NumericalFailure  (the name the numeric triangular solve has always raised)
+    │   └── NumericalFailure  the numeric triangular solve could not extend a partial solution
+    ├── InvariantError        an exact identity the mathematics guarantees did not hold: a bug to report
     └── NotInShapePosition    internal signal: the closed-form basis does not apply
+
+Python's own protocols keep Python's exceptions: ``AttributeError`` for a
+missing attribute or an immutable value, ``ZeroDivisionError`` for a division
+by zero in Q(i), ``IndexError`` past the end of a sequence.
 
 Examples
 --------
@@ -25,6 +30,7 @@ __all__ = [
     "MissingDependency",
     "CertificationError",
     "NumericalFailure",
+    "InvariantError",
     "NotInShapePosition",
     "require",
 ]
@@ -70,6 +76,10 @@ class CertificationError(Rpr3Error, ArithmeticError):
 
 class NumericalFailure(CertificationError):
     """The numeric root step could not extend a partial solution."""
+
+
+class InvariantError(Rpr3Error, ArithmeticError):
+    """An exact identity that holds by construction failed (never rounded away: reported as a bug)."""
 
 
 class NotInShapePosition(Rpr3Error):

@@ -4,6 +4,7 @@ from pathlib import Path
 import pytest
 
 from rpr3 import PAPER_EXAMPLES, solve
+from rpr3.errors import InputError
 from rpr3.paper.figures import (
     PAPER_FIGURES,
     PAPER_S,
@@ -35,7 +36,7 @@ def test_write_figures_writes_every_figure_by_default(tmp_path):
 
 
 def test_write_figures_rejects_unknown_names(tmp_path):
-    with pytest.raises(KeyError, match="not a paper figure"):
+    with pytest.raises(InputError, match="not a paper figure"):
         write_figures(tmp_path, ["fig9.svg"])
 
 
@@ -87,5 +88,5 @@ def test_postures_follow_the_paper_order(example):
 
 
 def test_unknown_example():
-    with pytest.raises(KeyError, match="unknown example"):
+    with pytest.raises(InputError, match="unknown example"):
         example_solution("example3")

@@ -24,6 +24,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from rpr3.errors import InputError
+
 from .pair import GaussPair
 
 __all__ = ["cayley"]
@@ -33,7 +35,7 @@ def cayley(coeffs: Sequence[GaussPair], tau: Any, n: int | None = None) -> Gauss
     """``sum_k coeffs[k] (tau - i)**k (tau + i)**(n - k)``, ``n`` the formal degree (default ``len(coeffs) - 1``)."""
     n = len(coeffs) - 1 if n is None else n
     if n < len(coeffs) - 1:
-        raise ValueError(f"the formal degree {n} is below the degree {len(coeffs) - 1}")
+        raise InputError(f"the formal degree {n} is below the degree {len(coeffs) - 1}")
     minus, plus = GaussPair(tau, -1), GaussPair(tau, 1)
     # powers of (tau - i) and (tau + i), built once
     pm, pp = [GaussPair(1)], [GaussPair(1)]

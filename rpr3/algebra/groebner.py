@@ -32,7 +32,7 @@ from sympy import QQ_I, Poly, groebner
 from ..core.convert import qi_to_mpc
 from ..core.ideal import VARIABLES, PositionIdeal
 from ..core.numbers import qi_from_sympy
-from ..errors import NotInShapePosition, NumericalFailure
+from ..errors import InputError, NotInShapePosition, NumericalFailure
 from .shape import shape_basis
 
 __all__ = [
@@ -88,7 +88,7 @@ def reduced_basis(ideal: PositionIdeal, method: str = "fast") -> sympy.GroebnerB
 def _basis_and_route(ideal: PositionIdeal, method: str) -> tuple[sympy.GroebnerBasis, str, str | None]:
     """The basis, the route that computed it, and why the fast route was left (if it was)."""
     if method not in METHODS:
-        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+        raise InputError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     reason = None
     if method == "fast":
         try:
@@ -109,7 +109,7 @@ def elimination_basis(basis: Sequence[Poly] | sympy.GroebnerBasis, level: int) -
     [{cisbar_alpha}]
     """
     if not 0 <= level <= len(VARIABLES):
-        raise ValueError(f"level must be between 0 and {len(VARIABLES)}")
+        raise InputError(f"level must be between 0 and {len(VARIABLES)}")
     polys = basis.polys if isinstance(basis, sympy.GroebnerBasis) else list(basis)
     return [p for p in polys if all(m[:level] == (0,) * level for m in p.monoms())]
 
@@ -229,7 +229,7 @@ class Elimination:
         for s in self.steps:
             if s.level == level:
                 return s
-        raise KeyError(level)
+        raise InputError(level)
 
 
 def eliminate(ideal: PositionIdeal, method: str = "fast") -> Elimination:

@@ -17,6 +17,8 @@ import numpy as np
 import sympy
 from sympy import Poly, conjugate, expand
 
+from rpr3.errors import InputError
+
 __all__ = [
     "conjugate_reciprocal",
     "reciprocal",
@@ -31,11 +33,11 @@ __all__ = [
 def _as_poly(f: sympy.Expr | Poly, z: sympy.Symbol | None) -> Poly:
     if isinstance(f, Poly):
         if len(f.gens) != 1:
-            raise ValueError("expected a univariate polynomial")
+            raise InputError("expected a univariate polynomial")
         return f
     p = Poly(f, z) if z is not None else Poly(f)
     if len(p.gens) != 1:
-        raise ValueError(f"expected a univariate polynomial, got generators {p.gens}")
+        raise InputError(f"expected a univariate polynomial, got generators {p.gens}")
     return p
 
 
@@ -84,7 +86,7 @@ def self_inversive_factor(f: sympy.Expr | Poly, z: sympy.Symbol | None = None) -
     """
     p = _as_poly(f, z)
     if p.is_zero:
-        raise ValueError("the zero polynomial has no conjugate reciprocal")
+        raise InputError("the zero polynomial has no conjugate reciprocal")
     star = conjugate_reciprocal(p)
     if star.degree() != p.degree():
         return None

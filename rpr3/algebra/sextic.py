@@ -49,6 +49,7 @@ from flint import fmpq
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry, parse_legs
 from ..core.numbers import QI, qi_to_sympy
+from ..errors import InvariantError
 from .gausspoly import GaussPoly, gaussian_parts
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -339,7 +340,7 @@ def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
     root = qi_to_sympy(t0)
     quotient, remainder = sympy.div(poly, sympy.Poly((t - root) ** 2, t, ua, ub, uc))
     if not remainder.is_zero:  # cannot happen (see congruence_rotation); never round it away
-        raise ArithmeticError("S is not divisible by (t - t0)**2")
+        raise InvariantError("S is not divisible by (t - t0)**2")
     poly = quotient * root
     out = np.zeros((len(LEG_MONOMIALS), poly.degree(t) + 1), dtype=complex)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}

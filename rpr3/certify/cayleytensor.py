@@ -41,6 +41,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 
 from ..algebra.sextic import LEG_MONOMIALS, exact_sextic_parts, sextic_pieces
 from ..core.geometry import Geometry
+from ..errors import InvariantError
 from .roots import cayley_circle_count, cayley_transform
 
 __all__ = ["CayleyTensor", "cayley_tensor", "cayley_sextic", "separated_cayley_sextic", "separated_circle_count"]
@@ -72,7 +73,7 @@ def cayley_tensor(geometry: Geometry) -> CayleyTensor:
 
     Raises
     ------
-    ArithmeticError
+    InvariantError
         If a ``P_m`` is not real (it cannot be: each ``S_m`` is self-inversive).
 
     Examples
@@ -86,7 +87,7 @@ def cayley_tensor(geometry: Geometry) -> CayleyTensor:
     for piece in sextic_pieces(geometry):
         re, im = cayley_transform(piece, _DEGREE, (fmpq(2), fmpq(0)))
         if not im.is_zero():  # never round it away
-            raise ArithmeticError("a piece of the Cayley form is not real")
+            raise InvariantError("a piece of the Cayley form is not real")
         columns.append([re[k] for k in range(_DEGREE + 1)])
     entries = [columns[m][k] for k in range(_DEGREE + 1) for m in range(len(columns))]
     # D does not depend on the legs: take it from any triple.

@@ -24,6 +24,7 @@ import sympy
 from sympy import QQ, QQ_I, I, Poly, Rational
 
 from ..algebra.selfinversive import self_inversive_factor
+from ..errors import InputError, InvariantError
 from .roots import CircleRoot, cayley_argument
 
 __all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
@@ -50,7 +51,7 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``f`` is not self-inversive.
 
     Examples
@@ -61,7 +62,7 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
     """
     u = self_inversive_factor(f)
     if u is None:
-        raise ValueError("the polynomial is not self-inversive")
+        raise InputError("the polynomial is not self-inversive")
     coeffs = list(reversed(f.set_domain(QQ_I).all_coeffs()))
     n = len(coeffs) - 1
     minus, plus = Poly(_TAU - I, _TAU, domain=QQ_I), Poly(_TAU + I, _TAU, domain=QQ_I)
@@ -73,7 +74,7 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
     for c in P.all_coeffs():  # sympy expressions already: nothing to convert
         re, im = c.as_real_imag()
         if im != 0:  # cannot happen for self-inversive f; never round it away
-            raise ArithmeticError("the Cayley transform is not real")
+            raise InvariantError("the Cayley transform is not real")
         real.append(re)
     return Poly(real, _TAU, domain=QQ), n - P.degree()
 

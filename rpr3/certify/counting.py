@@ -51,6 +51,7 @@ from ..algebra.sextic import legs_to_fmpq
 from ..core.convert import fmpq_to_fraction, qi_from_fmpq, qq_i_to_fmpq_pair
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..core.variables import VARIABLE_NAMES
+from ..errors import InputError
 from .cayleytensor import separated_cayley_sextic, separated_circle_count
 from .roots import (
     CircleRoot,
@@ -81,7 +82,7 @@ def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``sigma`` does not permute the generators.
 
     Examples
@@ -104,7 +105,7 @@ def conjugation_symmetry(ideal: PositionIdeal) -> tuple[int, ...]:
         )
         matches = [k for k, h in enumerate(gens) if h == image]
         if not matches:
-            raise ValueError("the conjugation symmetry does not permute the generators")
+            raise InputError("the conjugation symmetry does not permute the generators")
         perm.append(matches[0])
     return tuple(perm)
 

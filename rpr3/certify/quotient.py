@@ -28,6 +28,7 @@ from sympy import QQ, QQ_I, Poly
 from sympy.polys.matrices import DomainMatrix
 
 from ..core.ideal import VARIABLES
+from ..errors import InputError, InvariantError
 from .circle import sturm_count
 
 __all__ = ["standard_monomials", "multiplication_matrices", "point_count", "real_point_count"]
@@ -54,7 +55,7 @@ def standard_monomials(basis: sympy.GroebnerBasis) -> list[tuple[int, ...]]:
     [(0, 0), (0, 1), (1, 0), (1, 1)]
     """
     if not basis.is_zero_dimensional:
-        raise ValueError("the ideal is not zero-dimensional")
+        raise InputError("the ideal is not zero-dimensional")
     leads = [p.LM(order=basis.order).exponents for p in basis.polys]
     n = len(basis.gens)
 
@@ -141,7 +142,7 @@ def real_point_count(basis: sympy.GroebnerBasis) -> int | None:
     2
     """
     if tuple(basis.gens) != VARIABLES:
-        raise ValueError("expected a basis in rpr3.core.ideal.VARIABLES")
+        raise InputError("expected a basis in rpr3.core.ideal.VARIABLES")
     mons, mats = multiplication_matrices(basis)
     dom, size = basis.domain, len(mons)
     points = _trace_rank(mons, mats, dom)
@@ -159,7 +160,7 @@ def real_point_count(basis: sympy.GroebnerBasis) -> int | None:
         for c in coeffs:
             re, im = QQ_I.to_sympy(c).as_real_imag()
             if im != 0:  # impossible for a real form; never round it away
-                raise ArithmeticError("the characteristic polynomial of a real form is not real")
+                raise InvariantError("the characteristic polynomial of a real form is not real")
             real.append(re)
         chi = Poly(real, sympy.Symbol("T"), domain=QQ)
         if chi.sqf_part().degree() == points:

@@ -43,7 +43,7 @@ from flint import acb, acb_poly, arb, arb_poly, ctx, fmpq, fmpq_poly, nmod_poly
 
 from ..algebra.gausspoly import GaussPoly
 from ..core.convert import qi_to_acb
-from ..errors import CertificationError
+from ..errors import CertificationError, InputError, InvariantError
 
 __all__ = [
     "START_PREC",
@@ -156,7 +156,7 @@ def _sqrt_minus_one(p: int) -> int:
         r = pow(a, (p - 1) // 4, p)
         if r * r % p == p - 1:
             return r
-    raise ArithmeticError("no square root of -1 found")
+    raise InvariantError("no square root of -1 found")
 
 
 _P = 9223372036854775337  # the largest prime below 2**63 that is 1 mod 4 (fits a machine word)
@@ -261,7 +261,7 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
 
     Raises
     ------
-    ValueError
+    InputError
         If ``f`` is zero or not self-inversive.
     CertificationError
         If the precision cap :data:`MAX_PREC` is reached first.
@@ -276,7 +276,7 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
     [(1, True), (1, True), (1, True)]
     """
     if f.is_zero():
-        raise ValueError("the zero polynomial has no isolated roots")
+        raise InputError("the zero polynomial has no isolated roots")
     P, m = cayley_real_form(f)
     saved = ctx.prec
     try:
@@ -324,11 +324,11 @@ def cayley_real_form(f: GaussPoly) -> tuple[fmpq_poly, int]:
     """
     u = self_inversive_unit(f)
     if u is None:
-        raise ValueError("the polynomial is not self-inversive")
+        raise InputError("the polynomial is not self-inversive")
     n = f.degree()
     re, im = cayley_transform(f, n, (fmpq(0), fmpq(1)) if u == (fmpq(-1), fmpq(0)) else (1 + u[0], u[1]))
     if not im.is_zero():  # cannot happen for self-inversive f; never round it away
-        raise ArithmeticError("the Cayley transform is not real")
+        raise InvariantError("the Cayley transform is not real")
     return re, n - re.degree()
 
 

@@ -37,7 +37,7 @@ from ..algebra.sextic import exact_sextic_parts, legs_to_fmpq
 from ..algebra.shape import shape_basis_of, split_spurious
 from ..core.convert import qq_i_to_fmpq_pair
 from ..core.geometry import Geometry
-from ..errors import CertificationError, NotInShapePosition
+from ..errors import CertificationError, InputError, NotInShapePosition
 from .roots import are_coprime_mod_p
 
 __all__ = ["ShapeData", "separating_shape", "circle_eliminant", "BARRED_ORDER"]
@@ -106,7 +106,7 @@ def separating_shape(legs: Sequence[Fraction], geometry: Geometry, method: str =
             coords = tuple(basis.coordinates) + (GaussPoly.gen(),)
             return ShapeData("finite", 7, basis.eliminant, coords, "closed form")
     elif method != "sympy":
-        raise ValueError(f"method must be 'fast' or 'sympy', got {method!r}")
+        raise InputError(f"method must be 'fast' or 'sympy', got {method!r}")
     return _buchberger_shape(legs, geometry, reason)
 
 

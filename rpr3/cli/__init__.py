@@ -99,6 +99,8 @@ def _run(argv: Sequence[str] | None) -> int:
         return _fail(str(err), args.subparser.format_usage(), 2)
     except CertificationError as err:
         return _fail(f"not proven: {err}", None, 1)
+    except OutputError:  # reported by _main, which also mutes a dead standard output
+        raise
     except Rpr3Error as err:  # a run that could not finish (a lost cluster, a missing optional library): one line
         return _fail(str(err), None, 1)
     except ModuleNotFoundError as err:

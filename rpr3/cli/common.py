@@ -27,7 +27,7 @@ from typing import Any, TypeVar
 
 from ..core.designs import NAMED, as_geometry
 from ..core.geometry import MAX_GEOMETRY_FILE_BYTES, Geometry, geometry_from_json
-from ..errors import InputError
+from ..errors import InputError, Rpr3Error
 from ..schemas import SCHEMA_VERSION
 
 __all__ = [
@@ -74,7 +74,7 @@ class UsageError(InputError):
         self.parser = parser
 
 
-class OutputError(Exception):
+class OutputError(Rpr3Error):
     """Standard output (or, with ``path`` set, an output file) could not be written (after the work: exit 1)."""
 
     def __init__(self, message: str, path: str | None = None) -> None:

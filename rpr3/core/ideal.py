@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import sympy
 from sympy import QQ_I, Poly, conjugate, expand, symbols
 
+from rpr3.errors import InputError
+
 from .geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from .variables import VARIABLE_NAMES
 
@@ -127,4 +129,4 @@ def leading_variable(poly: sympy.Expr | Poly) -> str:
     for name, e in zip(VARIABLE_NAMES, lead):
         if e:
             return name
-    raise ValueError("a constant has no leading variable")
+    raise InputError("a constant has no leading variable")

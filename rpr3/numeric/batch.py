@@ -225,7 +225,7 @@ def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     (True, True)
     """
     if cells % 2:
-        raise ValueError(f"the grid needs an even number of cells, got {cells}")
+        raise InputError(f"the grid needs an even number of cells, got {cells}")
     points = (np.arange(cells + 1) + _OFFSET) * (2 * math.pi / cells)
     m = np.array([0, 1, 1, 2, 2, 3, 3])
     phase = np.array([0, 0, 1, 0, 1, 0, 1]) * (math.pi / 2)  # sin x = cos(x - pi/2)
@@ -306,7 +306,7 @@ class BatchSolution:
         out |= {"count": self.count, "resolved": self.resolved}
         if postures:
             if self.alpha.shape[0] != len(self.count):
-                raise ValueError("this result holds counts only (count_batch): no posture columns")
+                raise InputError("this result holds counts only (count_batch): no posture columns")
             for k in range(MAX_POSTURES):
                 n = k + 1
                 out |= {f"alpha_{n}": self.alpha[:, k], f"theta_a_{n}": self.theta_a[:, k]}
@@ -376,7 +376,7 @@ def _buffer(out: np.ndarray | None, shape: tuple[int, ...], dtype: type, name: s
     if out is None:
         return np.empty(shape, dtype=dtype)
     if out.shape != shape or out.dtype != np.dtype(dtype) or not out.flags.c_contiguous:
-        raise ValueError(
+        raise InputError(
             f"{name} must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, got {out.dtype} {out.shape}"
         )
     return out

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.geometry import PAPER_GEOMETRY, Geometry  # noqa: F401  (PAPER_GEOMETRY: the doctests use it)
+from ..errors import InputError
 from .batch import CONTINUUM, count_batch_resolved
 from .limits import MAX_SAMPLES
 
@@ -58,12 +59,12 @@ class ModeCounts:
 def _check(sa: float, sb_range: tuple[float, ...], sc_range: tuple[float, ...], n: object) -> None:
     # the ranges as the caller's iterables read them (their length is checked here), ``n`` as given
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 2 <= n <= MAX_SAMPLES:
-        raise ValueError(f"n must be an integer from 2 to {MAX_SAMPLES}, got {n!r}")
+        raise InputError(f"n must be an integer from 2 to {MAX_SAMPLES}, got {n!r}")
     if not (math.isfinite(sa) and sa > 0):
-        raise ValueError(f"sa must be a positive number, got {sa!r}")
+        raise InputError(f"sa must be a positive number, got {sa!r}")
     for name, (lo, hi) in (("sb_range", sb_range), ("sc_range", sc_range)):
         if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
-            raise ValueError(f"{name} must satisfy 0 < low < high, got ({lo!r}, {hi!r})")
+            raise InputError(f"{name} must satisfy 0 < low < high, got ({lo!r}, {hi!r})")
 
 
 def assembly_mode_counts(

@@ -36,6 +36,7 @@ from ..certify.postures import Posture, Solution, solve
 from ..core.decimals import format_degrees
 from ..core.geometry import PAPER_EXAMPLES, PAPER_GEOMETRY
 from ..core.numbers import gaussian_to_complex
+from ..errors import InputError
 from ..plot.circle import power_of_a_point_figure, unit_circle_roots_figure
 from ..plot.postures import postures_figure
 from ..plot.style import save_svg
@@ -79,7 +80,7 @@ def example_solution(example: str) -> Solution:
 
     Raises
     ------
-    KeyError
+    InputError
         For any other name.
 
     Examples
@@ -88,7 +89,7 @@ def example_solution(example: str) -> Solution:
     4
     """
     if example not in PAPER_EXAMPLES:
-        raise KeyError(f"unknown example {example!r}; known: {', '.join(PAPER_EXAMPLES)}")
+        raise InputError(f"unknown example {example!r}; known: {', '.join(PAPER_EXAMPLES)}")
     return solve(PAPER_EXAMPLES[example], PAPER_GEOMETRY)
 
 
@@ -210,7 +211,7 @@ def write_figures(directory: str | pathlib.Path, names: Sequence[str] | None = N
 
     Raises
     ------
-    KeyError
+    InputError
         For a name that is not in :data:`PAPER_FIGURES`.
 
     Examples
@@ -222,6 +223,6 @@ def write_figures(directory: str | pathlib.Path, names: Sequence[str] | None = N
     names = list(PAPER_FIGURES) if names is None else list(names)
     unknown = [n for n in names if n not in PAPER_FIGURES]
     if unknown:
-        raise KeyError(f"not a paper figure: {', '.join(unknown)}; known: {', '.join(PAPER_FIGURES)}")
+        raise InputError(f"not a paper figure: {', '.join(unknown)}; known: {', '.join(PAPER_FIGURES)}")
     directory = pathlib.Path(directory)
     return [save_svg(PAPER_FIGURES[n](), directory / n) for n in names]

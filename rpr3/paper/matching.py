@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from ..core.angles import angle_gap
+from ..errors import InputError
 from .errata_rules import classify_complex
 from .transcription import parse_printed_complex
 
@@ -99,7 +100,7 @@ def match_printed(
 
     Raises
     ------
-    ValueError
+    InputError
         If there are more printed points than candidates.
 
     Examples
@@ -110,7 +111,7 @@ def match_printed(
     [1]
     """
     if len(printed) > len(candidates):
-        raise ValueError(f"{len(printed)} printed points but only {len(candidates)} recomputed ones")
+        raise InputError(f"{len(printed)} printed points but only {len(candidates)} recomputed ones")
     score = point_score if score is None else score
     pairs = sorted(
         ((score(p, c), i, j) for i, p in enumerate(printed) for j, c in enumerate(candidates)),

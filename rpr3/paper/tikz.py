@@ -19,6 +19,7 @@ from ..core.convert import rational_to_fraction
 from ..core.decimals import DEGREE_DIGITS
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian, gaussian_to_complex
+from ..errors import InputError
 from .examples import LEGS
 from .matching import posture_distance
 
@@ -101,7 +102,7 @@ def polar(text: str) -> tuple[str, str, str | None]:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``text`` is not a TikZ polar point.
 
     Examples
@@ -111,7 +112,7 @@ def polar(text: str) -> tuple[str, str, str | None]:
     """
     m = re.match(r"^\((-?[\d.]+):([\d.]+)\)(?:\s+shifted\s+(\(-?[\d.]+,-?[\d.]+\)))?$", text.strip())
     if not m:
-        raise ValueError(f"not a TikZ polar point: {text!r}")
+        raise InputError(f"not a TikZ polar point: {text!r}")
     return m.group(1), m.group(2), m.group(3)
 
 

@@ -301,7 +301,7 @@ def split_printed_complex(text: str) -> tuple[str, str]:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``text`` is not a complex number in the paper's form ``a``,
         ``a+bi``, ``a-i``.
 
@@ -314,7 +314,7 @@ def split_printed_complex(text: str) -> tuple[str, str]:
     """
     m = _PRINTED_COMPLEX.match(text.replace(" ", ""))
     if not m or not (m.group("re") or m.group("sign")):
-        raise ValueError(f"not a complex number as printed: {text!r}")
+        raise InputError(f"not a complex number as printed: {text!r}")
     real = m.group("re") or "0"
     imag = "0" if not m.group("sign") else m.group("sign") + (m.group("im") or "1")
     return real, imag
@@ -330,7 +330,7 @@ def parse_printed_complex(text: str) -> complex:
     >>> parse_printed_complex("-0.298-0.954")
     Traceback (most recent call last):
     ...
-    ValueError: not a complex number as printed: '-0.298-0.954'
+    rpr3.errors.InputError: not a complex number as printed: '-0.298-0.954'
     """
     real, imag = split_printed_complex(text)
     return complex(float(real), float(imag))
@@ -420,7 +420,7 @@ def compare_basis(printed: Mapping[str, str], elimination: Elimination) -> list[
 
     Raises
     ------
-    ValueError
+    InputError
         If the printed and the recomputed basis do not have the same leading variables.
 
     Examples
@@ -438,7 +438,7 @@ def compare_basis(printed: Mapping[str, str], elimination: Elimination) -> list[
         parsed[leading_variable(p)] = (name, p)
     computed = {leading_variable(g): g for g in elimination.basis.polys}
     if sorted(parsed) != sorted(computed):
-        raise ValueError(f"printed leading variables {sorted(parsed)} differ from the recomputed ones")
+        raise InputError(f"printed leading variables {sorted(parsed)} differ from the recomputed ones")
     points = elimination.variety_mp
     out = []
     for var in (v for v in VARIABLE_NAMES if v in computed):

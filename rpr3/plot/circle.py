@@ -21,6 +21,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from ..algebra.inversion import invert_unit
+from ..errors import InputError
 from .labels import point_label
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
@@ -87,7 +88,7 @@ def power_of_a_point_figure(z: float = 0.5) -> Figure:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``z`` is zero, not finite or not real.
 
     Examples
@@ -98,9 +99,9 @@ def power_of_a_point_figure(z: float = 0.5) -> Figure:
     """
     zc = complex(z)
     if zc.imag != 0 or not math.isfinite(zc.real):
-        raise ValueError(f"z must be a finite real number (the figure shows the real axis), got {z!r}")
+        raise InputError(f"z must be a finite real number (the figure shows the real axis), got {z!r}")
     if zc == 0:
-        raise ValueError("z must be non-zero: the centre C of the circle has no inverse")
+        raise InputError("z must be non-zero: the centre C of the circle has no inverse")
     z_inv = complex(invert_unit(zc))
     points = {"C": 0j, "Z": zc, "Z'": z_inv, "X": -1 + 0j, "Y": 1 + 0j}
 
@@ -159,7 +160,7 @@ def unit_circle_roots_figure(root_sets: Mapping[str, Sequence[complex]]) -> Figu
 
     Raises
     ------
-    ValueError
+    InputError
         If there are more sets than marker styles or a root is not finite.
 
     Examples
@@ -169,7 +170,7 @@ def unit_circle_roots_figure(root_sets: Mapping[str, Sequence[complex]]) -> Figu
     [('Example 1', 4)]
     """
     if len(root_sets) > len(ROOT_STYLES):
-        raise ValueError(f"at most {len(ROOT_STYLES)} root sets can be told apart, got {len(root_sets)}")
+        raise InputError(f"at most {len(ROOT_STYLES)} root sets can be told apart, got {len(root_sets)}")
     sets = {str(k): np.asarray(as_points(v, f"roots of {k!r}"), dtype=complex) for k, v in root_sets.items()}
     every = np.concatenate([np.zeros(1, complex), *sets.values()])
 

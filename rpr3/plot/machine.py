@@ -25,6 +25,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle
 
+from rpr3.errors import InputError
+
 from .postures import POSTURE_SCALE_IN, posture_axes
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
@@ -88,7 +90,7 @@ def manipulator_figure(
 
     Raises
     ------
-    ValueError
+    InputError
         On wrong numbers of points, non-finite points, a leg of length zero or
         an unknown ``layout``.
 
@@ -103,7 +105,7 @@ def manipulator_figure(
     60.75
     """
     if layout not in ("wide", "tall"):
-        raise ValueError(f"layout must be 'wide' or 'tall', got {layout!r}")
+        raise InputError(f"layout must be 'wide' or 'tall', got {layout!r}")
     base_pts = as_points(base, "base", 3)
     plat = as_points(platform, "platform", 3)
     joint_pts = as_points(joints, "joints", 3)

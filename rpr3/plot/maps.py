@@ -27,7 +27,7 @@ def assembly_mode_map(
 
     Raises
     ------
-    ValueError
+    InputError
         As :func:`rpr3.numeric.modemap.assembly_mode_counts` does.  Samples with
         infinitely many postures are drawn in their own colour.
 

@@ -12,6 +12,8 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
+from rpr3.errors import InputError
+
 from .style import paper_styled
 
 __all__ = ["MAX_REAL_POSTURES", "COUNT_COLORS", "CONTINUUM_COLOR", "CONTINUUM", "assembly_mode_map_figure"]
@@ -45,20 +47,20 @@ CONTINUUM = -1
 def _validated_counts(counts: np.ndarray) -> np.ndarray:
     arr = np.asarray(counts)
     if arr.ndim != 2 or min(arr.shape) < 2:
-        raise ValueError(f"counts must be a 2-D array with at least 2 samples per axis, got shape {arr.shape}")
+        raise InputError(f"counts must be a 2-D array with at least 2 samples per axis, got shape {arr.shape}")
     if arr.dtype.kind not in "iuf":
-        raise ValueError(f"counts must be integers (numbers of real postures), got dtype {arr.dtype}")
+        raise InputError(f"counts must be integers (numbers of real postures), got dtype {arr.dtype}")
     if arr.dtype.kind == "f":
         bad = ~np.isfinite(arr) | (arr != np.round(arr))
         if bad.any():
             idx = tuple(int(i) for i in np.argwhere(bad)[0])
-            raise ValueError(f"counts must be integers (numbers of real postures), got {arr[idx]} at index {idx}")
+            raise InputError(f"counts must be integers (numbers of real postures), got {arr[idx]} at index {idx}")
     if (arr < CONTINUUM).any():
         idx = tuple(int(i) for i in np.argwhere(arr < CONTINUUM)[0])
-        raise ValueError(f"counts must be 0 to 6, or -1 for a continuum, got {arr[idx]} at index {idx}")
+        raise InputError(f"counts must be 0 to 6, or -1 for a continuum, got {arr[idx]} at index {idx}")
     if (arr > MAX_REAL_POSTURES).any():
         idx = tuple(int(i) for i in np.argwhere(arr > MAX_REAL_POSTURES)[0])
-        raise ValueError(f"a 3-RPR has at most {MAX_REAL_POSTURES} real postures, got {arr[idx]} at index {idx}")
+        raise InputError(f"a 3-RPR has at most {MAX_REAL_POSTURES} real postures, got {arr[idx]} at index {idx}")
     return arr.astype(int)
 
 
@@ -66,9 +68,9 @@ def _validated_range(rng: tuple[float, float], name: str) -> tuple[float, float]
     try:
         lo, hi = (float(v) for v in rng)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair of numbers (first, last), got {rng!r}") from None
+        raise InputError(f"{name} must be a pair of numbers (first, last), got {rng!r}") from None
     if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ValueError(f"{name} must be finite with first < last, got {rng!r}")
+        raise InputError(f"{name} must be finite with first < last, got {rng!r}")
     return lo, hi
 
 
@@ -116,7 +118,7 @@ def assembly_mode_map_figure(
 
     Raises
     ------
-    ValueError
+    InputError
         If ``counts`` is not 2-D, holds non-integers, counts below -1 or
         above 6, a range is not increasing, or ``figsize`` is not positive.
 
@@ -130,13 +132,13 @@ def assembly_mode_map_figure(
     b0, b1 = _validated_range(sb_range, "sb_range")
     c0, c1 = _validated_range(sc_range, "sc_range")
     if not math.isfinite(float(sa)):
-        raise ValueError(f"sa must be a finite number, got {sa!r}")
+        raise InputError(f"sa must be a finite number, got {sa!r}")
     # Samples are pixel centres: widen the extent by half a step on each side.
     hb = (b1 - b0) / (data.shape[1] - 1) / 2
     hc = (c1 - c0) / (data.shape[0] - 1) / 2
 
     if not all(math.isfinite(v) and v > 0 for v in figsize) or len(figsize) != 2:
-        raise ValueError(f"figsize must be two positive numbers, got {figsize!r}")
+        raise InputError(f"figsize must be two positive numbers, got {figsize!r}")
     fig = Figure(figsize=figsize, layout="constrained")
     ax = fig.add_subplot()
     # A continuum (count -1, infinitely many postures) gets its own colour and

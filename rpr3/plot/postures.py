@@ -25,6 +25,8 @@ from matplotlib.patches import Circle, PathPatch, Polygon
 from matplotlib.path import Path
 from matplotlib.transforms import Affine2D
 
+from rpr3.errors import InputError
+
 from .labels import LabelPlacer, anchor, text_size, widest_gap_direction
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
@@ -221,7 +223,7 @@ def posture_axes(
 
     Raises
     ------
-    ValueError
+    InputError
         On wrong numbers of points, non-finite points, a leg of length zero or
         a non-positive ``grid_step``.
 
@@ -254,12 +256,12 @@ def posture_axes(
     base_pts = as_points(base, "base", 3)
     joint_pts = as_points(joints, "joints", 3)
     if not (math.isfinite(grid_step) and grid_step > 0):
-        raise ValueError(f"grid_step must be positive, got {grid_step!r}")
+        raise InputError(f"grid_step must be positive, got {grid_step!r}")
     if len(labels) != 3 or len(joint_labels) != 3:
-        raise ValueError("labels and joint_labels must hold 3 texts each")
+        raise InputError("labels and joint_labels must hold 3 texts each")
     for k, (b, j) in enumerate(zip(base_pts, joint_pts)):
         if abs(j - b) == 0:
-            raise ValueError(f"leg {k} has length zero: base joint and platform joint coincide at {b}")
+            raise InputError(f"leg {k} has length zero: base joint and platform joint coincide at {b}")
 
     bounds = _Bounds()
     everything = base_pts + joint_pts
@@ -401,7 +403,7 @@ def postures_figure(
 
     Raises
     ------
-    ValueError
+    InputError
         If there is no posture, the captions do not match the postures, or
         ``ncols`` or ``unit`` is not positive.
 
@@ -414,15 +416,15 @@ def postures_figure(
     (1, '(a) posture 1')
     """
     if len(postures) == 0:
-        raise ValueError("postures_figure needs at least one posture")
+        raise InputError("postures_figure needs at least one posture")
     if captions is not None and len(captions) != len(postures):
-        raise ValueError(f"got {len(captions)} captions for {len(postures)} postures")
+        raise InputError(f"got {len(captions)} captions for {len(postures)} postures")
     if ncols is None:
         ncols = min(2, len(postures))
     if ncols < 1:
-        raise ValueError(f"ncols must be positive, got {ncols}")
+        raise InputError(f"ncols must be positive, got {ncols}")
     if not (math.isfinite(unit) and unit > 0):
-        raise ValueError(f"unit must be positive, got {unit!r}")
+        raise InputError(f"unit must be positive, got {unit!r}")
     base = [complex(b) / unit for b in as_points(base, "base", 3)]
     postures = [[complex(j) / unit for j in as_points(p, "joints", 3)] for p in postures]
     nrows = math.ceil(len(postures) / ncols)

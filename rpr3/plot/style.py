@@ -24,6 +24,8 @@ import matplotlib as mpl
 import matplotlib.style
 from matplotlib.figure import Figure
 
+from rpr3.errors import InputError
+
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
 
@@ -145,7 +147,7 @@ def as_points(values: Sequence[complex], name: str, count: int | None = None) ->
 
     Raises
     ------
-    ValueError
+    InputError
         If a value is not a complex number, is not finite, or the count is wrong.
 
     Examples
@@ -156,9 +158,9 @@ def as_points(values: Sequence[complex], name: str, count: int | None = None) ->
     try:
         pts = [complex(v) for v in values]
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be a sequence of complex numbers: {exc}") from None
+        raise InputError(f"{name} must be a sequence of complex numbers: {exc}") from None
     if count is not None and len(pts) != count:
-        raise ValueError(f"{name} must hold exactly {count} points, got {len(pts)}")
+        raise InputError(f"{name} must hold exactly {count} points, got {len(pts)}")
     if not all(math.isfinite(p.real) and math.isfinite(p.imag) for p in pts):
-        raise ValueError(f"{name} must hold finite points, got {pts}")
+        raise InputError(f"{name} must hold finite points, got {pts}")
     return pts

@@ -65,7 +65,7 @@ from ..core.convert import qi_to_acb
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import QI, positive_rational
-from ..errors import CertificationError
+from ..errors import CertificationError, InputError
 from .trig import Powers, TrigPoly
 
 __all__ = [
@@ -416,7 +416,7 @@ def alpha_roots(f: TrigPoly) -> list[arb]:
     [0.0, 3.141592653589793]
     """
     if any(j for j, _ in f.terms):
-        raise ValueError("alpha_roots needs a polynomial of alpha alone")
+        raise InputError("alpha_roots needs a polynomial of alpha alone")
     out = []
     for sign in (1, -1):
         poly = _univariate(f.chart(1, sign), 1)

@@ -34,6 +34,7 @@ from flint import acb, arb, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx
 from ..algebra.pair import GaussPair
 from ..core.convert import qi_to_fmpq
 from ..core.numbers import QI
+from ..errors import InvariantError
 
 __all__ = ["CHART_CTX", "Coefficient", "TrigPoly", "Powers"]
 
@@ -167,7 +168,7 @@ class TrigPoly:
             coeff = GaussPair(a * sign, b * sign)
             total = total + coeff * tx[j] * tw[k]
         if not total.im.is_zero():  # cannot happen for a real f (is_real)
-            raise ArithmeticError("the chart of a trigonometric polynomial is not real")
+            raise InvariantError("the chart of a trigonometric polynomial is not real")
         return total.re
 
     def __repr__(self) -> str:
