@@ -511,19 +511,13 @@ def test_figures_have_alt_text(page_path, survey):
     assert not survey[page_path]["alt"], f"{page_path}:\n  " + "\n  ".join(survey[page_path]["alt"])
 
 
-def test_intro_math_is_typeset(server, browser):
-    """The intro carries a formula: MathJax must really run on it."""
-    if not (HTML / SCREENSHOT_FIRST).is_file():
+def test_intro_math_is_typeset(survey):
+    """The intro carries a formula: MathJax must really run on it (read from the one load of the survey)."""
+    if SCREENSHOT_FIRST not in survey:
         pytest.fail(f"{SCREENSHOT_FIRST} missing: run `make book` first")
-    context = browser.new_context()
-    context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
-    page = context.new_page()
-    try:
-        page.goto(f"{server}/{SCREENSHOT_FIRST}", wait_until="load")
-        assert page.evaluate(_WAIT_MATHJAX, EVENT_LIMIT_MS) == "ok"
-        assert page.locator(".math mjx-container").count() >= 1
-    finally:
-        context.close()
+    r = survey[SCREENSHOT_FIRST]
+    assert r["mathjax"] == "ok" and r["math"]["count"] >= 1 and not r["math"]["bad"], r["math"]
+    assert r["math"]["typeset"] >= 1
 
 
 _LOADING_TAG = re.compile(
@@ -724,22 +718,28 @@ def _posture_gap(p: dict, q) -> float:
     return max(angles, joints)
 
 
-def _explorer_page(browser, server, width=WIDE):
+@pytest.fixture(scope="module")
+def explorer(server, browser):
+    """``(page, errors)``: the explorer, loaded once for the tests that drive it; each test clears ``errors``
+    and sets the state it reads."""
     page_path = "book/explorer.html"
     if not (HTML / page_path).is_file():
         pytest.fail(f"{page_path} missing: run `make book` first")
-    context = browser.new_context(viewport={"width": width, "height": 900})
+    context = browser.new_context(viewport={"width": WIDE, "height": 900})
     context.route("**/*", lambda r: r.continue_() if _is_local(r.request.url) else r.abort())
     page = context.new_page()
     page.set_default_timeout(TIMEOUT_MS)
     errors: list[str] = []
     page.on("pageerror", lambda exc: errors.append(str(exc)))
-    page.goto(f"{server}/{page_path}", wait_until="load")
-    page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
-    return context, page, errors
+    try:
+        page.goto(f"{server}/{page_path}", wait_until="load")
+        page.wait_for_function("() => window.rpr3Explorer && window.rpr3Explorer.state")
+        yield page, errors
+    finally:
+        context.close()
 
 
-def test_explorer_matches_rpr3(server, browser):
+def test_explorer_matches_rpr3(explorer):
     """window.rpr3Explorer.solve agrees with rpr3.certify.postures.solve on every case.
 
     Counts, multiplicities and singular flags exactly; angles and platform
@@ -751,47 +751,45 @@ def test_explorer_matches_rpr3(server, browser):
 
     assert len(EXPLORER_CASES) >= 40
     assert {d for d, _, _ in EXPLORER_CASES} == set(EXPLORER_DESIGNS)
-    context, page, errors = _explorer_page(browser, server)
+    page, errors = explorer
+    errors.clear()
     problems, worst, rows = [], 0.0, []
-    try:
-        for design, legs, kind in EXPLORER_CASES:
-            got = page.evaluate("([d, legs]) => window.rpr3Explorer.solve(d, legs)", [design, list(legs)])
-            want = solve(list(legs), EXPLORER_DESIGNS[design][1])
-            tag = f"{design} {legs} ({kind})"
-            # The page decides in exact arithmetic, or, where the orientation does not
-            # separate two real postures, takes the table rpr3 wrote for the design's legs.
-            in_table = [list(legs)] == [e["legs"] for e in page.evaluate(
-                "(d) => window.RPR3_DESIGNS.designs[d].table", design)]
-            if got["source"] != ("table" if in_table else "exact"):
-                problems.append(f"{tag}: answer from {got['source']}")
-            if kind.startswith("one orientation") and got["source"] != "table":
-                problems.append(f"{tag}: two postures share one orientation, yet the page decided in the closed form")
-            if got["count"] != len(want.postures):
-                problems.append(f"{tag}: {got['count']} postures, rpr3 {len(want.postures)}")
-                rows.append({"design": design, "legs": legs, "kind": kind, "count_mismatch": True})
-                continue
-            if got["singular"] != want.singular:
-                problems.append(f"{tag}: singular {got['singular']}, rpr3 {want.singular}")
-            if got["source"] == "exact" and got["complex_solutions"] != len(want.variety):
-                problems.append(f"{tag}: {got['complex_solutions']} complex solutions, rpr3 {len(want.variety)}")
-            left = list(got["postures"])
-            gap = 0.0
-            for q in want.postures:
-                best = min(left, key=lambda p: _posture_gap(p, q))
-                left.remove(best)
-                g = _posture_gap(best, q)
-                gap = max(gap, g)
-                if best["multiplicity"] != q.multiplicity or best["singular"] != q.singular:
-                    problems.append(f"{tag}: multiplicity {best['multiplicity']}, rpr3 {q.multiplicity}")
-            if gap > EXPLORER_TOLERANCE:
-                problems.append(f"{tag}: postures differ by {gap:.3g}")
-            if got["source"] == "exact" and not got["accuracy"] <= 1e-11:
-                problems.append(f"{tag}: claimed accuracy {got['accuracy']}")
-            worst = max(worst, gap)
-            rows.append({"design": design, "legs": legs, "kind": kind, "count": got["count"],
-                         "worst_difference": gap, "near": got["near"], "source": got["source"]})
-    finally:
-        context.close()
+    for design, legs, kind in EXPLORER_CASES:
+        got = page.evaluate("([d, legs]) => window.rpr3Explorer.solve(d, legs)", [design, list(legs)])
+        want = solve(list(legs), EXPLORER_DESIGNS[design][1])
+        tag = f"{design} {legs} ({kind})"
+        # The page decides in exact arithmetic, or, where the orientation does not
+        # separate two real postures, takes the table rpr3 wrote for the design's legs.
+        in_table = [list(legs)] == [e["legs"] for e in page.evaluate(
+            "(d) => window.RPR3_DESIGNS.designs[d].table", design)]
+        if got["source"] != ("table" if in_table else "exact"):
+            problems.append(f"{tag}: answer from {got['source']}")
+        if kind.startswith("one orientation") and got["source"] != "table":
+            problems.append(f"{tag}: two postures share one orientation, yet the page decided in the closed form")
+        if got["count"] != len(want.postures):
+            problems.append(f"{tag}: {got['count']} postures, rpr3 {len(want.postures)}")
+            rows.append({"design": design, "legs": legs, "kind": kind, "count_mismatch": True})
+            continue
+        if got["singular"] != want.singular:
+            problems.append(f"{tag}: singular {got['singular']}, rpr3 {want.singular}")
+        if got["source"] == "exact" and got["complex_solutions"] != len(want.variety):
+            problems.append(f"{tag}: {got['complex_solutions']} complex solutions, rpr3 {len(want.variety)}")
+        left = list(got["postures"])
+        gap = 0.0
+        for q in want.postures:
+            best = min(left, key=lambda p: _posture_gap(p, q))
+            left.remove(best)
+            g = _posture_gap(best, q)
+            gap = max(gap, g)
+            if best["multiplicity"] != q.multiplicity or best["singular"] != q.singular:
+                problems.append(f"{tag}: multiplicity {best['multiplicity']}, rpr3 {q.multiplicity}")
+        if gap > EXPLORER_TOLERANCE:
+            problems.append(f"{tag}: postures differ by {gap:.3g}")
+        if got["source"] == "exact" and not got["accuracy"] <= 1e-11:
+            problems.append(f"{tag}: claimed accuracy {got['accuracy']}")
+        worst = max(worst, gap)
+        rows.append({"design": design, "legs": legs, "kind": kind, "count": got["count"],
+                     "worst_difference": gap, "near": got["near"], "source": got["source"]})
     COMPARISON.parent.mkdir(parents=True, exist_ok=True)
     COMPARISON.write_text(json.dumps({"triples": len(EXPLORER_CASES), "worst_difference": worst,
                                       "count_mismatches": sum(r.get("count_mismatch", False) for r in rows),
@@ -816,37 +814,35 @@ _TYPE_LEG = """
 """
 
 
-def test_explorer_inputs_are_validated(server, browser):
+def test_explorer_inputs_are_validated(explorer):
     """Typed legs are read exactly or refused with a visible message, never replaced."""
-    context, page, errors = _explorer_page(browser, server)
-    try:
-        page.select_option("#rpr3-design", "paper")
-        start = page.evaluate("() => window.rpr3Explorer.state.legs")
-        for text, reason in [("", "empty"), ("abc", "not a rational"), ("-3", "must be positive"),
-                             ("0", "must be positive"), ("1/0", "zero denominator"), ("1e99", "exponent")]:
-            out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", text])
-            assert out["invalid"] == "true", (text, out)
-            assert reason in out["message"], (text, out)
-            assert out["legs"] == start, (text, out)
-        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "5"])
-        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-b-text", "4"])
-        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-c-text", "3"])
-        assert out["message"] == "" and out["legs"] == ["5", "4", "3"], out
-        assert out["count"] == 1 and "multiplicity 4" in out["summary"], out
-        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "1e9"])
-        assert out["legs"][0] == "1000000000" and out["count"] == 0, out
-        assert float(page.get_attribute("#rpr3-leg-a", "max")) >= 1e9
-        with pytest.raises(Exception, match="must be positive"):
-            page.evaluate("() => window.rpr3Explorer.solve('paper', ['-1', '2', '3'])")
-        with pytest.raises(Exception, match="unknown design"):
-            page.evaluate("() => window.rpr3Explorer.solve('nope', ['1', '2', '3'])")
-        names = page.evaluate("() => Array.from(document.querySelectorAll('#rpr3-design option'), o => o.value)")
-        from rpr3.core.designs import DESIGNS
-        from rpr3.core.geometry import GEOMETRIES
+    page, errors = explorer
+    errors.clear()
+    page.select_option("#rpr3-design", "paper")
+    start = page.evaluate("() => window.rpr3Explorer.state.legs")
+    for text, reason in [("", "empty"), ("abc", "not a rational"), ("-3", "must be positive"),
+                         ("0", "must be positive"), ("1/0", "zero denominator"), ("1e99", "exponent")]:
+        out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", text])
+        assert out["invalid"] == "true", (text, out)
+        assert reason in out["message"], (text, out)
+        assert out["legs"] == start, (text, out)
+    out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "5"])
+    out = page.evaluate(_TYPE_LEG, ["rpr3-leg-b-text", "4"])
+    out = page.evaluate(_TYPE_LEG, ["rpr3-leg-c-text", "3"])
+    assert out["message"] == "" and out["legs"] == ["5", "4", "3"], out
+    assert out["count"] == 1 and "multiplicity 4" in out["summary"], out
+    out = page.evaluate(_TYPE_LEG, ["rpr3-leg-a-text", "1e9"])
+    assert out["legs"][0] == "1000000000" and out["count"] == 0, out
+    assert float(page.get_attribute("#rpr3-leg-a", "max")) >= 1e9
+    with pytest.raises(Exception, match="must be positive"):
+        page.evaluate("() => window.rpr3Explorer.solve('paper', ['-1', '2', '3'])")
+    with pytest.raises(Exception, match="unknown design"):
+        page.evaluate("() => window.rpr3Explorer.solve('nope', ['1', '2', '3'])")
+    names = page.evaluate("() => Array.from(document.querySelectorAll('#rpr3-design option'), o => o.value)")
+    from rpr3.core.designs import DESIGNS
+    from rpr3.core.geometry import GEOMETRIES
 
-        assert sorted(names) == sorted([*GEOMETRIES, *DESIGNS])
-    finally:
-        context.close()
+    assert sorted(names) == sorted([*GEOMETRIES, *DESIGNS])
     assert not errors, errors
 
 
@@ -883,14 +879,19 @@ _EXPLORER_COLOURS = """
 
 
 @pytest.mark.parametrize("theme", ["light", "dark"])
-def test_explorer_drawings_contrast(server, browser, theme):
+def test_explorer_drawings_contrast(explorer, theme):
     """The unit circle, the roots, the legs and the base joints stand out in both themes (contrast >= 3)."""
-    context, page, _ = _explorer_page(browser, server)
+    page, _ = explorer
+    page.select_option("#rpr3-design", "paper")
+    for box, leg in zip(("a", "b", "c"), ("2", "7/2", "5/2")):   # two real postures: every drawing is there
+        page.evaluate(_TYPE_LEG, [f"rpr3-leg-{box}-text", leg])
+    before = page.evaluate("() => document.documentElement.getAttribute('data-theme')")
     try:
         page.evaluate("(t) => document.documentElement.setAttribute('data-theme', t)", theme)
         colours = page.evaluate(_EXPLORER_COLOURS)
     finally:
-        context.close()
+        page.evaluate("(t) => t === null ? document.documentElement.removeAttribute('data-theme')"
+                      " : document.documentElement.setAttribute('data-theme', t)", before)
     bg = colours.pop("background")
     low = {k: round(_contrast(v, bg), 2) for k, v in colours.items() if v and _contrast(v, bg) < 3}
     assert all(colours.values()), colours

@@ -33,6 +33,7 @@ from hypothesis import strategies as st
 from rpr3.certify.postures import solve
 from rpr3.core.designs import GENERAL_GEOMETRY, SIX_MODE_GEOMETRY
 from rpr3.core.geometry import GSR_GEOMETRY, PAPER_GEOMETRY, Geometry
+from rpr3.core.numbers import MAX_DIGITS
 from rpr3.errors import CertificationError, InputError
 from rpr3.singular.cusps import cusps, shared_orientations, singular_points
 
@@ -162,7 +163,7 @@ def _ev(f, point) -> mpmath.mpf:
     )
 
 
-@pytest.mark.parametrize("name", ["six-mode", "own"])
+@pytest.mark.parametrize("name", ["six-mode", pytest.param("own", marks=pytest.mark.slow)])
 def test_an_eliminant_sees_cusps_and_shared_orientation_points_alike(name):
     """Both kinds are triple roots of the tan-half-angle eliminant: an orientation-based search cannot tell them apart."""
     geometry, sa, *_ = CASES[name]
@@ -213,7 +214,7 @@ def test_collinear_designs_answer_or_refuse_in_one_line():
     assert "\n" not in str(err.value)
 
 
-@pytest.mark.parametrize("bad", [0, -1, "abc", float("nan"), "1e400"])
+@pytest.mark.parametrize("bad", [0, -1, "abc", float("nan"), f"1e{MAX_DIGITS + 1}"])
 def test_bad_first_leg_is_refused(bad):
     with pytest.raises(InputError):
         cusps(bad, geometry=SIX_MODE_GEOMETRY)
