@@ -152,4 +152,4 @@ sphinx:
       - ["py:.*", "(fmpq|fmpz|fmpq_poly|fmpz_poly|acb|arb|acb_poly|fmpz_mpoly|fmpq_mpoly|fmpz_mpoly_ctx|Figure|Axes|BinaryIO|Any|Callable)"]
       # Names in annotations that autodoc leaves unqualified (postponed evaluation);
       # their qualified references elsewhere in the docs do resolve.
-      - ["py:class", "(QI|GaussPoly|ShapeData|CertifiedRoot|rpr3\\.plot\\.style\\._F)"]
+      - ["py:class", "(QI|GaussPoly|ShapeData|CertifiedRoot|rpr3\\.plot\\.style\\._F|rpr3\\.cli\\.common\\._T)"]

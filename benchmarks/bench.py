@@ -160,7 +160,7 @@ def basis_table(singular: Singular, cases: list[str], rounds: int, target: float
     for case in cases:
         legs, geometry = CASES[case]
         parsed = parse_legs(legs)
-        ideal = position_ideal(parsed, geometry)
+        ideal = position_ideal(parsed, geometry=geometry)
         exprs = ideal.exprs()
         vec = routes.flint_setup(ideal)
         shape = shape_basis_of(parsed, geometry)
@@ -222,13 +222,13 @@ def solve_table(rounds: int, target: float) -> list[dict]:
     rows = []
     for case in ("paper example 1", "six-mode GSR", "general geometry"):
         legs, geometry = CASES[case]
-        ideal = position_ideal(legs, geometry)
+        ideal = position_ideal(legs, geometry=geometry)
         exprs = ideal.exprs()
         load = os.getloadavg()[0]
-        timed = [Timed("rpr3.solve", local(lambda legs=legs, geometry=geometry: rpr3.solve(legs, geometry)), target),
+        timed = [Timed("rpr3.solve", local(lambda legs=legs, g=geometry: rpr3.solve(legs, geometry=g)), target),
                  Timed("sympy basis + roots + postures", local(lambda exprs=exprs: sympy_postures(exprs)), target)]
         interleave(timed, rounds)
-        same = len(rpr3.solve(legs, geometry).postures) == len(sympy_postures(exprs))
+        same = len(rpr3.solve(legs, geometry=geometry).postures) == len(sympy_postures(exprs))
         rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}, "same_count": same,
                      "load": [round(load, 2), round(os.getloadavg()[0], 2)]})
     return rows
@@ -248,17 +248,19 @@ def count_table(rounds: int, target: float) -> list[dict]:
     for case in ("paper example 1", "six-mode GSR", "general geometry", "100-digit legs"):
         legs, geometry = CASES[case]
         parsed = parse_legs(legs)
-        exprs = position_ideal(parsed, geometry).exprs()
+        exprs = position_ideal(parsed, geometry=geometry).exprs()
         load = os.getloadavg()[0]
         timed = [
-            Timed("count_real_postures", local(lambda p=parsed, g=geometry: count_real_postures(p, g)), target),
+            Timed("count_real_postures",
+                  local(lambda p=parsed, g=geometry: count_real_postures(p, geometry=g)), target),
             Timed("... with roots and eliminant",
-                  local(lambda p=parsed, g=geometry: count_real_postures(p, g).to_dict()), target),
-            Timed("exact_count", local(lambda p=parsed, g=geometry: exact_count(p, g)), target),
+                  local(lambda p=parsed, g=geometry: count_real_postures(p, geometry=g).to_dict()), target),
+            Timed("exact_count", local(lambda p=parsed, g=geometry: exact_count(p, geometry=g)), target),
             Timed("sympy basis + Sturm", local(lambda e=exprs: sympy_count(e)), target),
         ]
         interleave(timed, rounds)
-        counts = {count_real_postures(parsed, geometry).count, exact_count(parsed, geometry), sympy_count(exprs)}
+        counts = {count_real_postures(parsed, geometry=geometry).count, exact_count(parsed, geometry=geometry),
+                  sympy_count(exprs)}
         rows.append({"case": case, "routes": {e.name: stats(e.samples) for e in timed}, "equal": len(counts) == 1,
                      "load": [round(load, 2), round(os.getloadavg()[0], 2)]})
     return rows

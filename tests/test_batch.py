@@ -59,10 +59,10 @@ def assert_matches_exact(batch, row: int, solution) -> None:
 @given(geometry_and_legs())
 def test_agrees_with_the_exact_solver(case) -> None:
     geometry, legs = case
-    batch = solve_batch([floats(legs)], geometry)
+    batch = solve_batch([floats(legs)], geometry=geometry)
     if batch.flagged[0]:   # within ~1e-13 of a singular configuration: nothing to compare
         return
-    assert_matches_exact(batch, 0, solve(legs, geometry))
+    assert_matches_exact(batch, 0, solve(legs, geometry=geometry))
 
 
 def test_paper_examples_and_six_modes() -> None:
@@ -70,9 +70,9 @@ def test_paper_examples_and_six_modes() -> None:
     batch = solve_batch(legs)
     for row, key in enumerate(("example1", "example2")):
         assert_matches_exact(batch, row, solve(PAPER_EXAMPLES[key]))
-    six = solve_batch([floats(SIX_MODE_LEGS)], SIX_MODE_GEOMETRY)
+    six = solve_batch([floats(SIX_MODE_LEGS)], geometry=SIX_MODE_GEOMETRY)
     assert six.count[0] == MAX_POSTURES and not six.flagged[0]
-    assert_matches_exact(six, 0, solve(SIX_MODE_LEGS, SIX_MODE_GEOMETRY))
+    assert_matches_exact(six, 0, solve(SIX_MODE_LEGS, geometry=SIX_MODE_GEOMETRY))
 
 
 def test_many_triples_of_one_geometry() -> None:
@@ -82,21 +82,21 @@ def test_many_triples_of_one_geometry() -> None:
     pos = rng.uniform(-8, 20, 400) + 1j * rng.uniform(-8, 20, 400)
     w = np.exp(1j * rng.uniform(-math.pi, math.pi, 400))
     legs = np.round(np.abs(pos[:, None] + (plat - plat[0])[None, :] * w[:, None] - base[None, :]), 2)
-    batch = solve_batch(legs, SIX_MODE_GEOMETRY)
+    batch = solve_batch(legs, geometry=SIX_MODE_GEOMETRY)
     assert np.mean(batch.count >= 1) > 0.95        # the legs of a pose, rounded to 0.01
-    assert np.array_equal(count_batch(legs, SIX_MODE_GEOMETRY), batch.count)
+    assert np.array_equal(count_batch(legs, geometry=SIX_MODE_GEOMETRY), batch.count)
     assert np.nanmax(batch.residual) <= 1e-10
     for row in range(0, 400, 40):
-        exact = count_real_postures([str(s) for s in legs[row]], SIX_MODE_GEOMETRY)
+        exact = count_real_postures([str(s) for s in legs[row]], geometry=SIX_MODE_GEOMETRY)
         assert batch.count[row] == exact.count
 
 
 def test_double_root_and_shared_orientation_are_resolved_exactly() -> None:
-    singular = solve_batch([floats(SINGULAR_LEGS)], SINGULAR_GEOMETRY)
-    assert singular.resolved[0] and singular.count[0] == 3 == count_real_postures(SINGULAR_LEGS, SINGULAR_GEOMETRY).count
-    shared = solve_batch([floats(NON_SEPARATING_LEGS)], NON_SEPARATING_GEOMETRY)
+    singular = solve_batch([floats(SINGULAR_LEGS)], geometry=SINGULAR_GEOMETRY)
+    assert singular.resolved[0] and singular.count[0] == 3 == count_real_postures(SINGULAR_LEGS, geometry=SINGULAR_GEOMETRY).count
+    shared = solve_batch([floats(NON_SEPARATING_LEGS)], geometry=NON_SEPARATING_GEOMETRY)
     assert shared.resolved[0]                          # two postures share alpha: t does not separate
-    assert shared.count[0] == 4 == count_real_postures(NON_SEPARATING_LEGS, NON_SEPARATING_GEOMETRY).count and np.sum(np.abs(shared.alpha[0, :4]) < 1e-6) == 2
+    assert shared.count[0] == 4 == count_real_postures(NON_SEPARATING_LEGS, geometry=NON_SEPARATING_GEOMETRY).count and np.sum(np.abs(shared.alpha[0, :4]) < 1e-6) == 2
 
 
 def test_threads_do_not_change_the_answer() -> None:
@@ -117,7 +117,7 @@ def test_invalid_legs_are_refused(legs) -> None:
 
 def exact_counts(legs: np.ndarray, geometry) -> np.ndarray:
     """The independent count: the exact solver on each row's legs, read by ``repr``."""
-    counts = [exact_count([float(s) for s in row], geometry) for row in legs]
+    counts = [exact_count([float(s) for s in row], geometry=geometry) for row in legs]
     return np.array([CONTINUUM if c is None else c for c in counts])
 
 
@@ -134,7 +134,7 @@ def boundary_rows(low: tuple, high: tuple, geometry, gap: float = 1e-14) -> np.n
     a, b = np.array(low, float), np.array(high, float)
 
     def count(u: float) -> int | None:
-        return exact_count(list(a + u * (b - a)), geometry)
+        return exact_count(list(a + u * (b - a)), geometry=geometry)
 
     lo, hi = 0.0, 1.0
     c_lo = count(lo)
@@ -158,14 +158,14 @@ def test_counts_are_exact_at_and_near_a_boundary(geometry, low, high) -> None:
     near = boundary_rows(low, high, geometry)
     scale = np.array(high, float)
     legs = np.concatenate([near, scale * rng.uniform(0.4, 1.6, size=(150, 3))])
-    count, resolved = count_batch_resolved(legs, geometry)
+    count, resolved = count_batch_resolved(legs, geometry=geometry)
     exact = exact_counts(legs, geometry)
     assert np.array_equal(count, exact)                       # row by row
     assert set(exact[:2]) == {min(exact[:2]), max(exact[:2])} and exact[0] != exact[1]
     assert not np.any((count % 2 == 1) & (exact % 2 == 0))    # never odd unless exactly odd
     assert resolved[:len(near)].any()                          # the boundary region is re-solved
-    assert np.array_equal(solve_batch(legs, geometry).count, exact)
-    kernel, flagged = count_batch_resolved(legs, geometry, exact=False)
+    assert np.array_equal(solve_batch(legs, geometry=geometry).count, exact)
+    kernel, flagged = count_batch_resolved(legs, exact=False, geometry=geometry)
     assert np.array_equal(kernel[~flagged], exact[~flagged])   # the kernel alone, where it certifies
     offsets = np.abs(np.concatenate([[0.0, 0.0], STEPS, STEPS]))
     assert not flagged[:len(near)][offsets >= 1e-9].any()     # certified down to 1e-9 from the boundary
@@ -178,21 +178,21 @@ def test_kernel_counts_next_to_a_boundary_are_exact_unless_flagged(case, factors
     geometry, legs = case
     low = np.array(floats(legs))
     high = low * np.array(factors)
-    assume(exact_count(list(low), geometry) != exact_count(list(high), geometry))
+    assume(exact_count(list(low), geometry=geometry) != exact_count(list(high), geometry=geometry))
     near = boundary_rows(tuple(low), tuple(high), geometry)
-    kernel, flagged = count_batch_resolved(near, geometry, exact=False)
+    kernel, flagged = count_batch_resolved(near, exact=False, geometry=geometry)
     exact = exact_counts(near, geometry)
     assert np.array_equal(kernel[~flagged], exact[~flagged])
-    assert np.array_equal(count_batch(near, geometry), exact)
+    assert np.array_equal(count_batch(near, geometry=geometry), exact)
 
 
 def test_continuum_is_reported_not_counted() -> None:
     legs = [floats(TRANSLATION_LEGS), [5.0, 6.0, 5.0]]
-    sol = solve_batch(legs, TRANSLATION_GEOMETRY)
-    assert exact_count(TRANSLATION_LEGS, TRANSLATION_GEOMETRY) is None
-    assert sol.count.tolist() == [CONTINUUM, exact_count([5, 6, 5], TRANSLATION_GEOMETRY)]
+    sol = solve_batch(legs, geometry=TRANSLATION_GEOMETRY)
+    assert exact_count(TRANSLATION_LEGS, geometry=TRANSLATION_GEOMETRY) is None
+    assert sol.count.tolist() == [CONTINUUM, exact_count([5, 6, 5], geometry=TRANSLATION_GEOMETRY)]
     assert sol.continuum.tolist() == [True, False] and sol.resolved[0]
-    assert np.array_equal(count_batch(legs, TRANSLATION_GEOMETRY), sol.count)
+    assert np.array_equal(count_batch(legs, geometry=TRANSLATION_GEOMETRY), sol.count)
 
 
 #: Directly congruent designs: the platform is the base translated, or turned by -90 degrees and translated.
@@ -208,16 +208,16 @@ def test_congruent_designs_are_counted_by_the_kernel(geometry) -> None:
     """
     rng = np.random.default_rng(5)
     legs = np.vstack([rng.uniform(1, 12, (3000, 3)), [[5, 5, 5], [5, 5, 5.0000000000001], [7, 7, 7]]])
-    kernel, flagged = count_batch_resolved(legs, geometry, exact=False)
+    kernel, flagged = count_batch_resolved(legs, exact=False, geometry=geometry)
     assert flagged.sum() <= 10 and flagged[-3] and flagged[-1]
-    exact = count_batch(legs, geometry)
+    exact = count_batch(legs, geometry=geometry)
     rows = np.concatenate([np.flatnonzero(flagged), rng.choice(len(legs) - 3, 40, replace=False)])
     for i in rows:
-        e = exact_count([float(x) for x in legs[i]], geometry)
+        e = exact_count([float(x) for x in legs[i]], geometry=geometry)
         assert exact[i] == (CONTINUUM if e is None else e)
     assert np.array_equal(kernel[~flagged], exact[~flagged])
     assert exact[-3:].tolist() == [CONTINUUM, 4, CONTINUUM]
-    assert np.array_equal(solve_batch(legs, geometry).count, exact)
+    assert np.array_equal(solve_batch(legs, geometry=geometry).count, exact)
 
 
 def test_out_buffers_are_reused_and_checked() -> None:
@@ -332,7 +332,7 @@ def test_every_row_holds_count_postures_and_resolved_rows_the_certified_ones() -
     pairs = [(legs[i], legs[i + 1]) for i in range(0, 80, 2) if counts[i] != counts[i + 1]]
     near = np.concatenate([boundary_rows(tuple(a), tuple(b), SIX_MODE_GEOMETRY) for a, b in pairs])
     legs[-len(near):] = near
-    sol = solve_batch(legs, SIX_MODE_GEOMETRY)
+    sol = solve_batch(legs, geometry=SIX_MODE_GEOMETRY)
     held = np.maximum(sol.count, 0)
     for column in (sol.alpha, sol.theta_a, sol.theta_b, sol.theta_c, sol.residual, sol.platform[:, :, 2]):
         assert np.array_equal((~np.isnan(column)).sum(axis=1), held)
@@ -340,7 +340,7 @@ def test_every_row_holds_count_postures_and_resolved_rows_the_certified_ones() -
     assert len(resolved) >= 50
     assert np.array_equal(sol.count[resolved], exact_counts(legs[resolved], SIX_MODE_GEOMETRY))
     for i in resolved[:: max(1, len(resolved) // 40)]:
-        exact = sorted(solve([float(x) for x in legs[i]], SIX_MODE_GEOMETRY).postures, key=lambda p: p.alpha)
+        exact = sorted(solve([float(x) for x in legs[i]], geometry=SIX_MODE_GEOMETRY).postures, key=lambda p: p.alpha)
         assert sol.alpha[i, : len(exact)].tolist() == [p.alpha for p in exact]
         assert sol.platform[i, : len(exact), 1].tolist() == [p.platform[1] for p in exact]
     assert np.nanmax(sol.residual) <= 1e-10

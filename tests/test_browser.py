@@ -756,7 +756,7 @@ def test_explorer_matches_rpr3(server, browser):
     try:
         for design, legs, kind in EXPLORER_CASES:
             got = page.evaluate("([d, legs]) => window.rpr3Explorer.solve(d, legs)", [design, list(legs)])
-            want = solve(list(legs), EXPLORER_DESIGNS[design][1])
+            want = solve(list(legs), geometry=EXPLORER_DESIGNS[design][1])
             tag = f"{design} {legs} ({kind})"
             # The page decides in exact arithmetic, or, where the orientation does not
             # separate two real postures, takes the table rpr3 wrote for the design's legs.

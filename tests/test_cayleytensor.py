@@ -61,7 +61,7 @@ def test_hard_designs(case) -> None:
     geometry = Geometry(*(QI(re, im) for re, im in case.base + case.platform))
     count = separated_circle_count(legs_to_fmpq(case.legs), geometry)
     assert count is None or count == case.count
-    assert exact_count(case.legs, geometry) == case.count
+    assert exact_count(case.legs, geometry=geometry) == case.count
 
 
 def test_the_root_t_1_is_counted() -> None:
@@ -96,4 +96,4 @@ def test_near_singular_rows(geometry, legs) -> None:
 def test_congruent_designs_hand_over(geometry) -> None:
     """``S`` and ``D`` share the double root ``t0`` on the circle whatever the legs (``t0 = 1``, then turned)."""
     assert separated_circle_count(_fmpq_legs((3, 4, 6)), geometry) is None
-    assert exact_count((3, 4, 6), geometry) == reference_count(*_ref_joints(geometry), (3, 4, 6))
+    assert exact_count((3, 4, 6), geometry=geometry) == reference_count(*_ref_joints(geometry), (3, 4, 6))

@@ -45,7 +45,7 @@ def test_counts_are_exact_for_legs_as_given(tmp_path, capsys):
     meta, header, written = read_csv(out)
     assert header == ["s_a", "s_b", "s_c", "count", "resolved"]
     assert [tuple(r[:3]) for r in written] == rows                          # the legs as given
-    assert [int(r[3]) for r in written] == [exact_count(list(r), SIX_MODE_GEOMETRY) for r in rows]
+    assert [int(r[3]) for r in written] == [exact_count(list(r), geometry=SIX_MODE_GEOMETRY) for r in rows]
     assert [r[4] for r in written][1] == "true" and written[4][4] == "true"   # no double holds 1/3, 15.0...01
     assert meta["geometry"] == SIX_MODE_GEOMETRY.to_dict() and meta["command"] == "batch"
     assert meta["command_line"][:3] == ["batch", "--in", str(legs)]
@@ -104,7 +104,7 @@ def test_map_table_is_the_grid_of_counts(tmp_path, capsys):
     assert main(["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "3/2", "8", "--n", "7", "--out", str(out),
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
-    modes = assembly_mode_counts(PAPER_GEOMETRY, 2.0, (1.0, 8.0), (1.5, 8.0), 7)
+    modes = assembly_mode_counts(2.0, (1.0, 8.0), (1.5, 8.0), 7, geometry=PAPER_GEOMETRY)
     table = pq.read_table(out)
     assert table.column_names == ["s_a", "s_b", "s_c", "count", "resolved"] and table.num_rows == 49
     sb, sc = np.meshgrid(np.linspace(1, 8, 7), np.linspace(1.5, 8, 7))
@@ -113,7 +113,7 @@ def test_map_table_is_the_grid_of_counts(tmp_path, capsys):
     np.testing.assert_array_equal(table["count"].to_numpy(), modes.counts.ravel())
     for i in range(0, 49, 6):   # against the exact count of the double counted, independently
         s = [2.0, table["s_b"][i].as_py(), table["s_c"][i].as_py()]
-        assert table["count"][i].as_py() == exact_count(s, PAPER_GEOMETRY)
+        assert table["count"][i].as_py() == exact_count(s, geometry=PAPER_GEOMETRY)
     meta = json.loads(table.schema.metadata[b"rpr3"])
     assert (meta["sa"], meta["sb_range"], meta["sc_range"], meta["n"]) == ("2", ["1", "8"], ["3/2", "8"], 7)
     assert summary["format"] == "parquet" and sum(summary["counts"].values()) + summary["continuum"] == 49
@@ -125,7 +125,7 @@ def test_map_table_is_the_grid_of_counts(tmp_path, capsys):
 
 
 def test_to_arrow_and_to_pandas_hold_the_columns_and_the_geometry():
-    sol = solve_batch([[2, 3.5, 2.5], [5, 5, 5]], SIX_MODE_GEOMETRY)
+    sol = solve_batch([[2, 3.5, 2.5], [5, 5, 5]], geometry=SIX_MODE_GEOMETRY)
     table, frame = sol.to_arrow(), sol.to_pandas()
     assert table.column_names == list(frame.columns) == list(sol.columns())
     assert table["count"].to_pylist() == frame["count"].tolist() == sol.count.tolist()

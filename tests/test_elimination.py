@@ -57,7 +57,7 @@ def test_triangular_solve_records_every_step(paper_eliminations):
 
 
 def test_six_complex_solutions_of_a_general_geometry():
-    ideal = position_ideal([4, Rational(9, 2), Rational(11, 2)], GENERAL)
+    ideal = position_ideal([4, Rational(9, 2), Rational(11, 2)], geometry=GENERAL)
     e = eliminate(ideal)
     assert e.status == "finite" and e.eliminant.degree() == 6 and len(e.variety) == 6
     for point in e.variety:
@@ -69,7 +69,7 @@ def test_six_complex_solutions_of_a_general_geometry():
 def test_extension_when_the_last_variable_does_not_separate():
     # At cis_alpha = 1 the three leg circles are coaxal: two postures share the orientation.
     g = Geometry(0, 6, -4 + 3 * I, 0, 2, 3 * I)
-    ideal = position_ideal([3, 5, 5], g)
+    ideal = position_ideal([3, 5, 5], geometry=g)
     e = eliminate(ideal)
     assert e.eliminant.degree() == 5 and len(e.variety) == 6
     at_one = [p for p in e.variety if abs(p[-1] - 1) < 1e-12]
@@ -82,7 +82,7 @@ def test_extension_when_the_last_variable_does_not_separate():
 
 def test_positive_dimensional_ideal_is_reported():
     g = Geometry(0, 6, 8 * I, 0, 6, 8 * I)  # congruent base and platform, equal legs: a circle of poses
-    e = eliminate(position_ideal([5, 5, 5], g))
+    e = eliminate(position_ideal([5, 5, 5], geometry=g))
     assert e.status == "positive-dimensional" and e.eliminant is None and e.variety == []
 
 

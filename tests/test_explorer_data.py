@@ -44,7 +44,7 @@ def test_ranges_hold_the_starting_legs():
 def test_table_holds_exactly_the_legs_the_closed_form_cannot_separate():
     for name, entry in explorer_data()["designs"].items():
         _, geometry, legs = EXPLORER_DESIGNS[name]
-        solution = solve(legs, geometry)
+        solution = solve(legs, geometry=geometry)
         if solution.shape.method == "closed form":
             assert entry["table"] == [], name
             continue

@@ -38,13 +38,13 @@ CASES = {
 
 
 def sympy_basis(geometry, legs) -> sympy.GroebnerBasis:
-    return groebner(position_ideal(legs, geometry).exprs(), *VARIABLES, order="lex", domain=QQ_I)
+    return groebner(position_ideal(legs, geometry=geometry).exprs(), *VARIABLES, order="lex", domain=QQ_I)
 
 
 @pytest.mark.parametrize("name", CASES)
 def test_fast_basis_is_sympys(name: str) -> None:
     geometry, legs = CASES[name]
-    fast = shape_basis(position_ideal(legs, geometry)).groebner()
+    fast = shape_basis(position_ideal(legs, geometry=geometry)).groebner()
     ref = sympy_basis(geometry, legs)
     assert fast == ref
     assert fast.exprs == ref.exprs and fast.polys == ref.polys
@@ -55,7 +55,7 @@ def test_fast_basis_is_sympys(name: str) -> None:
 @given(geometry_and_legs())
 def test_reduced_basis_agrees_on_random_geometries(case) -> None:
     geometry, legs = case
-    assert reduced_basis(position_ideal(legs, geometry)) == sympy_basis(geometry, legs)
+    assert reduced_basis(position_ideal(legs, geometry=geometry)) == sympy_basis(geometry, legs)
 
 
 def test_paper_case_splits_off_the_spurious_quadratic() -> None:
@@ -64,13 +64,13 @@ def test_paper_case_splits_off_the_spurious_quadratic() -> None:
 
 
 def test_a_double_root_stays_on_the_fast_route() -> None:
-    e = eliminate(position_ideal(SINGULAR_LEGS, SINGULAR_GEOMETRY))
+    e = eliminate(position_ideal(SINGULAR_LEGS, geometry=SINGULAR_GEOMETRY))
     assert e.method == "fast" and e.fallback_reason is None
     assert sympy.sqf_part(e.eliminant).degree() == e.eliminant.degree() - 1
 
 
 def test_non_separating_falls_back_to_sympy() -> None:
-    ideal = position_ideal(NON_SEPARATING_LEGS, NON_SEPARATING_GEOMETRY)
+    ideal = position_ideal(NON_SEPARATING_LEGS, geometry=NON_SEPARATING_GEOMETRY)
     with pytest.raises(NotInShapePosition, match="does not separate"):
         shape_basis(ideal)
     e = eliminate(ideal)
@@ -80,14 +80,14 @@ def test_non_separating_falls_back_to_sympy() -> None:
 
 
 def test_positive_dimensional_falls_back_to_sympy() -> None:
-    e = eliminate(position_ideal(TRANSLATION_LEGS, TRANSLATION_GEOMETRY))
+    e = eliminate(position_ideal(TRANSLATION_LEGS, geometry=TRANSLATION_GEOMETRY))
     assert e.method == "sympy" and e.fallback_reason is not None
     assert e.status == "positive-dimensional" and not e.basis.is_zero_dimensional
 
 
 def test_inconsistent_shape_basis_is_the_unit_ideal() -> None:
     # All roots of S spurious would mean I = <1>; the representation must then be sympy's [1].
-    parts = shape_basis(position_ideal(GENERAL_LEGS, GENERAL_GEOMETRY)).parts
+    parts = shape_basis(position_ideal(GENERAL_LEGS, geometry=GENERAL_GEOMETRY)).parts
     unit = ShapeBasis(eliminant=GaussPoly.const(1), coordinates=(), spurious=parts.sextic.monic(), parts=parts)
     assert unit.groebner() == groebner([1], *VARIABLES, order="lex", domain=QQ_I)
 
@@ -101,7 +101,7 @@ def test_split_spurious_collects_multiplicities() -> None:
 def test_methods_give_the_same_solution() -> None:
     assert METHODS == ("fast", "sympy")
     geometry, legs = CASES["paper example 2"]
-    fast, slow = solve(legs, geometry), solve(legs, geometry, method="sympy")
+    fast, slow = solve(legs, geometry=geometry), solve(legs, method="sympy", geometry=geometry)
     assert fast.shape.method == "closed form" and slow.shape.method.startswith("buchberger")
     flat = [a for p in fast.postures for a in p.angles]
     assert flat == pytest.approx([a for p in slow.postures for a in p.angles], abs=1e-9)

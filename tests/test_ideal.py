@@ -30,20 +30,20 @@ def test_generators_are_the_papers_f1_to_f8():
 
 def test_general_geometry_uses_its_own_data():
     g = Geometry(1, 7 + I, 2 + 9 * I, I, 3 + 2 * I, Rational(1, 2) + 4 * I)
-    f1 = position_ideal([1, 2, 3], g).exprs()[0]
+    f1 = position_ideal([1, 2, 3], geometry=g).exprs()[0]
     assert expand(f1 - (cis_a + (3 + I) * cis_alpha - 2 * cis_b - (6 + I))) == 0
 
 
 def test_a_pose_satisfies_its_ideal():
     # O_a = 2 cis(60 deg) is not rational; use a rational pose instead: all cis rational points of S
-    ideal = position_ideal([5, 5, 5], Geometry(0, 6, 8 * I, 0, 6, 8 * I))
+    ideal = position_ideal([5, 5, 5], geometry=Geometry(0, 6, 8 * I, 0, 6, 8 * I))
     point = [Rational(3, 5) + Rational(4, 5) * I] * 3 + [1] + [Rational(3, 5) - Rational(4, 5) * I] * 3 + [1]
     assert all(abs(v) < 1e-25 for v in ideal.evaluate(point))
 
 
 def test_bad_legs_are_refused():
     with pytest.raises(InputError):
-        position_ideal([1, 2], PAPER_GEOMETRY)
+        position_ideal([1, 2], geometry=PAPER_GEOMETRY)
 
 
 def test_leading_variable_follows_the_lex_order():

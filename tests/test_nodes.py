@@ -70,7 +70,7 @@ def test_an_acnode_is_isolated_and_changes_no_count():
     centre = (Fraction(acnode.sb).limit_denominator(10**9), Fraction(acnode.sc).limit_denominator(10**9))
     for r in (Fraction(1, 10**3), Fraction(1, 10**5)):
         assert curve.circle_crossings(centre, r) == []  # no branch through the point
-    counts = {exact_count([3, centre[0] + dx, centre[1] + dy], GENERAL_GEOMETRY)
+    counts = {exact_count([3, centre[0] + dx, centre[1] + dy], geometry=GENERAL_GEOMETRY)
               for dx, dy in ((Fraction(1, 1000), 0), (0, Fraction(1, 1000)), (-Fraction(1, 1000), 0), (0, -Fraction(1, 1000)))}
     assert len(counts) == 1
     # the real postures there are all regular: the two singular ones are a complex pair

@@ -80,14 +80,14 @@ def test_no_real_posture_is_said_plainly():
 
 
 def test_positive_dimensional_is_said_plainly():
-    sol = solve([5, 5, 5], Geometry(0, 6, 8 * I, 0, 6, 8 * I))
+    sol = solve([5, 5, 5], geometry=Geometry(0, 6, 8 * I, 0, 6, 8 * I))
     assert sol.status == "positive-dimensional" and "infinitely many" in sol.describe()
 
 
 def test_singular_pose_is_flagged_once():
     # Leg lines through the origin: the legs cannot resist a rotation about it.
     g = Geometry(-3, -3 - 4 * I, -4 * I, 1, Rational(6, 5) + Rational(8, 5) * I, 2 * I)
-    sol = solve([4, 7, 6], g)
+    sol = solve([4, 7, 6], geometry=g)
     singular = [p for p in sol.postures if p.singular]
     assert len(singular) == 1 and len(sol.postures) == 3
     assert abs(singular[0].platform[0] - 1) < 1e-9 and singular[0].alpha == 0.0
@@ -126,9 +126,9 @@ def test_forward_of_inverse_contains_the_pose(platform, position, t_alpha, legs,
         geometry = Geometry(*base, 0, b, c)
     except InputError:
         assume(False)
-    sol = solve(legs, geometry)
+    sol = solve(legs, geometry=geometry)
     assume(sol.status == "finite")
     target = [gaussian_to_complex(expand(j)) for j in joints]
     assert any(max(abs(x - y) for x, y in zip(p.platform, target)) < 1e-8 for p in sol.postures)
-    assert [round(v, 9) for v in pose_legs(geometry, target[0], gaussian_to_complex(expand(u)))] == \
+    assert [round(v, 9) for v in pose_legs(target[0], gaussian_to_complex(expand(u)), geometry=geometry)] == \
         [round(float(s), 9) for s in legs]

@@ -19,7 +19,7 @@ def test_standard_monomials_and_point_count_of_a_non_radical_ideal() -> None:
 
 def test_real_point_counts() -> None:
     assert real_point_count(reduced_basis(position_ideal(PAPER_EXAMPLES["example2"]))) == 4
-    ideal = position_ideal(NON_SEPARATING_LEGS, NON_SEPARATING_GEOMETRY)
+    ideal = position_ideal(NON_SEPARATING_LEGS, geometry=NON_SEPARATING_GEOMETRY)
     assert point_count(reduced_basis(ideal)) == 6
     assert real_point_count(reduced_basis(ideal)) == 4
-    assert real_point_count(reduced_basis(position_ideal(SINGULAR_LEGS, SINGULAR_GEOMETRY))) == 3
+    assert real_point_count(reduced_basis(position_ideal(SINGULAR_LEGS, geometry=SINGULAR_GEOMETRY))) == 3

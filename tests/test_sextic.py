@@ -39,7 +39,7 @@ def as_poly(f) -> Poly:
 def test_sextic_is_in_the_ideal_and_self_inversive(case) -> None:
     geometry, legs = case
     S = sextic_parts(legs, geometry).sextic
-    basis = reduced_basis(position_ideal(legs, geometry), method="sympy")
+    basis = reduced_basis(position_ideal(legs, geometry=geometry), method="sympy")
     assert basis.reduce(S.as_expr(T))[1] == 0
     assert S.degree() == 6 and S.conjugate_reciprocal() == S
     assert sympy.expand(as_poly(S).LC() - leading_coefficient(geometry)) == 0

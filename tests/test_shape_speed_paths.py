@@ -41,7 +41,7 @@ def _same_as_sympy(geometry: Geometry, legs: tuple) -> None:
     except NotInShapePosition:
         assume(False)
         return
-    ref = groebner(position_ideal(legs, geometry).exprs(), *VARIABLES, order="lex", domain=QQ_I)
+    ref = groebner(position_ideal(legs, geometry=geometry).exprs(), *VARIABLES, order="lex", domain=QQ_I)
     assert fast.groebner() == ref
 
 

@@ -12,8 +12,8 @@ def test_count_changes_by_two_across_the_curve_only():
     step = Fraction(1, 50)
     for x in crossings:
         q = Fraction(x).limit_denominator(1000)
-        below, above = exact_count([2, 4, q - step], PAPER_GEOMETRY), exact_count([2, 4, q + step], PAPER_GEOMETRY)
+        below, above = exact_count([2, 4, q - step], geometry=PAPER_GEOMETRY), exact_count([2, 4, q + step], geometry=PAPER_GEOMETRY)
         assert abs(below - above) == 2
     # between the crossings, away from the curve, the count does not change
     mid = [Fraction(c).limit_denominator(100) for c in (crossings[0] + 0.5, crossings[1] - 0.5)]
-    assert exact_count([2, 4, mid[0]], PAPER_GEOMETRY) == exact_count([2, 4, mid[1]], PAPER_GEOMETRY)
+    assert exact_count([2, 4, mid[0]], geometry=PAPER_GEOMETRY) == exact_count([2, 4, mid[1]], geometry=PAPER_GEOMETRY)

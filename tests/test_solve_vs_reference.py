@@ -22,7 +22,7 @@ def _geometry(case) -> Geometry:
 
 @pytest.mark.parametrize("case", REFERENCE_CASES, ids=[c.name for c in REFERENCE_CASES])
 def test_count_and_angles_agree_with_the_reference(case) -> None:
-    solution = solve(case.legs, _geometry(case))
+    solution = solve(case.legs, geometry=_geometry(case))
     if case.count is None:
         assert solution.status == "positive-dimensional" and not solution.postures
         return
@@ -43,7 +43,7 @@ def test_both_collinear_with_one_ratio(legs) -> None:
     base = ((Fraction(0), Fraction(0)), (Fraction(2), Fraction(0)), (Fraction(4), Fraction(0)))
     platform = ((Fraction(0), Fraction(0)), (Fraction(1), Fraction(0)), (Fraction(2), Fraction(0)))
     parsed = tuple(Fraction(str(s)) for s in legs)
-    solution = solve(legs, Geometry(0, 2, 4, 0, 1, 2))
+    solution = solve(legs, geometry=Geometry(0, 2, 4, 0, 1, 2))
     count = reference_count(base, platform, parsed)
     assert solution.certified and len(solution.postures) == count
     reference = reference_postures(base, platform, parsed)

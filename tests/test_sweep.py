@@ -30,7 +30,7 @@ def test_counts_agree_with_the_certified_solve():
     """Every leg of every design, counted by rpr3.solve (the certified single solve), gives the same histogram."""
     table = sweep(SweepSpec(small_family(), LEGS, ["shares", "max_modes"]))
     for d, design in enumerate(small_family().designs()):
-        counts = [len(rpr3.solve(list(legs), design.geometry).postures) for legs in LEGS.exact()]
+        counts = [len(rpr3.solve(list(legs), geometry=design.geometry).postures) for legs in LEGS.exact()]
         for k in range(7):
             assert table.columns[f"legs_{k}"][d] == counts.count(k)
         assert table.columns["legs_continuum"][d] == 0

@@ -27,7 +27,7 @@ from ..algebra.selfinversive import self_inversive_factor
 from ..errors import InputError, InvariantError
 from .roots import CircleRoot, cayley_argument
 
-__all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
+__all__ = ["cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
 
 _TAU = sympy.Symbol("tau")
 

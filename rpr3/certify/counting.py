@@ -49,6 +49,7 @@ from flint import fmpq_poly
 from ..algebra.gausspoly import GaussPoly
 from ..algebra.sextic import legs_to_fmpq
 from ..core.convert import fmpq_to_fraction, qi_from_fmpq, qq_i_to_fmpq_pair
+from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..core.variables import VARIABLE_NAMES
 from ..errors import InputError
@@ -265,7 +266,7 @@ class ModeCount:
         Examples
         --------
         >>> from rpr3.core.designs import SINGULAR_GEOMETRY
-        >>> d = count_real_postures([4, 7, 6], SINGULAR_GEOMETRY).to_dict()
+        >>> d = count_real_postures([4, 7, 6], geometry=SINGULAR_GEOMETRY).to_dict()
         >>> d["count"], d["singular_count"], [r["singular"] for r in d["circle_roots"]]
         (3, 1, [False, True, False])
         """
@@ -301,7 +302,7 @@ class ModeCount:
         return f"ModeCount(status={self.status!r}, count={self.count}, method={self.method!r})"
 
 
-def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> ModeCount:
+def count_real_postures(legs: Sequence[object], *, geometry: object = PAPER_GEOMETRY) -> ModeCount:
     """The exact number of real assembly modes, with no floating point.
 
     The route of :func:`rpr3.certify.postures.solve`: the eliminant from the
@@ -321,10 +322,11 @@ def count_real_postures(legs: Sequence[object], geometry: Geometry = PAPER_GEOME
     (2, True, [1, 1], 1)
     >>> from rpr3.core.geometry import Geometry
     >>> singular = Geometry(-3, "-3-4*I", "-4*I", 1, "6/5+8/5*I", "2*I")
-    >>> c = count_real_postures([4, 7, 6], singular)
+    >>> c = count_real_postures([4, 7, 6], geometry=singular)
     >>> c.count, c.multiplicities, c.singular
     (3, [1, 2, 1], 1)
     """
+    geometry = as_geometry(geometry)
     parsed = parse_legs(legs)
     s = legs_to_fmpq(parsed)
     separated = separated_cayley_sextic(s, geometry)
@@ -370,7 +372,7 @@ def _buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Geometry) -
     from ..algebra.groebner import elimination_basis, reduced_basis
     from ..core.ideal import VARIABLES, position_ideal
 
-    basis = reduced_basis(position_ideal(legs, geometry), method="sympy")
+    basis = reduced_basis(position_ideal(legs, geometry=geometry), method="sympy")
     if basis.exprs == [1] or not basis.is_zero_dimensional:
         return basis, None
     (last,) = elimination_basis(basis, len(VARIABLES) - 1)
@@ -393,7 +395,7 @@ def _count_by_buchberger(legs: tuple[Fraction, Fraction, Fraction], geometry: Ge
     return ModeCount("finite", real_point_count(basis), "quotient algebra", (P, m), (eliminant, False))
 
 
-def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> int | None:
+def exact_count(legs: Sequence[object], *, geometry: object = PAPER_GEOMETRY) -> int | None:
     """The exact number of real postures, ``None`` for infinitely many (see :func:`count_real_postures`).
 
     The fast route, for the batch solver's re-solves, on python-flint with
@@ -408,11 +410,12 @@ def exact_count(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> 
     >>> exact_count([2, "7/2", "5/2"])
     2
     """
+    geometry = as_geometry(geometry)
     parsed = parse_legs(legs)
     count = separated_circle_count(legs_to_fmpq(parsed), geometry)
     if count is not None:
         return count
     eliminant = circle_eliminant(parsed, geometry)
     if eliminant is None:
-        return count_real_postures(parsed, geometry).count
+        return count_real_postures(parsed, geometry=geometry).count
     return circle_root_count(eliminant) if eliminant.degree() > 0 else 0

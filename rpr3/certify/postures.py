@@ -187,7 +187,7 @@ class Solution:
         """The :class:`~rpr3.core.ideal.PositionIdeal` (built on first use; imports sympy)."""
         from ..core.ideal import position_ideal
 
-        return position_ideal(self.legs, self.geometry)
+        return position_ideal(self.legs, geometry=self.geometry)
 
     @cached_property
     def elimination(self) -> Any:
@@ -321,7 +321,7 @@ def _horner(f: GaussPoly, z: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
     return re, im
 
 
-def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str = "fast") -> Solution:
+def solve(legs: Sequence[object], *, geometry: object = PAPER_GEOMETRY, method: str = "fast") -> Solution:
     """Solve the forward position problem exactly, and certify every posture.
 
     Parameters
@@ -393,7 +393,9 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
     return solution
 
 
-def pose_legs(geometry: Geometry, position: complex, orientation: complex) -> tuple[float, float, float]:
+def pose_legs(
+    position: complex, orientation: complex, *, geometry: object = PAPER_GEOMETRY
+) -> tuple[float, float, float]:
     """Leg lengths for the platform pose ``O_a = position``, ``cis_alpha = orientation`` (numeric).
 
     The inverse position problem, used to check that the forward solver
@@ -402,10 +404,11 @@ def pose_legs(geometry: Geometry, position: complex, orientation: complex) -> tu
     Examples
     --------
     >>> import cmath
-    >>> [round(s, 6) for s in pose_legs(PAPER_GEOMETRY, 2 * cmath.exp(1j * math.radians(60.75)),
+    >>> [round(s, 6) for s in pose_legs(2 * cmath.exp(1j * math.radians(60.75)),
     ...                                 cmath.exp(1j * math.radians(19.18)))]
     [2.0, 3.49988, 2.49985]
     """
+    geometry = as_geometry(geometry)
     c = [complex(k) for k in geometry.base]
     p = [complex(k) for k in geometry.platform]
     joints = [position + (pk - p[0]) * orientation for pk in p]

@@ -115,7 +115,7 @@ def _buchberger_shape(legs: Sequence[Fraction], geometry: Geometry, reason: str 
 
     from ..core.ideal import VARIABLES, position_ideal
 
-    exprs = position_ideal(legs, geometry).exprs()
+    exprs = position_ideal(legs, geometry=geometry).exprs()
     bases = {}
     for v in BARRED_ORDER:
         order = [x for i, x in enumerate(VARIABLES) if i != v] + [VARIABLES[v]]

@@ -34,7 +34,7 @@ from .tables import TABLE_FORMATS, TableWriter, count_rows, read_legs, table_for
 
 __all__ = ["register", "COMMANDS", "DEFAULT_CHUNK", "MAX_CHUNK"]
 
-#: Rows per chunk: read, solved and written together (about 1 KB of memory a row with postures).
+#: Rows per chunk, read, solved and written together (about 1 KB of memory a row with postures).
 DEFAULT_CHUNK = 65_536
 #: The largest chunk (about 1 GB with postures).
 MAX_CHUNK = 1_000_000
@@ -85,9 +85,9 @@ def _batch(args: argparse.Namespace) -> None:
         for first, rows in chunks:
             legs, inexact, exact = _floats(rows, first)
             if args.postures:
-                solution = solve_batch(legs, geometry, workers=workers)
+                solution = solve_batch(legs, workers=workers, geometry=geometry)
             else:
-                count, flags = count_batch_resolved(legs, geometry, workers=workers)
+                count, flags = count_batch_resolved(legs, workers=workers, geometry=geometry)
                 solution = _counts(legs, count, flags, geometry)
             resolve_rows(solution, inexact, exact, geometry)
             columns = solution.columns(args.postures)

@@ -268,7 +268,7 @@ class Progress:
     """A progress bar on standard error (tqdm), shown only when standard error is a terminal.
 
     Called with the fraction done; ``total`` and ``unit`` make it count items
-    (``bar.add(k)``) instead.  A context manager, or closed with :meth:`close`.
+    (``bar.add(k)``) instead.  A context manager, or closed with ``close()``.
     """
 
     def __init__(self, what: str, total: int | None = None, unit: str = "it") -> None:

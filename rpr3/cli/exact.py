@@ -41,7 +41,7 @@ def _solve(args: argparse.Namespace) -> None:
 
     legs, geometry = _question(args)
     _bounded_spread(legs, geometry)
-    solution = solve(legs, geometry)
+    solution = solve(legs, geometry=geometry)
     if args.json:
         emit_json("solve", solution.to_dict())
         return
@@ -61,7 +61,7 @@ def _basis(args: argparse.Namespace) -> None:
     from ..core.ideal import VARIABLE_NAMES, position_ideal
 
     legs, geometry = _question(args)
-    basis = reduced_basis(position_ideal(legs, geometry))
+    basis = reduced_basis(position_ideal(legs, geometry=geometry))
     status = (
         "inconsistent"
         if list(basis.exprs) == [1]
@@ -89,7 +89,7 @@ def _count(args: argparse.Namespace) -> None:
     from ..certify.counting import count_real_postures
 
     legs, geometry = _question(args)
-    count = count_real_postures(legs, geometry)
+    count = count_real_postures(legs, geometry=geometry)
     if args.json:
         emit_json("count", {**inputs(legs, geometry), **count.to_dict()})
         return

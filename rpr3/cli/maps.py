@@ -76,7 +76,7 @@ def _map(args: argparse.Namespace) -> None:
     from ..numeric.modemap import assembly_mode_counts
 
     with Progress("map", n * n, "triple") as bar:
-        modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n, on_progress=bar.add)
+        modes = assembly_mode_counts(sa, sb_range, sc_range, n, on_progress=bar.add, geometry=geometry)
     echo = {
         "geometry": geometry.to_dict(),
         "sa": str(sa_exact),

@@ -6,7 +6,7 @@ claims in the comments are checked exactly in ``tests/test_gallery.py``.
 Examples
 --------
 >>> from rpr3.certify.counting import count_real_postures
->>> count_real_postures(SIX_MODE_LEGS, SIX_MODE_GEOMETRY).count
+>>> count_real_postures(SIX_MODE_LEGS, geometry=SIX_MODE_GEOMETRY).count
 6
 """
 

@@ -27,6 +27,7 @@ from sympy import QQ_I, Poly, conjugate, expand, symbols
 
 from rpr3.errors import InputError
 
+from .designs import as_geometry
 from .geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from .variables import VARIABLE_NAMES
 
@@ -67,7 +68,7 @@ class PositionIdeal:
         return [complex(g.eval(dict(zip(VARIABLES, point))).evalf(30)) for g in self.generators]
 
 
-def position_ideal(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) -> PositionIdeal:
+def position_ideal(legs: Sequence[object], *, geometry: object = PAPER_GEOMETRY) -> PositionIdeal:
     """The paper's ``I = <f1, ..., f8>`` for leg lengths ``legs``.
 
     Parameters
@@ -81,6 +82,7 @@ def position_ideal(legs: Sequence[object], geometry: Geometry = PAPER_GEOMETRY) 
     >>> ideal.exprs()[0]
     2*cis_a + 3*cis_alpha - 7*cis_b/2 - 6
     """
+    geometry = as_geometry(geometry)
     s_a, s_b, s_c = parse_legs(legs)
     g = geometry
     exprs = [

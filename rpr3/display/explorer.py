@@ -99,7 +99,7 @@ def posture_record(legs: tuple[Fraction, ...], geometry: Geometry) -> dict[str, 
     >>> r["count"], r["singular"], [p["multiplicity"] for p in r["postures"]]
     (1, True, [4])
     """
-    solution = solve(legs, geometry)
+    solution = solve(legs, geometry=geometry)
     return {
         "count": len(solution.postures),
         "singular": solution.singular,
@@ -124,7 +124,7 @@ def explorer_data() -> dict[str, Any]:
     designs = {}
     for name, (label, g, legs) in EXPLORER_DESIGNS.items():
         table = []
-        if solve(legs, g).shape.method != "closed form":
+        if solve(legs, geometry=g).shape.method != "closed form":
             table.append({"legs": [_rational(s) for s in legs], "result": posture_record(legs, g)})
         designs[name] = {
             "label": label,

@@ -92,6 +92,7 @@ import numpy as np
 
 from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from ..certify.counting import exact_count
+from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
 from ..errors import InputError, require
@@ -399,7 +400,7 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
     [-1, 4]
     """
     for i in np.flatnonzero(flagged):
-        exact = exact_count([float(x) for x in legs[i]], geometry)
+        exact = exact_count([float(x) for x in legs[i]], geometry=geometry)
         count[i] = CONTINUUM if exact is None else exact
 
 
@@ -430,11 +431,11 @@ def resolve_rows(
     for i, exact_legs in zip(rows, legs):
         out.resolved[i] = True
         if not with_postures:
-            exact = exact_count(exact_legs, geometry)
+            exact = exact_count(exact_legs, geometry=geometry)
             out.count[i] = CONTINUUM if exact is None else exact
             out.continuum[i] = exact is None
             continue
-        solution = solve(exact_legs, geometry)
+        solution = solve(exact_legs, geometry=geometry)
         postures = sorted(solution.postures, key=lambda p: p.alpha)
         out.count[i] = CONTINUUM if solution.status == "positive-dimensional" else len(postures)
         out.continuum[i] = solution.status == "positive-dimensional"
@@ -535,7 +536,7 @@ def _run(
 
 
 def solve_batch(
-    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: BatchSolution | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, workers: int | None = None, out: BatchSolution | None = None
 ) -> BatchSolution:
     """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``), with exact counts.
 
@@ -561,15 +562,16 @@ def solve_batch(
     >>> solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=sol).alpha is sol.alpha     # the same buffers
     True
     >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
-    >>> sol = solve_batch([[5, 5, 5]], TRANSLATION_GEOMETRY)
+    >>> sol = solve_batch([[5, 5, 5]], geometry=TRANSLATION_GEOMETRY)
     >>> sol.count.tolist(), sol.continuum.tolist(), sol.resolved.tolist()
     ([-1], [True], [True])
     """
+    geometry = as_geometry(geometry)
     return _run(_check_legs(legs), geometry, True, workers, out, None)
 
 
 def count_batch(
-    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: np.ndarray | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, workers: int | None = None, out: np.ndarray | None = None
 ) -> np.ndarray:
     """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
 
@@ -584,13 +586,14 @@ def count_batch(
     >>> count_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=buffer) is buffer
     True
     """
+    geometry = as_geometry(geometry)
     return _run(_check_legs(legs), geometry, False, workers, None, out).count
 
 
 def count_batch_resolved(
     legs: object,
-    geometry: Geometry = PAPER_GEOMETRY,
     *,
+    geometry: object = PAPER_GEOMETRY,
     workers: int | None = None,
     out: np.ndarray | None = None,
     exact: bool = True,
@@ -607,6 +610,7 @@ def count_batch_resolved(
     >>> count.tolist(), resolved.tolist()
     ([2], [False])
     """
+    geometry = as_geometry(geometry)
     sol = _run(_check_legs(legs), geometry, False, workers, None, out, exact)
     return sol.count, sol.resolved
 

@@ -46,7 +46,7 @@ from numba.core.caching import CompileResultCacheImpl, FunctionCache, IndexDataC
 
 __all__ = ["SHIPPED", "JitCacheWarning", "jit", "cache_location"]
 
-#: The cache folder beside each compiled module: filled when a wheel is built, read always.
+#: The cache folder beside each compiled module (filled when a wheel is built, read always).
 SHIPPED = "_jitcache"
 
 

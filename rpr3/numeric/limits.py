@@ -14,8 +14,8 @@ from __future__ import annotations
 
 __all__ = ["LEG_RANGE", "MAX_SAMPLES"]
 
-#: Leg lengths the batch kernel takes: their fourth powers (the leg monomials) stay normal doubles.
+#: Leg lengths the batch kernel takes (their fourth powers, the leg monomials, stay normal doubles).
 LEG_RANGE = (1e-75, 1e75)
-#: Samples per axis of an assembly-mode map at most: a 2000 x 2000 map is four million triples,
-#: about 150 MB and 5-20 s on two cores.
+#: The most samples per axis of an assembly-mode map (a 2000 x 2000 map is four million triples,
+#: about 150 MB and 5-20 s on two cores).
 MAX_SAMPLES = 2000

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry  # noqa: F401  (PAPER_GEOMETRY: the doctests use it)
 from ..errors import InputError
 from .batch import CONTINUUM, count_batch_resolved
@@ -68,11 +69,12 @@ def _check(sa: float, sb_range: tuple[float, ...], sc_range: tuple[float, ...], 
 
 
 def assembly_mode_counts(
-    geometry: Geometry,
     sa: float,
     sb_range: tuple[float, float],
     sc_range: tuple[float, float],
     n: int,
+    *,
+    geometry: object = PAPER_GEOMETRY,
     on_progress: Callable[[int], None] | None = None,
 ) -> ModeCounts:
     """The exact counts over ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
@@ -82,14 +84,15 @@ def assembly_mode_counts(
 
     Examples
     --------
-    >>> m = assembly_mode_counts(PAPER_GEOMETRY, 3.5, (3.0, 6.0), (5.0, 7.5), 2)
+    >>> m = assembly_mode_counts(3.5, (3.0, 6.0), (5.0, 7.5), 2, geometry=PAPER_GEOMETRY)
     >>> m.counts.tolist(), m.resolved, bool(m.continuum.any())
     ([[2, 2], [4, 4]], 0, False)
     >>> from rpr3.core.designs import TRANSLATION_GEOMETRY      # congruent triangles, s_a = s_b = s_c
-    >>> m = assembly_mode_counts(TRANSLATION_GEOMETRY, 5.0, (5.0, 6.0), (5.0, 6.0), 2)
+    >>> m = assembly_mode_counts(5.0, (5.0, 6.0), (5.0, 6.0), 2, geometry=TRANSLATION_GEOMETRY)
     >>> m.counts.tolist(), m.continuum.tolist()
     ([[-1, 4], [4, 4]], [[True, False], [False, False]])
     """
+    geometry = as_geometry(geometry)
     _check(float(sa), tuple(map(float, sb_range)), tuple(map(float, sc_range)), n)
     sb_axis, sc_axis = np.linspace(*sb_range, n), np.linspace(*sc_range, n)
     sb, sc = np.meshgrid(sb_axis, sc_axis)
@@ -98,7 +101,7 @@ def assembly_mode_counts(
     resolved = np.empty(len(legs), dtype=bool)
     for lo in range(0, len(legs), _BLOCK):
         block = slice(lo, lo + _BLOCK)
-        count[block], resolved[block] = count_batch_resolved(legs[block], geometry)
+        count[block], resolved[block] = count_batch_resolved(legs[block], geometry=geometry)
         if on_progress is not None:
             on_progress(len(legs[block]))
     counts = count.reshape(n, n)

@@ -336,9 +336,9 @@ def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:
     from ..certify.counting import exact_count
     from .batch import CONTINUUM, count_batch_resolved
 
-    count, flagged = count_batch_resolved(floats, geometry, workers=1, exact=False)
+    count, flagged = count_batch_resolved(floats, workers=1, exact=False, geometry=geometry)
     for i in np.flatnonzero(flagged):
-        value = exact_count(spec.legs.exact_at(int(i)), geometry)
+        value = exact_count(spec.legs.exact_at(int(i)), geometry=geometry)
         count[i] = CONTINUUM if value is None else value
     return count
 
@@ -404,7 +404,7 @@ def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometr
     from ..singular.connect import connect
 
     legs, posture = start
-    count = len(solve(legs, geometry).postures)
+    count = len(solve(legs, geometry=geometry).postures)
     if posture >= count:
         return None
     try:

@@ -184,7 +184,7 @@ def check_general_claims() -> list[Conclusion]:
     >>> [c.confirmed for c in check_general_claims()]
     [False, True]
     """
-    sol = solve(GENERAL_LEGS, GENERAL_GEOMETRY)
+    sol = solve(GENERAL_LEGS, geometry=GENERAL_GEOMETRY)
     e = sol.eliminant
     u = unimodular_factor(GENERAL_GEOMETRY)
     classes = classify_roots(sol.roots)
@@ -204,7 +204,7 @@ def check_general_claims() -> list[Conclusion]:
             f"off the real axis",
         )
     ]
-    six = solve(SIX_MODE_LEGS, SIX_MODE_GEOMETRY)
+    six = solve(SIX_MODE_LEGS, geometry=SIX_MODE_GEOMETRY)
     out.append(
         Conclusion(
             "a 3-RPR may have up to six solutions",

@@ -52,4 +52,4 @@ def recompute(values: Mapping[str, Any]) -> dict[str, Any]:
     >>> [len(s.postures) for s in recompute(load_paper_values()).values()]
     [2, 4]
     """
-    return {ex: solve(values[ex]["legs"], PAPER_GEOMETRY) for ex in EXAMPLES}
+    return {ex: solve(values[ex]["legs"], geometry=PAPER_GEOMETRY) for ex in EXAMPLES}

@@ -90,7 +90,7 @@ def example_solution(example: str) -> Solution:
     """
     if example not in PAPER_EXAMPLES:
         raise InputError(f"unknown example {example!r}; known: {', '.join(PAPER_EXAMPLES)}")
-    return solve(PAPER_EXAMPLES[example], PAPER_GEOMETRY)
+    return solve(PAPER_EXAMPLES[example], geometry=PAPER_GEOMETRY)
 
 
 def postures_in_paper_order(example: str) -> list[Posture]:

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from ..core.geometry import PAPER_GEOMETRY, Geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY
 from ..numeric.modemap import assembly_mode_counts
 from .modemap_figure import assembly_mode_map_figure
 
@@ -12,12 +13,12 @@ __all__ = ["assembly_mode_map"]
 
 
 def assembly_mode_map(
-    geometry: Geometry = PAPER_GEOMETRY,
     sa: float = 2.0,
     sb_range: tuple[float, float] = (1.0, 8.0),
     sc_range: tuple[float, float] = (1.0, 8.0),
     n: int = 400,
     *,
+    geometry: object = PAPER_GEOMETRY,
     title: str | None = None,
     figsize: tuple[float, float] = (5.0, 4.0),
 ) -> Figure:
@@ -33,9 +34,10 @@ def assembly_mode_map(
 
     Examples
     --------
-    >>> fig = assembly_mode_map(PAPER_GEOMETRY, 2.0, (3.0, 4.0), (2.0, 3.0), 3)
+    >>> fig = assembly_mode_map(2.0, (3.0, 4.0), (2.0, 3.0), 3, geometry=PAPER_GEOMETRY)
     >>> fig.axes[0].images[0].get_array().shape
     (3, 3)
     """
-    modes = assembly_mode_counts(geometry, sa, sb_range, sc_range, n)
+    geometry = as_geometry(geometry)
+    modes = assembly_mode_counts(sa, sb_range, sc_range, n, geometry=geometry)
     return assembly_mode_map_figure(modes.counts, sb_range, sc_range, sa, title=title, figsize=figsize)

@@ -24,7 +24,8 @@ from collections.abc import Sequence
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ..core.geometry import Geometry
+from ..core.designs import as_geometry
+from ..core.geometry import PAPER_GEOMETRY
 from ..singular.connect import Connection
 from ..singular.curve import SingularCurve, singular_curve
 from ..singular.cusps import Cusp, SharedOrientation
@@ -65,12 +66,12 @@ def _curve_points(
 
 @paper_styled
 def singular_map(
-    geometry: Geometry,
     sa: object,
     sb_range: tuple[float, float],
     sc_range: tuple[float, float],
     n: int,
     *,
+    geometry: object = PAPER_GEOMETRY,
     cusps: Sequence[Cusp] = (),
     shared: Sequence[SharedOrientation] = (),
     nodes: Sequence[Node] = (),
@@ -84,11 +85,12 @@ def singular_map(
     Examples
     --------
     >>> from rpr3.core.geometry import PAPER_GEOMETRY
-    >>> fig = singular_map(PAPER_GEOMETRY, 2, (1.0, 8.0), (1.0, 8.0), 3, curve_samples=4)
+    >>> fig = singular_map(2, (1.0, 8.0), (1.0, 8.0), 3, curve_samples=4, geometry=PAPER_GEOMETRY)
     >>> len(fig.axes[0].lines) >= 1
     True
     """
-    fig = assembly_mode_map(geometry, float(sa), sb_range, sc_range, n, title=title, figsize=figsize)  # type: ignore[arg-type]
+    geometry = as_geometry(geometry)
+    fig = assembly_mode_map(float(sa), sb_range, sc_range, n, title=title, figsize=figsize, geometry=geometry)  # type: ignore[arg-type]
     ax = fig.axes[0]
     curve = singular_curve(sa, geometry=geometry)
     pts = _curve_points(curve, sb_range, sc_range, curve_samples)
