@@ -60,7 +60,7 @@ def assert_matches_exact(batch, row: int, solution) -> None:
 def test_agrees_with_the_exact_solver(case) -> None:
     geometry, legs = case
     batch = solve_batch([floats(legs)], geometry=geometry)
-    if batch.flagged[0]:   # within ~1e-13 of a singular configuration: nothing to compare
+    if batch.resolved[0]:   # within ~1e-13 of a singular configuration: nothing to compare
         return
     assert_matches_exact(batch, 0, solve(legs, geometry=geometry))
 
@@ -71,7 +71,7 @@ def test_paper_examples_and_six_modes() -> None:
     for row, key in enumerate(("example1", "example2")):
         assert_matches_exact(batch, row, solve(PAPER_EXAMPLES[key]))
     six = solve_batch([floats(SIX_MODE_LEGS)], geometry=SIX_MODE_GEOMETRY)
-    assert six.count[0] == MAX_POSTURES and not six.flagged[0]
+    assert six.count[0] == MAX_POSTURES and not six.resolved[0]
     assert_matches_exact(six, 0, solve(SIX_MODE_LEGS, geometry=SIX_MODE_GEOMETRY))
 
 

@@ -19,7 +19,8 @@ from rpr3.certify.postures import solve
 from rpr3.cli import main
 from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.numeric.batch import CONTINUUM, solve_batch
+from rpr3.numeric.batch import solve_batch
+from rpr3.numeric.limits import CONTINUUM
 from rpr3.numeric.modemap import assembly_mode_counts
 
 ROOT = Path(__file__).resolve().parents[1]

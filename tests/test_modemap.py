@@ -7,7 +7,8 @@ import pytest
 from rpr3.certify.counting import exact_count
 from rpr3.core.designs import SIX_MODE_GEOMETRY, TRANSLATION_GEOMETRY
 from rpr3.core.geometry import PAPER_GEOMETRY
-from rpr3.numeric.batch import CONTINUUM, count_batch_resolved
+from rpr3.numeric.batch import count_batch_resolved
+from rpr3.numeric.limits import CONTINUUM
 from rpr3.numeric.modemap import MAX_SAMPLES, assembly_mode_counts
 from rpr3.plot.maps import assembly_mode_map
 
@@ -22,14 +23,14 @@ def test_counts_follow_the_meshgrid_layout_and_are_exact() -> None:
     legs = grid_legs(2.0, (3, 4), (2, 3), 5)
     exact = [exact_count(list(row), geometry=PAPER_GEOMETRY) for row in legs]
     assert modes.counts.ravel().tolist() == exact
-    assert modes.resolved == int(count_batch_resolved(legs)[1].sum()) and not modes.continuum.any()
+    assert int(modes.resolved.sum()) == int(count_batch_resolved(legs)[1].sum()) and not modes.continuum.any()
 
 
 def test_six_mode_map_has_every_even_count() -> None:
     modes = assembly_mode_counts(15.0, (2.0, 32.0), (2.0, 32.0), 120, geometry=SIX_MODE_GEOMETRY)
     assert set(np.unique(modes.counts)) == {0, 2, 4, 6}
     _, resolved = count_batch_resolved(grid_legs(15.0, (2, 32), (2, 32), 120), geometry=SIX_MODE_GEOMETRY)
-    assert modes.resolved == int(resolved.sum())
+    assert int(modes.resolved.sum()) == int(resolved.sum())
     rows = np.flatnonzero(resolved.reshape(120, 120).ravel())[:20]      # the doubted samples: exact
     legs = grid_legs(15.0, (2, 32), (2, 32), 120)
     assert [modes.counts.ravel()[k] for k in rows] == [exact_count(list(legs[k]), geometry=SIX_MODE_GEOMETRY) for k in rows]
@@ -38,7 +39,7 @@ def test_six_mode_map_has_every_even_count() -> None:
 def test_continuum_on_the_map() -> None:
     modes = assembly_mode_counts(5.0, (5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY)
     assert modes.continuum.tolist() == [[True, False, False], [False] * 3, [False] * 3]
-    assert modes.counts[0, 0] == CONTINUUM and modes.resolved >= 1
+    assert modes.counts[0, 0] == CONTINUUM and modes.resolved.sum() >= 1
     fig = assembly_mode_map(5.0, (5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY)
     assert fig.axes[0].images[0].get_array()[0, 0] == CONTINUUM  # drawn, in its own colour
     assert next(t.get_text() for t in fig.axes[1].get_yticklabels()) == r"$\infty$"

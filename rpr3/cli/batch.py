@@ -70,7 +70,8 @@ def _batch(args: argparse.Namespace) -> None:
     chunks = read_legs(args.source, source_format, chunk)
     import numpy as np
 
-    from ..numeric.batch import CONTINUUM, MAX_POSTURES, count_batch_resolved, resolve_rows, solve_batch
+    from ..numeric.batch import count_batch_resolved, resolve_rows, solve_batch
+    from ..numeric.limits import CONTINUUM, MAX_POSTURES
 
     metadata = table_metadata(
         "batch", args.argv, geometry=geometry.to_dict(), postures=args.postures, count_continuum=CONTINUUM
@@ -126,7 +127,8 @@ def _counts(legs: Any, count: Any, flags: Any, geometry: Any) -> Any:
     """A counts-only :class:`~rpr3.numeric.batch.BatchSolution` (no posture arrays)."""
     import numpy as np
 
-    from ..numeric.batch import CONTINUUM, MAX_POSTURES, BatchSolution
+    from ..numeric.batch import BatchSolution
+    from ..numeric.limits import CONTINUUM, MAX_POSTURES
 
     none = np.empty((0, MAX_POSTURES))
     return BatchSolution(

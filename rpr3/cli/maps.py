@@ -25,7 +25,7 @@ from .common import (
 from .tables import TABLE_FORMATS, TableWriter, table_metadata
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ..numeric.modemap import ModeCounts
+    from ..numeric.modemap import ModeGrid
 
 __all__ = ["register", "COMMANDS"]
 
@@ -88,7 +88,7 @@ def _map(args: argparse.Namespace) -> None:
         _write_table(args, fmt, modes, sa, echo)
     else:
         _write_figure(args, fmt, modes, sa, sb_range, sc_range)
-    # Continua (count -1, see rpr3.numeric.batch) are reported apart, not binned.
+    # Continua (count -1, rpr3.numeric.limits.CONTINUUM) are reported apart, not binned.
     counts = modes.counts
     histogram = np.bincount(counts[counts >= 0].ravel(), minlength=7)
     samples = {str(k): int(v) for k, v in enumerate(histogram)}
@@ -97,7 +97,7 @@ def _map(args: argparse.Namespace) -> None:
         emit_json(
             "map",
             {**echo, "out": args.out, "format": fmt, "counts": samples}
-            | {"resolved": modes.resolved, "continuum": continua},
+            | {"resolved": int(modes.resolved.sum()), "continuum": continua},
         )
         return
     if args.out == "-":
@@ -107,11 +107,11 @@ def _map(args: argparse.Namespace) -> None:
     emit(f"wrote {args.out}: {n} x {n} samples; real postures -> samples {shares}{extra}")
 
 
-def _write_table(args: argparse.Namespace, fmt: str, modes: ModeCounts, sa: float, echo: dict[str, object]) -> None:
+def _write_table(args: argparse.Namespace, fmt: str, modes: ModeGrid, sa: float, echo: dict[str, object]) -> None:
     """The long table: one row per sample, ``s_a, s_b, s_c, count, resolved``."""
     import numpy as np
 
-    from ..numeric.batch import CONTINUUM
+    from ..numeric.limits import CONTINUUM
 
     sb, sc = np.meshgrid(modes.sb, modes.sc)
     columns = {
@@ -119,7 +119,7 @@ def _write_table(args: argparse.Namespace, fmt: str, modes: ModeCounts, sa: floa
         "s_b": sb.ravel(),
         "s_c": sc.ravel(),
         "count": modes.counts.ravel(),
-        "resolved": modes.flagged.ravel(),
+        "resolved": modes.resolved.ravel(),
     }
     metadata = table_metadata("map", args.argv, **echo, count_continuum=CONTINUUM)
     with written(args.out) as temporary, TableWriter(temporary, fmt, metadata) as table:
@@ -129,7 +129,7 @@ def _write_table(args: argparse.Namespace, fmt: str, modes: ModeCounts, sa: floa
 def _write_figure(
     args: argparse.Namespace,
     fmt: str,
-    modes: ModeCounts,
+    modes: ModeGrid,
     sa: float,
     sb_range: tuple[float, float],
     sc_range: tuple[float, float],

@@ -61,7 +61,7 @@ decimals (``repr``): counting, by :func:`rpr3.certify.counting.exact_count`;
 solving, by the certified solve :func:`rpr3.certify.postures.solve`, whose
 postures replace the kernel's in that row.  So every count returned is exact,
 every row holds exactly ``count`` postures (none for a continuum, reported as
-:data:`CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
+:data:`~rpr3.numeric.limits.CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
 postures are certified.
 
 When solving, each root is polished by a bracketed Halley iteration from
@@ -97,14 +97,12 @@ from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
 from ..errors import InputError, require
 from .kernel import _solve_kernel
-from .limits import LEG_RANGE
+from .limits import CONTINUUM, LEG_RANGE, MAX_POSTURES
 
 __all__ = [
     "GRID",
     "SUBDIVIDE",
     "MAX_DEPTH",
-    "MAX_POSTURES",
-    "CONTINUUM",
     "LEG_RANGE",
     "BatchSolution",
     "solve_batch",
@@ -123,10 +121,6 @@ GRID = 32
 SUBDIVIDE = 2
 #: Refinements before a cell is settled as a double root (width 2 pi / GRID / 2**18 ~ 7e-7).
 MAX_DEPTH = 18
-#: A 3-RPR has at most six assembly modes.
-MAX_POSTURES = 6
-#: The count of a triple with infinitely many postures (a positive-dimensional ideal).
-CONTINUUM = -1
 #: The grid starts off the round angles (alpha = 0, 90, ...) where designed
 #: examples put their postures: a double root exactly on a grid point would
 #: show up as two sign changes of rounding noise.
@@ -245,7 +239,7 @@ def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass
 class BatchSolution:
-    """Real postures of many leg triples, padded to :data:`MAX_POSTURES` with NaN.
+    """Real postures of many leg triples, padded to :data:`~rpr3.numeric.limits.MAX_POSTURES` with NaN.
 
     Attributes
     ----------
@@ -253,7 +247,7 @@ class BatchSolution:
         The ``(N, 3)`` leg lengths.
     count : ndarray
         The exact number of real postures of each triple, shape ``(N,)``
-        (``int64``); :data:`CONTINUUM` (``-1``) for infinitely many.
+        (``int64``); :data:`~rpr3.numeric.limits.CONTINUUM` (``-1``) for infinitely many.
     alpha, theta_a, theta_b, theta_c : ndarray
         Angles in degrees, ``(-180, 180]``, shape ``(N, 6)``, sorted by
         ``alpha``; NaN past the kernel's count.
@@ -283,15 +277,10 @@ class BatchSolution:
     continuum: np.ndarray
     geometry: Geometry | None = None
 
-    @property
-    def flagged(self) -> np.ndarray:
-        """The triples the kernel flagged (the same as :attr:`resolved`)."""
-        return self.resolved
-
     def columns(self, postures: bool = True) -> dict[str, np.ndarray]:
         """The result as named columns, one row per triple: the table of :meth:`to_arrow`.
 
-        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`CONTINUUM` for
+        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`~rpr3.numeric.limits.CONTINUUM` for
         infinitely many), ``resolved``, then with ``postures`` for each ``k``
         of 1..6: ``alpha_k, theta_a_k, theta_b_k, theta_c_k`` (degrees),
         ``o_a_x_k, o_a_y_k, o_b_x_k, o_b_y_k, o_c_x_k, o_c_y_k`` (the
@@ -388,7 +377,7 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
 
     Each flagged row is re-solved by :func:`rpr3.certify.counting.exact_count`
     on its legs read as the rationals their decimals (``repr``) spell;
-    infinitely many postures become :data:`CONTINUUM`.
+    infinitely many postures become :data:`~rpr3.numeric.limits.CONTINUUM`.
 
     Examples
     --------
@@ -575,7 +564,7 @@ def count_batch(
 ) -> np.ndarray:
     """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
 
-    :data:`CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
+    :data:`~rpr3.numeric.limits.CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
     array of shape ``(N,)`` to write into (and return), to reuse between calls.
 
     Examples

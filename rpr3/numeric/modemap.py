@@ -17,42 +17,39 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.designs import as_geometry
-from ..core.geometry import PAPER_GEOMETRY, Geometry  # noqa: F401  (PAPER_GEOMETRY: the doctests use it)
+from ..core.geometry import PAPER_GEOMETRY
 from ..errors import InputError
-from .batch import CONTINUUM, count_batch_resolved
-from .limits import MAX_SAMPLES
+from .batch import count_batch_resolved
+from .limits import CONTINUUM, MAX_SAMPLES
 
-__all__ = ["MAX_SAMPLES", "ModeCounts", "assembly_mode_counts"]
+__all__ = ["MAX_SAMPLES", "ModeGrid", "assembly_mode_counts"]
 
 #: Triples counted between two calls of ``on_progress`` (and two chances to stop on SIGINT).
 _BLOCK = 1 << 16
 
 
 @dataclass(frozen=True)
-class ModeCounts:
+class ModeGrid:
     """Exact counts of real postures on a grid of ``(s_b, s_c)``.
 
     Attributes
     ----------
     counts : ndarray
         ``counts[i, j]`` for ``s_b = sb[j]``, ``s_c = sc[i]`` (``np.meshgrid``
-        layout), ``int64``; :data:`rpr3.numeric.batch.CONTINUUM` (``-1``)
+        layout), ``int64``; :data:`rpr3.numeric.limits.CONTINUUM` (``-1``)
         where there are infinitely many postures.
-    resolved : int
-        How many samples the fast kernel flagged and
-        :func:`rpr3.certify.counting.exact_count` re-solved.
+    resolved : ndarray
+        Booleans, the shape of ``counts``: the samples the fast kernel flagged
+        and :func:`rpr3.certify.counting.exact_count` re-solved.
     continuum : ndarray
         Booleans, the shape of ``counts``: the samples with infinitely many postures.
-    flagged : ndarray
-        Booleans, the shape of ``counts``: the samples re-solved exactly.
     sb, sc : ndarray
         The axes: ``counts[i, j]`` is at ``s_b = sb[j]``, ``s_c = sc[i]``.
     """
 
     counts: np.ndarray
-    resolved: int
+    resolved: np.ndarray
     continuum: np.ndarray
-    flagged: np.ndarray
     sb: np.ndarray
     sc: np.ndarray
 
@@ -76,7 +73,7 @@ def assembly_mode_counts(
     *,
     geometry: object = PAPER_GEOMETRY,
     on_progress: Callable[[int], None] | None = None,
-) -> ModeCounts:
+) -> ModeGrid:
     """The exact counts over ``sb = np.linspace(*sb_range, n)`` and likewise ``sc``.
 
     ``on_progress(k)`` is called after each block of ``k`` triples (a
@@ -84,8 +81,8 @@ def assembly_mode_counts(
 
     Examples
     --------
-    >>> m = assembly_mode_counts(3.5, (3.0, 6.0), (5.0, 7.5), 2, geometry=PAPER_GEOMETRY)
-    >>> m.counts.tolist(), m.resolved, bool(m.continuum.any())
+    >>> m = assembly_mode_counts(3.5, (3.0, 6.0), (5.0, 7.5), 2)
+    >>> m.counts.tolist(), int(m.resolved.sum()), bool(m.continuum.any())
     ([[2, 2], [4, 4]], 0, False)
     >>> from rpr3.core.designs import TRANSLATION_GEOMETRY      # congruent triangles, s_a = s_b = s_c
     >>> m = assembly_mode_counts(5.0, (5.0, 6.0), (5.0, 6.0), 2, geometry=TRANSLATION_GEOMETRY)
@@ -105,4 +102,4 @@ def assembly_mode_counts(
         if on_progress is not None:
             on_progress(len(legs[block]))
     counts = count.reshape(n, n)
-    return ModeCounts(counts, int(resolved.sum()), counts == CONTINUUM, resolved.reshape(n, n), sb_axis, sc_axis)
+    return ModeGrid(counts, resolved.reshape(n, n), counts == CONTINUUM, sb_axis, sc_axis)

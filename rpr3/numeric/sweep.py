@@ -334,7 +334,8 @@ def _columns(names: Sequence[str], features: Sequence[str]) -> list[tuple[str, s
 def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:
     """Exact counts on the leg grid: the kernel's, and ``exact_count`` at the rational legs where it is unsure."""
     from ..certify.counting import exact_count
-    from .batch import CONTINUUM, count_batch_resolved
+    from .batch import count_batch_resolved
+    from .limits import CONTINUUM
 
     count, flagged = count_batch_resolved(floats, workers=1, exact=False, geometry=geometry)
     for i in np.flatnonzero(flagged):

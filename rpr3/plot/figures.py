@@ -9,7 +9,7 @@ module that holds each builder:
 - :mod:`rpr3.plot.postures`: :func:`posture_axes` and :func:`postures_figure`
   (Figs. 3 and 4);
 - :mod:`rpr3.plot.modemap_figure`: :func:`assembly_mode_map_figure`,
-  :data:`.COUNT_COLORS`, :data:`.MAX_REAL_POSTURES`.
+  :data:`.COUNT_COLORS`.
 
 Examples
 --------
@@ -21,14 +21,13 @@ True
 from __future__ import annotations
 
 from .circle import power_of_a_point_figure, unit_circle_roots_figure
-from .modemap_figure import COUNT_COLORS, MAX_REAL_POSTURES, assembly_mode_map_figure
+from .modemap_figure import COUNT_COLORS, assembly_mode_map_figure
 from .postures import posture_axes, postures_figure
 from .style import PAPER_STYLE, save_svg
 
 __all__ = [
     "PAPER_STYLE",
     "COUNT_COLORS",
-    "MAX_REAL_POSTURES",
     "save_svg",
     "power_of_a_point_figure",
     "unit_circle_roots_figure",

@@ -14,12 +14,11 @@ from matplotlib.figure import Figure
 
 from rpr3.errors import InputError
 
+from ..numeric.limits import CONTINUUM, MAX_POSTURES
 from .style import paper_styled
 
-__all__ = ["MAX_REAL_POSTURES", "COUNT_COLORS", "CONTINUUM_COLOR", "CONTINUUM", "assembly_mode_map_figure"]
+__all__ = ["COUNT_COLORS", "CONTINUUM_COLOR", "assembly_mode_map_figure"]
 
-#: Largest number of real postures (assembly modes) of a 3-RPR.
-MAX_REAL_POSTURES = 6
 #: Colour of count 0, 1, ..., 6 in the assembly-mode map, from matplotlib's
 #: qualitative 'tab20' palette: light grey for "no real posture", strong
 #: blue, orange, green for the generic counts 2, 4, 6 and their light shades
@@ -38,8 +37,6 @@ COUNT_COLORS: tuple[str, ...] = (
 
 #: Colour of the samples with infinitely many postures (count -1).
 CONTINUUM_COLOR = "#404040"
-#: The count that stands for a continuum (as :data:`rpr3.numeric.batch.CONTINUUM`).
-CONTINUUM = -1
 
 # --- assembly-mode map ---------------------------------------------------------------
 
@@ -58,9 +55,9 @@ def _validated_counts(counts: np.ndarray) -> np.ndarray:
     if (arr < CONTINUUM).any():
         idx = tuple(int(i) for i in np.argwhere(arr < CONTINUUM)[0])
         raise InputError(f"counts must be 0 to 6, or -1 for a continuum, got {arr[idx]} at index {idx}")
-    if (arr > MAX_REAL_POSTURES).any():
-        idx = tuple(int(i) for i in np.argwhere(arr > MAX_REAL_POSTURES)[0])
-        raise InputError(f"a 3-RPR has at most {MAX_REAL_POSTURES} real postures, got {arr[idx]} at index {idx}")
+    if (arr > MAX_POSTURES).any():
+        idx = tuple(int(i) for i in np.argwhere(arr > MAX_POSTURES)[0])
+        raise InputError(f"a 3-RPR has at most {MAX_POSTURES} real postures, got {arr[idx]} at index {idx}")
     return arr.astype(int)
 
 
@@ -158,9 +155,9 @@ def assembly_mode_map_figure(
         interpolation="none",
         aspect="auto",
     )
-    bar = fig.colorbar(im, ax=ax, ticks=range(first, MAX_REAL_POSTURES + 1), drawedges=True)
+    bar = fig.colorbar(im, ax=ax, ticks=range(first, MAX_POSTURES + 1), drawedges=True)
     if first == CONTINUUM:
-        bar.ax.set_yticklabels([r"$\infty$", *map(str, range(MAX_REAL_POSTURES + 1))])
+        bar.ax.set_yticklabels([r"$\infty$", *map(str, range(MAX_POSTURES + 1))])
     bar.set_label("number of real postures")
     bar.ax.tick_params(which="both", length=0)
     ax.set_xlabel(r"$s_b$")
