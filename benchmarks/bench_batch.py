@@ -108,12 +108,12 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
     legs = random_pose_legs(geometry, n, np.random.default_rng(seed))
     peer_rows = legs[: n // 10]
     buffer = np.empty(n, dtype=np.int64)
-    solution = batch.solve_batch(legs, workers=workers, geometry=geometry)
+    solution = batch.solve_batch(legs, threads=workers, geometry=geometry)
     runs: dict[str, tuple[Callable[[], object], int]] = {
-        "count_batch, out=": (lambda: batch.count_batch(legs, workers=workers, out=buffer, geometry=geometry), n),
-        "count_batch, fresh": (lambda: batch.count_batch(legs, workers=workers, geometry=geometry), n),
-        "solve_batch, out=": (lambda: batch.solve_batch(legs, workers=workers, out=solution, geometry=geometry), n),
-        "kernel alone": (lambda: batch.count_batch_resolved(legs, workers=workers, exact=False, geometry=geometry), n),
+        "count_batch, out=": (lambda: batch.count_batch(legs, threads=workers, out=buffer, geometry=geometry), n),
+        "count_batch, fresh": (lambda: batch.count_batch(legs, threads=workers, geometry=geometry), n),
+        "solve_batch, out=": (lambda: batch.solve_batch(legs, threads=workers, out=solution, geometry=geometry), n),
+        "kernel alone": (lambda: batch.count_batch_resolved(legs, threads=workers, exact=False, geometry=geometry), n),
         "numpy eigvals": (lambda: numpy_counts(peer_rows, geometry, workers), len(peer_rows)),
     }
     for run, _ in runs.values():
@@ -129,8 +129,8 @@ def measure(geometry: Geometry, n: int = 10**6, rounds: int = ROUNDS, workers: i
             run()
             samples[name].append(time.perf_counter() - start)
     load_after = os.getloadavg()[0]
-    exact = batch.count_batch(legs, workers=workers, geometry=geometry)
-    kernel, flagged = batch.count_batch_resolved(legs, workers=workers, exact=False, geometry=geometry)
+    exact = batch.count_batch(legs, threads=workers, geometry=geometry)
+    kernel, flagged = batch.count_batch_resolved(legs, threads=workers, exact=False, geometry=geometry)
     assert np.array_equal(buffer, exact) and np.array_equal(solution.count, exact)
     assert np.array_equal(kernel[~flagged], exact[~flagged])
     return {

@@ -102,7 +102,7 @@ def test_double_root_and_shared_orientation_are_resolved_exactly() -> None:
 def test_threads_do_not_change_the_answer() -> None:
     rng = np.random.default_rng(3)
     legs = rng.uniform([1, 2, 2], [5, 8, 9], size=(3000, 3))
-    one, two = solve_batch(legs, workers=1), solve_batch(legs, workers=2)
+    one, two = solve_batch(legs, threads=1), solve_batch(legs, threads=2)
     assert np.array_equal(one.count, two.count)
     assert np.array_equal(np.nan_to_num(one.alpha), np.nan_to_num(two.alpha))
 

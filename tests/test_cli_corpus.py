@@ -151,7 +151,7 @@ def _batch_rows() -> list[tuple[str, list[str], int]]:
     rows += [(f"batch-in-{k}", ["batch", "--in", v, "--out", "{tmp}/out.csv"], 2)
              for k, v in {"missing": "{tmp}/none.csv", "fifo": "{tmp}/fifo.csv", "device": "/dev/zero",
                           "txt": "{tmp}/legs.txt", "folder": "{tmp}/folder.csv"}.items()]
-    for option, bad in (("--workers", ["0", "-1", "1000000", "1.5", "x", "٢"]),
+    for option, bad in (("--threads", ["0", "-1", "1000000", "1.5", "x", "٢"]),
                         ("--chunk", ["0", "1000001", "1e3", ""])):
         rows += [(f"batch{option}-{v!r}", ["batch", "--in", "{legs}", "--out", "{tmp}/out.csv", option, v], 2)
                  for v in bad]
@@ -159,7 +159,53 @@ def _batch_rows() -> list[tuple[str, list[str], int]]:
     return rows
 
 
-CASES = _leg_rows() + _map_rows() + _output_rows() + _geometry_rows() + _batch_rows()
+def refused_numbers(command: list[str], position: int) -> list[tuple[str, list[str], int]]:
+    """Rows: ``command`` with its argument at ``position`` replaced by every bad number (all refused)."""
+    rows = []
+    for name, value in BAD_NUMBERS.items():
+        argv = list(command)
+        argv[position] = value
+        rows.append((f"{argv[0]}-arg{position}-{name}", argv, 2))
+    return rows
+
+
+SWEEP = ["sweep", "--sa", "15", "--sb-range", "12", "20", "--sc-range", "12", "20", "--n", "4",
+         "--re", "12", "14", "--im", "15", "17", "--k", "2", "--geometry", "six-mode", "--workers", "0",
+         "--out", "{tmp}/sweep.csv"]
+
+
+def _singular_rows() -> list[tuple[str, list[str], int]]:
+    """The singularity commands and the sweep: every refusal comes before the (long) work.
+
+    Odd but valid numbers are not run through them: an exact singular analysis
+    of a 10,000-digit length is long work by design; one small valid run each
+    shows the JSON of an answer.
+    """
+    track = ["track", "--sa", "15", "--center", "14", "6.2", "--radius", "1/50", "--geometry", "six-mode"]
+    connect = ["connect", "--legs", "15", "16", "17", "--from", "0", "--to", "4", "--geometry", "six-mode"]
+    singular = ["singular", "--sa", "5", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "20"]
+    rows = refused_numbers(["cusps", "--sa", "5"], 2)
+    rows += refused_numbers(track, 2) + refused_numbers(track, 4) + refused_numbers(track, 7)
+    rows += refused_numbers(connect, 3)
+    rows += refused_numbers(singular, 2) + refused_numbers(singular, 5)
+    rows += refused_numbers(SWEEP, 2) + refused_numbers(SWEEP, 5)
+    for option, bad in (("--samples", ["0", "-1", "10" * 9, "1.5", "x"]), ("--turns", ["0", "9", "-9", "x", "1.5"])):
+        rows += [(f"track{option}-{v!r}", [*track, option, v], 2) for v in bad]
+    for option, bad in (("--from", ["-1", "x", "1.5", "99"]), ("--to", ["-1", "x", "99"])):
+        i = connect.index(option) + 1
+        rows += [(f"connect{option}-{v!r}", [*connect[:i], v, *connect[i + 1:]], 2) for v in bad]
+    rows += [(f"singular--n-{v!r}", [*singular[:-1], v], 2) for v in ("0", "-1", "x", "2001")]
+    rows += [(f"sweep--workers-{v!r}", [*SWEEP[:-4], "--workers", v, *SWEEP[-2:]], 2) for v in ("-1", "x", "1000000")]
+    rows += [(f"sweep--n-{v!r}", [*SWEEP[:10], v, *SWEEP[11:]], 2) for v in ("0", "1", "x", "10" * 9)]
+    rows += [(f"{name}-geometry-{g}", [*argv, "--geometry", "{tmp}/" + g], 2)
+             for name, argv in (("cusps", ["cusps", "--sa", "5"]), ("singular", singular))
+             for g in ("not.json", "fifo", "coincident.json")]
+    rows += [("sweep-out-missing-folder", [*SWEEP[:-1], "{tmp}/no/such/folder.csv"], 2)]
+    rows += [("cusps-paper", ["cusps", "--sa", "5"], 0), ("sweep-small", SWEEP, 0)]
+    return rows
+
+
+CASES = _leg_rows() + _map_rows() + _output_rows() + _geometry_rows() + _batch_rows() + _singular_rows()
 
 
 @pytest.fixture

@@ -102,4 +102,4 @@ def test_threads_split_the_rows_without_changing_a_count():
 
     rng = np.random.default_rng(7)
     legs = np.column_stack([np.full(5000, 2.0), rng.uniform(1, 8, 5000), rng.uniform(1, 8, 5000)])
-    assert np.array_equal(count_batch(legs, workers=1), count_batch(legs, workers=3))
+    assert np.array_equal(count_batch(legs, threads=1), count_batch(legs, threads=3))

@@ -27,7 +27,7 @@ from .common import (
     geometry_option,
     integer_option,
     output_file,
-    workers_option,
+    threads_option,
     written,
 )
 from .tables import TABLE_FORMATS, TableWriter, count_rows, read_legs, table_format, table_metadata
@@ -65,7 +65,7 @@ def _batch(args: argparse.Namespace) -> None:
     geometry = geometry_option(args.geometry)
     source_format = table_format(args.source, "--in")
     fmt = output_file(args.out, "--out", tuple("." + f for f in TABLE_FORMATS)).lstrip(".")
-    workers = workers_option(args.workers)
+    threads = threads_option(args.threads)
     chunk = integer_option(args.chunk, "--chunk", 1, MAX_CHUNK, "rows held in memory at once")
     chunks = read_legs(args.source, source_format, chunk)
     import numpy as np
@@ -86,9 +86,9 @@ def _batch(args: argparse.Namespace) -> None:
         for first, rows in chunks:
             legs, inexact, exact = _floats(rows, first)
             if args.postures:
-                solution = solve_batch(legs, workers=workers, geometry=geometry)
+                solution = solve_batch(legs, threads=threads, geometry=geometry)
             else:
-                count, flags = count_batch_resolved(legs, workers=workers, geometry=geometry)
+                count, flags = count_batch_resolved(legs, threads=threads, geometry=geometry)
                 solution = _counts(legs, count, flags, geometry)
             resolve_rows(solution, inexact, exact, geometry)
             columns = solution.columns(args.postures)
@@ -170,7 +170,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
     p.add_argument("--postures", action="store_true", help="write every posture too, not only the counts")
-    p.add_argument("--workers", metavar="N", help="threads (default: every processor of the machine)")
+    p.add_argument("--threads", metavar="N", help="threads of the compiled solver (default: every processor)")
     p.add_argument(
         "--chunk",
         metavar="ROWS",

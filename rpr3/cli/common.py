@@ -9,7 +9,7 @@ standard output and turn a write failure into :class:`OutputError`, and
 grammar and checked before any long computation: numbers
 (:func:`integer_option`, :func:`option`), output files (:func:`output_file`:
 the folder exists and takes files, the file is not a folder, FIFO or device),
-worker counts (:func:`workers_option`).  Long work shows a progress bar on a
+thread counts (:func:`threads_option`).  Long work shows a progress bar on a
 terminal (:class:`Progress`, on standard error).
 """
 
@@ -46,7 +46,7 @@ __all__ = [
     "point",
     "option",
     "integer_option",
-    "workers_option",
+    "threads_option",
     "output_file",
     "written",
     "write_file",
@@ -123,7 +123,7 @@ def option(name: str, read: Callable[..., _T], *args: object) -> _T:
         raise InputError(f"{name}: {err}") from None
 
 
-def workers_option(text: str | None, name: str = "--workers") -> int | None:
+def threads_option(text: str | None, name: str = "--threads") -> int | None:
     """Threads for the batch kernel: an integer from 1 to the machine's processors; None when not given."""
     if text is None:
         return None

@@ -443,7 +443,7 @@ def _run(
     arr: np.ndarray,
     geometry: Geometry,
     store: bool,
-    workers: int | None,
+    threads: int | None,
     out: BatchSolution | None,
     count: np.ndarray | None,
     exact: bool = True,
@@ -500,16 +500,16 @@ def _run(
             out.resolved[rows],
         )
 
-    threads = min(max(1, workers or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
-    if threads <= 1:
+    running = min(max(1, threads or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
+    if running <= 1:
         run_rows(slice(0, n))
     else:
         # The kernel releases the interpreter lock.  Several slices per thread, taken
         # as threads come free: on a shared machine one slowed core then delays the
         # batch by a slice, not by half the rows.
-        slices = min(threads * _SLICES_PER_THREAD, -(-n // _MIN_ROWS_PER_THREAD))
+        slices = min(running * _SLICES_PER_THREAD, -(-n // _MIN_ROWS_PER_THREAD))
         bounds = np.linspace(0, n, slices + 1).astype(int)
-        with ThreadPoolExecutor(threads) as pool:
+        with ThreadPoolExecutor(running) as pool:
             list(pool.map(run_rows, [slice(lo, hi) for lo, hi in pairwise(bounds)]))
     if model.congruent:
         # The kernel saw S without its double root t0, where equal legs give a circle of postures.
@@ -525,7 +525,7 @@ def _run(
 
 
 def solve_batch(
-    legs: object, *, geometry: object = PAPER_GEOMETRY, workers: int | None = None, out: BatchSolution | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, threads: int | None = None, out: BatchSolution | None = None
 ) -> BatchSolution:
     """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``), with exact counts.
 
@@ -534,7 +534,7 @@ def solve_batch(
     legs : array_like, shape (N, 3)
         Positive leg lengths ``(s_a, s_b, s_c)`` per row (floats).
     geometry : Geometry, default the paper's
-    workers : int, optional
+    threads : int, optional
         Threads; default all cores.
     out : BatchSolution, optional
         A previous result for ``N`` triples whose arrays are overwritten
@@ -556,11 +556,11 @@ def solve_batch(
     ([-1], [True], [True])
     """
     geometry = as_geometry(geometry)
-    return _run(_check_legs(legs), geometry, True, workers, out, None)
+    return _run(_check_legs(legs), geometry, True, threads, out, None)
 
 
 def count_batch(
-    legs: object, *, geometry: object = PAPER_GEOMETRY, workers: int | None = None, out: np.ndarray | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, threads: int | None = None, out: np.ndarray | None = None
 ) -> np.ndarray:
     """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
 
@@ -576,14 +576,14 @@ def count_batch(
     True
     """
     geometry = as_geometry(geometry)
-    return _run(_check_legs(legs), geometry, False, workers, None, out).count
+    return _run(_check_legs(legs), geometry, False, threads, None, out).count
 
 
 def count_batch_resolved(
     legs: object,
     *,
     geometry: object = PAPER_GEOMETRY,
-    workers: int | None = None,
+    threads: int | None = None,
     out: np.ndarray | None = None,
     exact: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -600,7 +600,7 @@ def count_batch_resolved(
     ([2], [False])
     """
     geometry = as_geometry(geometry)
-    sol = _run(_check_legs(legs), geometry, False, workers, None, out, exact)
+    sol = _run(_check_legs(legs), geometry, False, threads, None, out, exact)
     return sol.count, sol.resolved
 
 
@@ -615,5 +615,5 @@ def compile_kernels() -> None:
     --------
     >>> compile_kernels()
     """
-    solve_batch([[2, 3.5, 2.5]], workers=1)
-    count_batch([[2, 3.5, 2.5]], workers=1)
+    solve_batch([[2, 3.5, 2.5]], threads=1)
+    count_batch([[2, 3.5, 2.5]], threads=1)

@@ -337,7 +337,7 @@ def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:
     from .batch import count_batch_resolved
     from .limits import CONTINUUM
 
-    count, flagged = count_batch_resolved(floats, workers=1, exact=False, geometry=geometry)
+    count, flagged = count_batch_resolved(floats, threads=1, exact=False, geometry=geometry)
     for i in np.flatnonzero(flagged):
         value = exact_count(spec.legs.exact_at(int(i)), geometry=geometry)
         count[i] = CONTINUUM if value is None else value
