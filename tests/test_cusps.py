@@ -20,6 +20,7 @@ What the references do not share with ``rpr3.singular.cusps``:
 from __future__ import annotations
 
 import functools
+import json
 import math
 from fractions import Fraction
 
@@ -197,6 +198,26 @@ def test_huge_coordinates():
     k = Fraction(10**60)
     scaled = singular_points(15 * k, geometry=SIX_MODE_GEOMETRY.scaled(k))
     assert len(scaled.cusps) == 6 and len(scaled.shared_orientation) == 4
+
+
+@pytest.mark.parametrize("k", ["1e-60", "1e60"])
+def test_the_printed_cusps_scale_with_the_design(k, tmp_path, capsys):
+    """The command's lines show significant digits: a design scaled by 1e60 or 1e-60 prints the same digits."""
+    from rpr3.cli import main
+
+    printed = {}
+    for scale in ("1", k):
+        path = tmp_path / f"design-{scale}.json"
+        path.write_text(json.dumps(GENERAL_GEOMETRY.scaled(Fraction(scale)).to_dict()))
+        assert main(["cusps", "--sa", str(3 * Fraction(scale)), "--geometry", str(path)]) == 0
+        printed[scale] = [line for line in capsys.readouterr().out.splitlines() if "s_b =" in line]
+    assert len(printed["1"]) == 4
+    for plain, scaled in zip(printed["1"], printed[k]):
+        b, c, rest = plain.split(", ", 2)
+        b2, c2, rest2 = scaled.split(", ", 2)
+        assert rest == rest2  # the angles
+        for x, y in ((b, b2), (c, c2)):
+            assert float(y.split("= ")[1]) == pytest.approx(float(x.split("= ")[1]) * float(k), rel=1e-9)
 
 
 def test_paper_design_has_no_triple_posture_even_where_folds_cross():

@@ -80,7 +80,7 @@ def _cusps(args: argparse.Namespace) -> None:
         return
     emit(f"{len(points.cusps)} cusp(s) at s_a = {sa} (three postures meet; proven, and the list is complete)")
     for c in points.cusps:
-        emit(f"  s_b = {c.sb:.9f}, s_c = {c.sc:.9f}, alpha = {c.alpha:.6f} deg, theta_a = {c.theta_a:.6f} deg")
+        emit(f"  s_b = {c.sb:.10g}, s_c = {c.sc:.10g}, alpha = {c.alpha:.6f} deg, theta_a = {c.theta_a:.6f} deg")
     if points.shared_orientation:
         emit(
             f"{len(points.shared_orientation)} shared-orientation point(s): a fold and a second posture with the "
@@ -88,7 +88,7 @@ def _cusps(args: argparse.Namespace) -> None:
         )
         for s in points.shared_orientation:
             emit(
-                f"  s_b = {s.sb:.9f}, s_c = {s.sc:.9f}, alpha = {s.alpha:.6f} deg, "
+                f"  s_b = {s.sb:.10g}, s_c = {s.sc:.10g}, alpha = {s.alpha:.6f} deg, "
                 f"theta_a = {s.theta_a:.6f} (fold) and {s.theta_a_twin:.6f} deg"
             )
 
@@ -160,7 +160,7 @@ def _track(args: argparse.Namespace) -> None:
         head = f"posture {c.start} (alpha {alpha:.4f}, theta_a {theta:.4f} deg)"
         if c.met is not None:
             partner = "a posture born on the way" if c.met.partner is None else f"posture {c.met.partner}"
-            emit(f"{head} meets {partner} at s_b = {c.met.sb:.6f}, s_c = {c.met.sc:.6f} (a fold)")
+            emit(f"{head} meets {partner} at s_b = {c.met.sb:.10g}, s_c = {c.met.sc:.10g} (a fold)")
         else:
             emit(f"{head} returns as posture {c.end}; |det J| >= {c.min_abs_det:.3g} all the way ({c.steps} steps)")
     emit("a non-singular assembly-mode change" if loop.mode_changed else "no assembly-mode change")
@@ -325,7 +325,7 @@ def _singular(args: argparse.Namespace) -> None:
     counts = (len(special.cusps), len(found), len(special.shared_orientation))
     emit("{} cusp(s), {} node(s), {} shared-orientation point(s)".format(*counts))
     for v in found:
-        emit(f"  {v.kind}: s_b = {v.sb:.9f}, s_c = {v.sc:.9f}")
+        emit(f"  {v.kind}: s_b = {v.sb:.10g}, s_c = {v.sc:.10g}")
 
 
 def _register_singular(subparsers: argparse._SubParsersAction) -> None:
