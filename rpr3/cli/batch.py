@@ -27,14 +27,14 @@ from .common import (
     geometry_option,
     integer_option,
     output_file,
-    workers_option,
+    threads_option,
     written,
 )
 from .tables import TABLE_FORMATS, TableWriter, count_rows, read_legs, table_format, table_metadata
 
 __all__ = ["register", "COMMANDS", "DEFAULT_CHUNK", "MAX_CHUNK"]
 
-#: Rows per chunk: read, solved and written together (about 1 KB of memory a row with postures).
+#: Rows per chunk, read, solved and written together (about 1 KB of memory a row with postures).
 DEFAULT_CHUNK = 65_536
 #: The largest chunk (about 1 GB with postures).
 MAX_CHUNK = 1_000_000
@@ -65,12 +65,13 @@ def _batch(args: argparse.Namespace) -> None:
     geometry = geometry_option(args.geometry)
     source_format = table_format(args.source, "--in")
     fmt = output_file(args.out, "--out", tuple("." + f for f in TABLE_FORMATS)).lstrip(".")
-    workers = workers_option(args.workers)
+    threads = threads_option(args.threads)
     chunk = integer_option(args.chunk, "--chunk", 1, MAX_CHUNK, "rows held in memory at once")
     chunks = read_legs(args.source, source_format, chunk)
     import numpy as np
 
-    from ..numeric.batch import CONTINUUM, MAX_POSTURES, count_batch_resolved, resolve_rows, solve_batch
+    from ..numeric.batch import count_batch_resolved, resolve_rows, solve_batch
+    from ..numeric.limits import CONTINUUM, MAX_POSTURES
 
     metadata = table_metadata(
         "batch", args.argv, geometry=geometry.to_dict(), postures=args.postures, count_continuum=CONTINUUM
@@ -85,9 +86,9 @@ def _batch(args: argparse.Namespace) -> None:
         for first, rows in chunks:
             legs, inexact, exact = _floats(rows, first)
             if args.postures:
-                solution = solve_batch(legs, geometry, workers=workers)
+                solution = solve_batch(legs, threads=threads, geometry=geometry)
             else:
-                count, flags = count_batch_resolved(legs, geometry, workers=workers)
+                count, flags = count_batch_resolved(legs, threads=threads, geometry=geometry)
                 solution = _counts(legs, count, flags, geometry)
             resolve_rows(solution, inexact, exact, geometry)
             columns = solution.columns(args.postures)
@@ -126,7 +127,8 @@ def _counts(legs: Any, count: Any, flags: Any, geometry: Any) -> Any:
     """A counts-only :class:`~rpr3.numeric.batch.BatchSolution` (no posture arrays)."""
     import numpy as np
 
-    from ..numeric.batch import CONTINUUM, MAX_POSTURES, BatchSolution
+    from ..numeric.batch import BatchSolution
+    from ..numeric.limits import CONTINUUM, MAX_POSTURES
 
     none = np.empty((0, MAX_POSTURES))
     return BatchSolution(
@@ -168,7 +170,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
     p.add_argument("--postures", action="store_true", help="write every posture too, not only the counts")
-    p.add_argument("--workers", metavar="N", help="threads (default: every processor of the machine)")
+    p.add_argument("--threads", metavar="N", help="threads of the compiled solver (default: every processor)")
     p.add_argument(
         "--chunk",
         metavar="ROWS",

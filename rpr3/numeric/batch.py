@@ -61,7 +61,7 @@ decimals (``repr``): counting, by :func:`rpr3.certify.counting.exact_count`;
 solving, by the certified solve :func:`rpr3.certify.postures.solve`, whose
 postures replace the kernel's in that row.  So every count returned is exact,
 every row holds exactly ``count`` postures (none for a continuum, reported as
-:data:`CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
+:data:`~rpr3.numeric.limits.CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
 postures are certified.
 
 When solving, each root is polished by a bracketed Halley iteration from
@@ -92,18 +92,17 @@ import numpy as np
 
 from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
 from ..certify.counting import exact_count
+from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
 from ..errors import InputError, require
 from .kernel import _solve_kernel
-from .limits import LEG_RANGE
+from .limits import CONTINUUM, LEG_RANGE, MAX_POSTURES
 
 __all__ = [
     "GRID",
     "SUBDIVIDE",
     "MAX_DEPTH",
-    "MAX_POSTURES",
-    "CONTINUUM",
     "LEG_RANGE",
     "BatchSolution",
     "solve_batch",
@@ -122,10 +121,6 @@ GRID = 32
 SUBDIVIDE = 2
 #: Refinements before a cell is settled as a double root (width 2 pi / GRID / 2**18 ~ 7e-7).
 MAX_DEPTH = 18
-#: A 3-RPR has at most six assembly modes.
-MAX_POSTURES = 6
-#: The count of a triple with infinitely many postures (a positive-dimensional ideal).
-CONTINUUM = -1
 #: The grid starts off the round angles (alpha = 0, 90, ...) where designed
 #: examples put their postures: a double root exactly on a grid point would
 #: show up as two sign changes of rounding noise.
@@ -244,7 +239,7 @@ def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass
 class BatchSolution:
-    """Real postures of many leg triples, padded to :data:`MAX_POSTURES` with NaN.
+    """Real postures of many leg triples, padded to :data:`~rpr3.numeric.limits.MAX_POSTURES` with NaN.
 
     Attributes
     ----------
@@ -252,7 +247,7 @@ class BatchSolution:
         The ``(N, 3)`` leg lengths.
     count : ndarray
         The exact number of real postures of each triple, shape ``(N,)``
-        (``int64``); :data:`CONTINUUM` (``-1``) for infinitely many.
+        (``int64``); :data:`~rpr3.numeric.limits.CONTINUUM` (``-1``) for infinitely many.
     alpha, theta_a, theta_b, theta_c : ndarray
         Angles in degrees, ``(-180, 180]``, shape ``(N, 6)``, sorted by
         ``alpha``; NaN past the kernel's count.
@@ -282,15 +277,10 @@ class BatchSolution:
     continuum: np.ndarray
     geometry: Geometry | None = None
 
-    @property
-    def flagged(self) -> np.ndarray:
-        """The triples the kernel flagged (the same as :attr:`resolved`)."""
-        return self.resolved
-
     def columns(self, postures: bool = True) -> dict[str, np.ndarray]:
         """The result as named columns, one row per triple: the table of :meth:`to_arrow`.
 
-        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`CONTINUUM` for
+        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`~rpr3.numeric.limits.CONTINUUM` for
         infinitely many), ``resolved``, then with ``postures`` for each ``k``
         of 1..6: ``alpha_k, theta_a_k, theta_b_k, theta_c_k`` (degrees),
         ``o_a_x_k, o_a_y_k, o_b_x_k, o_b_y_k, o_c_x_k, o_c_y_k`` (the
@@ -387,7 +377,7 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
 
     Each flagged row is re-solved by :func:`rpr3.certify.counting.exact_count`
     on its legs read as the rationals their decimals (``repr``) spell;
-    infinitely many postures become :data:`CONTINUUM`.
+    infinitely many postures become :data:`~rpr3.numeric.limits.CONTINUUM`.
 
     Examples
     --------
@@ -399,7 +389,7 @@ def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, ge
     [-1, 4]
     """
     for i in np.flatnonzero(flagged):
-        exact = exact_count([float(x) for x in legs[i]], geometry)
+        exact = exact_count([float(x) for x in legs[i]], geometry=geometry)
         count[i] = CONTINUUM if exact is None else exact
 
 
@@ -430,11 +420,11 @@ def resolve_rows(
     for i, exact_legs in zip(rows, legs):
         out.resolved[i] = True
         if not with_postures:
-            exact = exact_count(exact_legs, geometry)
+            exact = exact_count(exact_legs, geometry=geometry)
             out.count[i] = CONTINUUM if exact is None else exact
             out.continuum[i] = exact is None
             continue
-        solution = solve(exact_legs, geometry)
+        solution = solve(exact_legs, geometry=geometry)
         postures = sorted(solution.postures, key=lambda p: p.alpha)
         out.count[i] = CONTINUUM if solution.status == "positive-dimensional" else len(postures)
         out.continuum[i] = solution.status == "positive-dimensional"
@@ -453,7 +443,7 @@ def _run(
     arr: np.ndarray,
     geometry: Geometry,
     store: bool,
-    workers: int | None,
+    threads: int | None,
     out: BatchSolution | None,
     count: np.ndarray | None,
     exact: bool = True,
@@ -510,16 +500,16 @@ def _run(
             out.resolved[rows],
         )
 
-    threads = min(max(1, workers or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
-    if threads <= 1:
+    running = min(max(1, threads or os.cpu_count() or 1), -(-n // _MIN_ROWS_PER_THREAD))
+    if running <= 1:
         run_rows(slice(0, n))
     else:
         # The kernel releases the interpreter lock.  Several slices per thread, taken
         # as threads come free: on a shared machine one slowed core then delays the
         # batch by a slice, not by half the rows.
-        slices = min(threads * _SLICES_PER_THREAD, -(-n // _MIN_ROWS_PER_THREAD))
+        slices = min(running * _SLICES_PER_THREAD, -(-n // _MIN_ROWS_PER_THREAD))
         bounds = np.linspace(0, n, slices + 1).astype(int)
-        with ThreadPoolExecutor(threads) as pool:
+        with ThreadPoolExecutor(running) as pool:
             list(pool.map(run_rows, [slice(lo, hi) for lo, hi in pairwise(bounds)]))
     if model.congruent:
         # The kernel saw S without its double root t0, where equal legs give a circle of postures.
@@ -535,7 +525,7 @@ def _run(
 
 
 def solve_batch(
-    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: BatchSolution | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, threads: int | None = None, out: BatchSolution | None = None
 ) -> BatchSolution:
     """Real postures of every leg triple in ``legs`` (shape ``(N, 3)``), with exact counts.
 
@@ -544,7 +534,7 @@ def solve_batch(
     legs : array_like, shape (N, 3)
         Positive leg lengths ``(s_a, s_b, s_c)`` per row (floats).
     geometry : Geometry, default the paper's
-    workers : int, optional
+    threads : int, optional
         Threads; default all cores.
     out : BatchSolution, optional
         A previous result for ``N`` triples whose arrays are overwritten
@@ -561,19 +551,20 @@ def solve_batch(
     >>> solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=sol).alpha is sol.alpha     # the same buffers
     True
     >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
-    >>> sol = solve_batch([[5, 5, 5]], TRANSLATION_GEOMETRY)
+    >>> sol = solve_batch([[5, 5, 5]], geometry=TRANSLATION_GEOMETRY)
     >>> sol.count.tolist(), sol.continuum.tolist(), sol.resolved.tolist()
     ([-1], [True], [True])
     """
-    return _run(_check_legs(legs), geometry, True, workers, out, None)
+    geometry = as_geometry(geometry)
+    return _run(_check_legs(legs), geometry, True, threads, out, None)
 
 
 def count_batch(
-    legs: object, geometry: Geometry = PAPER_GEOMETRY, *, workers: int | None = None, out: np.ndarray | None = None
+    legs: object, *, geometry: object = PAPER_GEOMETRY, threads: int | None = None, out: np.ndarray | None = None
 ) -> np.ndarray:
     """The exact number of real postures of each triple (:func:`solve_batch` without storing them).
 
-    :data:`CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
+    :data:`~rpr3.numeric.limits.CONTINUUM` (``-1``) marks infinitely many.  ``out``: an ``int64``
     array of shape ``(N,)`` to write into (and return), to reuse between calls.
 
     Examples
@@ -584,14 +575,15 @@ def count_batch(
     >>> count_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]], out=buffer) is buffer
     True
     """
-    return _run(_check_legs(legs), geometry, False, workers, None, out).count
+    geometry = as_geometry(geometry)
+    return _run(_check_legs(legs), geometry, False, threads, None, out).count
 
 
 def count_batch_resolved(
     legs: object,
-    geometry: Geometry = PAPER_GEOMETRY,
     *,
-    workers: int | None = None,
+    geometry: object = PAPER_GEOMETRY,
+    threads: int | None = None,
     out: np.ndarray | None = None,
     exact: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -607,7 +599,8 @@ def count_batch_resolved(
     >>> count.tolist(), resolved.tolist()
     ([2], [False])
     """
-    sol = _run(_check_legs(legs), geometry, False, workers, None, out, exact)
+    geometry = as_geometry(geometry)
+    sol = _run(_check_legs(legs), geometry, False, threads, None, out, exact)
     return sol.count, sol.resolved
 
 
@@ -622,5 +615,5 @@ def compile_kernels() -> None:
     --------
     >>> compile_kernels()
     """
-    solve_batch([[2, 3.5, 2.5]], workers=1)
-    count_batch([[2, 3.5, 2.5]], workers=1)
+    solve_batch([[2, 3.5, 2.5]], threads=1)
+    count_batch([[2, 3.5, 2.5]], threads=1)
