@@ -18,21 +18,31 @@ from rpr3.plot.style import save_svg
 FIGURES = Path(__file__).resolve().parent.parent / "book" / "figures"
 
 
+@pytest.fixture(scope="module")
+def drawn(tmp_path_factory) -> list[Path]:
+    """Every paper figure, drawn once by ``write_figures`` with its default (all of them)."""
+    return write_figures(tmp_path_factory.mktemp("figures") / "new")
+
+
 @pytest.mark.parametrize("name", sorted(PAPER_FIGURES))
-def test_committed_figure_is_what_the_code_draws(name, tmp_path):
+def test_committed_figure_is_what_the_code_draws(name, drawn):
     committed = FIGURES / name
     if not committed.exists():
         pytest.fail(f"book/figures/{name} is missing: run the chapter that writes it "
                     f"(or rpr3.paper.figures.write_figures('book/figures', [{name!r}]))")
-    (fresh,) = write_figures(tmp_path, [name])
+    (fresh,) = [p for p in drawn if p.name == name]
     assert fresh.read_bytes() == committed.read_bytes(), (
         f"book/figures/{name} differs from what rpr3.paper.figures draws now; re-run its chapter")
 
 
-def test_write_figures_writes_every_figure_by_default(tmp_path):
-    paths = write_figures(tmp_path / "new")
-    assert [p.name for p in paths] == list(PAPER_FIGURES)
-    assert all(p.read_bytes().startswith(b"<?xml") for p in paths)
+def test_write_figures_writes_every_figure_by_default(drawn):
+    assert [p.name for p in drawn] == list(PAPER_FIGURES)
+    assert all(p.read_bytes().startswith(b"<?xml") for p in drawn)
+
+
+def test_write_figures_writes_the_names_asked_for(tmp_path):
+    name = "fig1-power-of-a-point.svg"
+    assert [p.name for p in write_figures(tmp_path, [name])] == [name] == [p.name for p in tmp_path.iterdir()]
 
 
 def test_write_figures_rejects_unknown_names(tmp_path):
@@ -40,11 +50,10 @@ def test_write_figures_rejects_unknown_names(tmp_path):
         write_figures(tmp_path, ["fig9.svg"])
 
 
-def test_figures_are_reproducible_within_a_process(tmp_path):
-    fig = PAPER_FIGURES["fig3-example1-postures.svg"]
-    a = save_svg(fig(), tmp_path / "a.svg").read_bytes()
-    b = save_svg(fig(), tmp_path / "b.svg").read_bytes()
-    assert a == b
+def test_figures_are_reproducible_within_a_process(tmp_path, drawn):
+    name = "fig3-example1-postures.svg"
+    (first,) = [p for p in drawn if p.name == name]
+    assert save_svg(PAPER_FIGURES[name](), tmp_path / "again.svg").read_bytes() == first.read_bytes()
 
 
 @pytest.mark.parametrize("example, panels", [("example1", 2), ("example2", 4)])
