@@ -441,8 +441,8 @@ def markdown(result: dict) -> str:
         table.append(f"| {name} | {runs} |")
     out += captioned("The first batch call of a fresh read-only process, s", table)
     out += ["", f"Load {first['load'][0]} -> {first['load'][1]}.", ""]
-    out += ["## Batch: exact counts of a million leg triples on 2 cores, in triples per second", "",
-            "Triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
+    out += ["## Batch: exact counts of a million leg triples on 2 cores, in thousands a second", "",
+            "Thousands of triples per second, `best / median`: the rates of the fastest round (the minimum time, as in "
             f"the tables above) and of the median one, over {bench_batch.ROUNDS} interleaved rounds "
             "(`benchmarks/bench_batch.py`): "
             "`count_batch` is the kernel plus the exact re-solve of every row it flags; the peer is "

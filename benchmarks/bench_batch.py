@@ -160,14 +160,15 @@ def table(rounds: int = ROUNDS, n: int = 10**6) -> dict[str, dict]:
 
 
 def markdown(result: dict[str, dict]) -> list[str]:
-    """The table as Markdown lines (rates in triples/s, ``best / median``; ratios of medians to the peer)."""
+    """The table as Markdown lines (thousands of triples/s, ``best / median``; ratios of medians to the peer)."""
     out = [
         "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong | load |",
         "|---" * (len(ROUTES) + 5) + "|",
     ]
     for name, r in result.items():
         rates = r["rates"]
-        cells = [f"{rates[k]['best']:,.0f} / {rates[k]['median']:,.0f}" for k in ROUTES]
+        # thousands, so that the ten columns fit the book's column
+        cells = [f"{rates[k]['best'] / 1e3:,.0f}k / {rates[k]['median'] / 1e3:,.0f}k" for k in ROUTES]
         speedup = rates["count_batch, out="]["median"] / rates["numpy eigvals"]["median"]
         out.append(
             f"| {name} | {r['resolved']} of {r['n']:,} | " + " | ".join(cells)

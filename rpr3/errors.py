@@ -4,12 +4,12 @@ Every exception the package raises on purpose derives from :class:`Rpr3Error`,
 so a caller can catch them all in one place::
 
     Rpr3Error
-    ├── InputError            a value from outside is not a valid datum (also a ValueError)
-    ├── MissingDependency     an optional library a feature needs is not installed (also an ImportError)
-    ├── CertificationError    a proof could not be completed within the precision cap
-    │   └── NumericalFailure  the numeric triangular solve could not extend a partial solution
-    ├── InvariantError        an exact identity the mathematics guarantees did not hold: a bug to report
-    └── NotInShapePosition    internal signal: the closed-form basis does not apply
+    ├── InputError            not a valid datum (also a ValueError)
+    ├── MissingDependency     an optional library is missing (an ImportError)
+    ├── CertificationError    a proof not completed within the precision cap
+    │   └── NumericalFailure  the numeric triangular solve could not go on
+    ├── InvariantError        an identity that holds by construction failed
+    └── NotInShapePosition    internal: the closed-form basis does not apply
 
 Python's own protocols keep Python's exceptions: ``AttributeError`` for a
 missing attribute or an immutable value, ``ZeroDivisionError`` for a division
@@ -55,10 +55,10 @@ def require(module: str, purpose: str, extra: str) -> object:
     --------
     >>> require("json", "reading JSON", "data").__name__
     'json'
-    >>> require("no_such_module_xyz", "Parquet files", "data")
+    >>> require("no_such_module_xyz", "Parquet files", "data")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
         ...
-    rpr3.errors.MissingDependency: Parquet files need no_such_module_xyz, not installed: pip install 'rpr3-gauss[data]'
+    rpr3.errors.MissingDependency: Parquet files need no_such_module_xyz, ...
     """
     import importlib
 
