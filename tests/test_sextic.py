@@ -15,7 +15,6 @@ from rpr3.algebra.groebner import reduced_basis
 from rpr3.algebra.selfinversive import self_inversive_factor
 from rpr3.algebra.sextic import (
     LEG_MONOMIALS,
-    _parts,
     congruence_rotation,
     leading_coefficient,
     sextic_parts,
@@ -28,6 +27,17 @@ from rpr3.core.ideal import VARIABLES, position_ideal
 from rpr3.core.numbers import QI, qi_to_sympy
 
 T = VARIABLES[-1]
+
+
+def _cramer_sextic(t, p, d, cp, cd, ua, ub, uc):
+    """``S = N_x N_y - u_a t D**2`` by Cramer's rule as in the module docstring, in sympy (a reference)."""
+    P = [cp[k] * t - cd[k] for k in range(2)]
+    q = [p[k] - d[k] * t for k in range(2)]
+    c = [(ua - u) * t + q[k] * P[k] for k, u in enumerate((ub, uc))]
+    D = P[0] * q[1] - P[1] * q[0]
+    Nx = c[0] * q[1] - c[1] * q[0]
+    Ny = P[0] * c[1] - P[1] * c[0]
+    return Nx * Ny - ua * t * D * D
 
 
 def as_poly(f) -> Poly:
@@ -71,7 +81,7 @@ def test_tensor_entries_are_the_exact_coefficients_correctly_rounded(xs) -> None
     p = tuple(qi_to_sympy(z) for z in (geometry.p_ab, geometry.p_ac))
     d = tuple(qi_to_sympy(z) for z in (geometry.d_ab, geometry.d_ac))
     conj = sympy.conjugate
-    S = _parts(t, p, d, tuple(conj(z) for z in p), tuple(conj(z) for z in d), ua, ub, uc)[0]
+    S = _cramer_sextic(t, p, d, tuple(conj(z) for z in p), tuple(conj(z) for z in d), ua, ub, uc)
     T = sextic_tensor(geometry)
     row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
     seen = 0

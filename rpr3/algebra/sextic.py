@@ -42,13 +42,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from flint import fmpq
 
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry, parse_legs
-from ..core.numbers import QI, qi_to_sympy
+from ..core.numbers import QI
 from .gausspoly import GaussPoly, gaussian_parts
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -65,24 +65,6 @@ __all__ = [
     "congruence_rotation",
     "LEG_MONOMIALS",
 ]
-
-
-def _parts(
-    t: Any, p: tuple[Any, Any], d: tuple[Any, Any], cp: tuple[Any, Any], cd: tuple[Any, Any], ua: Any, ub: Any, uc: Any
-) -> tuple[Any, Any, Any, Any]:
-    """``(S, N_x, N_y, D)`` from the ring operations alone.
-
-    ``t`` is the indeterminate of whatever ring the caller works in (python-flint
-    pairs for the exact route, sympy symbols for the coefficient tensor);
-    ``p, d`` are ``(p_b, p_c)``, ``(d_b, d_c)`` and ``cp, cd`` their conjugates.
-    """
-    P = [cp[k] * t - cd[k] for k in range(2)]
-    q = [p[k] - d[k] * t for k in range(2)]
-    c = [(ua - u) * t + q[k] * P[k] for k, u in enumerate((ub, uc))]
-    D = P[0] * q[1] - P[1] * q[0]
-    Nx = c[0] * q[1] - c[1] * q[0]
-    Ny = P[0] * c[1] - P[1] * c[0]
-    return Nx * Ny - ua * t * D * D, Nx, Ny, D
 
 
 @dataclass(frozen=True)
@@ -321,28 +303,22 @@ def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
     import numpy as np  # only the batch route builds the tensor, once per geometry: the solve path stays light
 
     t0 = congruence_rotation(geometry) if reduced else None
-    if t0 is None:
-        # the exact pieces (python-flint) rounded once each: no symbolic expansion, ~1000x faster
-        out = np.zeros((len(LEG_MONOMIALS), 7), dtype=complex)
-        for m, piece in enumerate(sextic_pieces(geometry)):
-            for k, (a, b) in enumerate(piece.coeffs()):
-                out[m, k] = complex(float(a), float(b))
-        return out
-    import sympy
-
-    t, ua, ub, uc = sympy.symbols("t u_a u_b u_c")
-    g = geometry
-    p = tuple(qi_to_sympy(z) for z in (g.p_ab, g.p_ac))
-    d = tuple(qi_to_sympy(z) for z in (g.d_ab, g.d_ac))
-    S = _parts(t, p, d, tuple(sympy.conjugate(z) for z in p), tuple(sympy.conjugate(z) for z in d), ua, ub, uc)[0]
-    poly = sympy.Poly(sympy.expand(S), t, ua, ub, uc)
-    root = qi_to_sympy(t0)
-    quotient, remainder = sympy.div(poly, sympy.Poly((t - root) ** 2, t, ua, ub, uc))
-    if not remainder.is_zero:  # cannot happen (see congruence_rotation); never round it away
-        raise ArithmeticError("S is not divisible by (t - t0)**2")
-    poly = quotient * root
-    out = np.zeros((len(LEG_MONOMIALS), poly.degree(t) + 1), dtype=complex)
-    row = {e: m for m, e in enumerate(LEG_MONOMIALS)}
-    for (k, *legs), coeff in poly.terms():
-        out[row[tuple(legs)], k] = complex(coeff)
+    pieces = sextic_pieces(geometry)
+    if t0 is not None:
+        # (t - t0)**2 divides S for all legs, so it divides every piece: divide exactly, then round
+        t = GaussPoly.gen()
+        double = (t - GaussPoly.const(t0)) * (t - GaussPoly.const(t0))
+        scale = gaussian_parts(t0)
+        quotients = []
+        for piece in pieces:
+            quotient, remainder = piece.divrem(double)
+            if not remainder.is_zero():  # cannot happen (see congruence_rotation); never round it away
+                raise ArithmeticError("S is not divisible by (t - t0)**2")
+            quotients.append(quotient.scale(*scale))
+        pieces = tuple(quotients)
+    # each exact coefficient rounded once
+    out = np.zeros((len(LEG_MONOMIALS), 7 if t0 is None else 5), dtype=complex)
+    for m, piece in enumerate(pieces):
+        for k, (a, b) in enumerate(piece.coeffs()):
+            out[m, k] = complex(float(a), float(b))
     return out

@@ -46,7 +46,7 @@ from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from ..algebra.cayley import cayley
 from ..algebra.pair import GaussPair
-from ..algebra.sextic import _geometry_parts, _parts
+from ..algebra.sextic import LEG_MONOMIALS, sextic_pieces
 from ..certify.isolate import real_roots
 from ..core.convert import fraction_to_fmpq
 from ..core.designs import as_geometry
@@ -89,30 +89,12 @@ def cayley_form(geometry: Geometry) -> fmpq_mpoly:
     >>> cayley_form(PAPER_GEOMETRY).degrees(), cayley_form(SIX_MODE_GEOMETRY).degrees()
     ((4, 2, 2, 2), (6, 2, 2, 2))
     """
-    (pb, pc), (db, dc) = _geometry_parts(geometry)
-    tau, ua, ub, uc = CTX.gens()
-
-    def pair(z: tuple[fmpq, fmpq], conjugate: bool = False) -> GaussPair:
-        return GaussPair(CTX.constant(z[0]), CTX.constant(-z[1] if conjugate else z[1]))
-
-    def lift(x: fmpq_mpoly) -> GaussPair:
-        return GaussPair(x, CTX.constant(0))
-
-    S = _parts(
-        lift(tau),
-        (pair(pb), pair(pc)),
-        (pair(db), pair(dc)),
-        (pair(pb, True), pair(pc, True)),
-        (pair(db, True), pair(dc, True)),
-        lift(ua),
-        lift(ub),
-        lift(uc),
-    )[0]
+    tau, *u = CTX.gens()
+    monomials = [u[0] ** i * u[1] ** j * u[2] ** k for i, j, k in LEG_MONOMIALS]
     coeffs = [GaussPair(CTX.constant(0), CTX.constant(0)) for _ in range(7)]  # S = sum_k coeffs[k] t**k
-    for part, poly in (("re", S.re), ("im", S.im)):
-        for mono, c in zip(poly.monoms(), poly.coeffs()):
-            z = coeffs[mono[0]]
-            setattr(z, part, getattr(z, part) + CTX.from_dict({(0,) + tuple(mono[1:]): c}))
+    for mono, piece in zip(monomials, sextic_pieces(geometry)):
+        for k, (a, b) in enumerate(piece.coeffs()):
+            coeffs[k] = coeffs[k] + GaussPair(mono * a, mono * b)
     R = cayley(coeffs, tau, 6)
     if not R.im.is_zero():  # cannot happen: S* = S exactly (rpr3.algebra.sextic)
         raise CertificationError("the Cayley form of S is not real")
