@@ -93,11 +93,12 @@ def test_the_root_one_is_exact() -> None:
                 min_size=0, max_size=5),
        st.integers(1, 50), st.integers(0, 400))
 def test_real_roots_of_polynomials_built_from_them(roots, c, spread):
-    """Sturm counts and intervals, against rational roots put in, with a root-free quadratic x**2 + c,
-    and a factor with roots 10**-spread and 10**spread (far apart: no isolation of complex roots needed)."""
+    """Sturm counts, and isolating intervals of each square-free factor, against rational roots put in,
+    with a root-free quadratic x**2 + c, and a factor with roots 10**-spread and 10**spread (far apart)."""
     from flint import fmpq_poly
 
-    from rpr3.certify.roots import real_root_count, real_root_intervals
+    from rpr3.certify.isolate import real_roots
+    from rpr3.certify.roots import real_root_count
 
     distinct: dict = {}
     for r, k in roots:
@@ -110,10 +111,10 @@ def test_real_roots_of_polynomials_built_from_them(roots, c, spread):
     distinct[far] = distinct.get(far, 0) + 1
     distinct[1 / far] = distinct.get(1 / far, 0) + 1
     assert real_root_count(P) == len(distinct)
-    intervals = real_root_intervals(P)
+    intervals = sorted((lo, hi, k) for factor, k in P.factor_squarefree()[1] for lo, hi in real_roots(factor))
     assert len(intervals) == len(distinct)
     for (lo, hi, k), r in zip(intervals, sorted(distinct)):
-        assert (lo < r <= hi or lo == r == hi) and k == distinct[r]
+        assert lo < r < hi and k == distinct[r]
 
 
 @settings(max_examples=60, deadline=None)

@@ -14,17 +14,23 @@ multiplicity of ``z = 1`` itself is the drop in degree, ``n - deg P``,
 because the coefficient of ``tau**n`` in ``P`` is ``f(1)``.  Sturm's theorem
 then counts the distinct real roots of a rational polynomial with rational
 arithmetic only: no floating point decides anything here.
+
+This is the sympy ``Poly`` face of :mod:`rpr3.certify.roots` (the book and
+:mod:`rpr3.certify.quotient` hold sympy polynomials); both take the transform
+from :func:`rpr3.algebra.cayley.cayley` and isolate roots with
+:mod:`rpr3.certify.isolate`.
 """
 
 from __future__ import annotations
 
-from fractions import Fraction
-
 import sympy
-from sympy import QQ, QQ_I, I, Poly, Rational
+from sympy import QQ, QQ_I, I, Poly
 
+from ..algebra.cayley import cayley
+from ..algebra.pair import GaussPair
 from ..algebra.selfinversive import self_inversive_factor
-from .roots import CircleRoot, cayley_argument
+from ..core.convert import qq_poly_to_fmpq_poly
+from .roots import CircleRoot, cayley_circle_roots
 
 __all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
 
@@ -62,20 +68,12 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
     u = self_inversive_factor(f)
     if u is None:
         raise ValueError("the polynomial is not self-inversive")
-    coeffs = list(reversed(f.set_domain(QQ_I).all_coeffs()))
-    n = len(coeffs) - 1
-    minus, plus = Poly(_TAU - I, _TAU, domain=QQ_I), Poly(_TAU + I, _TAU, domain=QQ_I)
-    P = Poly(0, _TAU, domain=QQ_I)
-    for k, c in enumerate(coeffs):
-        P += minus**k * plus ** (n - k) * c
-    P = P * (I if u == -1 else 1 + u)
-    real = []
-    for c in P.all_coeffs():  # sympy expressions already: nothing to convert
-        re, im = c.as_real_imag()
-        if im != 0:  # cannot happen for self-inversive f; never round it away
-            raise ArithmeticError("the Cayley transform is not real")
-        real.append(re)
-    return Poly(real, _TAU, domain=QQ), n - P.degree()
+    n = f.degree()
+    coeffs = [GaussPair(*c.as_real_imag()) for c in reversed(f.set_domain(QQ_I).all_coeffs())]
+    P = cayley(coeffs, Poly(_TAU, _TAU, domain=QQ), n) * GaussPair(*(I if u == -1 else 1 + u).as_real_imag())
+    if not P.im.is_zero:  # cannot happen for self-inversive f; never round it away
+        raise ArithmeticError("the Cayley transform is not real")
+    return P.re.set_domain(QQ), n - P.re.degree()
 
 
 def sturm_count(P: Poly) -> int:
@@ -116,10 +114,4 @@ def circle_roots(f: Poly) -> list[CircleRoot]:
     [(-90.0, 1), (0.0, 2), (90.0, 1)]
     """
     P, m = cayley_real_form(f)
-    roots = [CircleRoot(0.0, m, None)] if m else []
-    if P.degree() > 0:
-        for factor, mult in P.sqf_list()[1]:
-            for (lo, hi), _ in factor.intervals(eps=Rational(1, 10**15)):
-                bounds = (Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
-                roots.append(CircleRoot(cayley_argument(float((lo + hi) / 2)), mult, bounds))
-    return sorted(roots, key=lambda r: r.argument)
+    return cayley_circle_roots(qq_poly_to_fmpq_poly(P), m)

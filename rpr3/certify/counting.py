@@ -48,18 +48,18 @@ from flint import fmpq_poly
 
 from ..algebra.gausspoly import GaussPoly
 from ..algebra.sextic import legs_to_fmpq
-from ..core.convert import fmpq_to_fraction, qi_from_fmpq, qq_i_to_fmpq_pair
+from ..core.angles import normalize_degrees
+from ..core.convert import qi_from_fmpq, qq_i_to_fmpq_pair
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
 from ..core.variables import VARIABLE_NAMES
 from .cayleytensor import separated_cayley_sextic, separated_circle_count
 from .roots import (
     CircleRoot,
-    cayley_argument,
     cayley_circle_count,
+    cayley_circle_roots,
     cayley_real_form,
     circle_root_count,
     real_root_count,
-    real_root_intervals,
     self_inversive_unit,
 )
 from .separating import circle_eliminant
@@ -127,22 +127,12 @@ def is_shape_basis(basis: sympy.GroebnerBasis) -> bool:
 
 def _alpha(argument: float) -> float:
     """``alpha = -arg(cisbar_alpha)`` in ``(-180, 180]``."""
-    return 180.0 if argument == 180.0 else (-argument or 0.0)
+    return normalize_degrees(-argument)
 
 
 def _circle_roots(P: fmpq_poly, m: int) -> tuple[CircleRoot, ...]:
-    """The distinct circle roots of a polynomial from its rational Cayley form ``P``, by ``alpha``.
-
-    The real roots of ``P`` with their exact multiplicities, isolated by
-    Sturm sequences in rational arithmetic (:func:`rpr3.certify.roots.real_root_intervals`:
-    however far apart the other roots lie), and ``t = 1`` with multiplicity
-    ``m`` (the degree lost to the Cayley form; :func:`rpr3.certify.roots.cayley_real_form`).
-    """
-    roots = [CircleRoot(0.0, m, None)] if m else []
-    for lo, hi, k in real_root_intervals(P):
-        bounds = (fmpq_to_fraction(lo), fmpq_to_fraction(hi))
-        roots.append(CircleRoot(cayley_argument(float((bounds[0] + bounds[1]) / 2)), k, bounds))
-    return tuple(sorted(roots, key=lambda r: _alpha(r.argument)))
+    """The distinct circle roots of a polynomial from its rational Cayley form ``P``, by ``alpha``."""
+    return tuple(sorted(cayley_circle_roots(P, m), key=lambda r: _alpha(r.argument)))
 
 
 @dataclass(frozen=True)
@@ -167,7 +157,7 @@ class ModeCount:
         The monic eliminant in ``cisbar_alpha``, ``None`` unless finite.
 
     ``count`` is decided first; ``separating``, the eliminant and the circle
-    roots (isolated by Sturm sequences) are found on first use, as the count
+    roots (isolated exactly) are found on first use, as the count
     itself does not need them.
     """
 

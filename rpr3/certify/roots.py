@@ -39,11 +39,15 @@ from functools import lru_cache
 from itertools import pairwise
 from typing import cast
 
-from flint import acb, acb_poly, arb, arb_poly, ctx, fmpq, fmpq_poly, nmod_poly
+from flint import acb, acb_poly, arb, ctx, fmpq, fmpq_poly, nmod_poly
 
+from ..algebra.cayley import cayley
 from ..algebra.gausspoly import GaussPoly
-from ..core.convert import qi_to_acb
+from ..algebra.pair import GaussPair
+from ..core.angles import normalize_degrees
+from ..core.convert import fmpq_to_fraction, qi_to_acb
 from ..errors import CertificationError
+from .isolate import real_roots
 
 __all__ = [
     "START_PREC",
@@ -58,11 +62,10 @@ __all__ = [
     "cayley_roots",
     "cayley_argument",
     "real_root_count",
-    "real_root_intervals",
     "cayley_transform",
     "cayley_circle_count",
+    "cayley_circle_roots",
     "circle_root_count",
-    "arb_to_fraction_bounds",
     "round_ball",
 ]
 
@@ -70,6 +73,8 @@ __all__ = [
 START_PREC = 64
 #: The precision cap in bits; past it a question that should be decidable raises CertificationError.
 MAX_PREC = 1 << 14
+
+_TAU = fmpq_poly([0, 1])
 
 
 def midpoint(z: acb) -> complex:
@@ -231,8 +236,7 @@ def cayley_argument(tau: float) -> float:
     >>> cayley_argument(0.0), cayley_argument(1.0)
     (180.0, -90.0)
     """
-    angle = -2 * math.degrees(math.atan2(1.0, tau))
-    return angle + 360.0 if angle <= -180.0 else angle
+    return normalize_degrees(-2 * math.degrees(math.atan2(1.0, tau)))
 
 
 def _disjoint(balls: list[acb]) -> bool:
@@ -294,27 +298,13 @@ def certified_roots(f: GaussPoly, *, prec: int = START_PREC) -> list[CertifiedRo
         ctx.prec = saved
 
 
-@lru_cache(maxsize=16)
-def _cayley_basis(n: int) -> tuple[tuple[fmpq_poly, fmpq_poly], ...]:
-    """Real and imaginary parts of ``(tau - i)**k (tau + i)**(n - k)``, ``k = 0..n``."""
-    i = GaussPoly.const((fmpq(0), fmpq(1)))
-    tau = GaussPoly.gen()
-    minus, plus = [GaussPoly.const(1)], [GaussPoly.const(1)]
-    for _ in range(n):
-        minus.append(minus[-1] * (tau - i))
-        plus.append(plus[-1] * (tau + i))
-    return tuple((q.re, q.im) for q in (minus[k] * plus[n - k] for k in range(n + 1)))
-
-
 def cayley_real_form(f: GaussPoly) -> tuple[fmpq_poly, int]:
     """``(P, m)``: a rational ``P(tau)`` whose real roots are the circle roots of ``f`` other than 1.
 
     ``P`` is ``c (tau + i)**n f((tau - i)/(tau + i))`` with ``c = 1 + u`` (or
     ``i`` when ``u = -1``), real for self-inversive ``f``; a real root of
     ``P`` of multiplicity ``k`` is a circle root of ``f`` of multiplicity
-    ``k``, and ``m = n - deg P`` is the multiplicity of ``z = 1``.  (The same
-    construction as :func:`rpr3.certify.circle.cayley_real_form`, on
-    python-flint instead of sympy.)
+    ``k``, and ``m = n - deg P`` is the multiplicity of ``z = 1``.
 
     Examples
     --------
@@ -335,7 +325,9 @@ def cayley_real_form(f: GaussPoly) -> tuple[fmpq_poly, int]:
 def cayley_transform(f: GaussPoly, n: int, c: tuple[fmpq, fmpq] = (fmpq(1), fmpq(0))) -> tuple[fmpq_poly, fmpq_poly]:
     """Real and imaginary parts of ``c (tau + i)**n f((tau - i) / (tau + i))``, for ``deg f <= n``.
 
-    Linear in ``f``; ``c`` is given as ``(re, im)``.
+    Linear in ``f``; ``c`` is given as ``(re, im)``.  The transforms of the
+    monomials come from :func:`rpr3.algebra.cayley.cayley` over ``fmpq_poly``,
+    once per degree.
 
     Examples
     --------
@@ -347,12 +339,18 @@ def cayley_transform(f: GaussPoly, n: int, c: tuple[fmpq, fmpq] = (fmpq(1), fmpq
     """
     ca, cb = c
     re, im = fmpq_poly(0), fmpq_poly(0)
-    for (a, b), (R, J) in zip(f.coeffs(), _cayley_basis(n)):
+    for (a, b), term in zip(f.coeffs(), _cayley_basis(n)):
         # c * f has coefficients (ca + i cb)(a_k + i b_k) = x + i y
         x, y = ca * a - cb * b, ca * b + cb * a
-        re += R * x - J * y
-        im += R * y + J * x
+        re += term.re * x - term.im * y
+        im += term.re * y + term.im * x
     return re, im
+
+
+@lru_cache(maxsize=16)
+def _cayley_basis(n: int) -> tuple[GaussPair, ...]:
+    """The transforms of ``t**k``, ``k = 0..n``, at degree ``n``: :func:`cayley_transform` is linear."""
+    return tuple(cayley([GaussPair(0)] * k + [GaussPair(1)], _TAU, n) for k in range(n + 1))
 
 
 def _sturm_chain(P: fmpq_poly) -> list[fmpq_poly]:
@@ -361,25 +359,6 @@ def _sturm_chain(P: fmpq_poly) -> list[fmpq_poly]:
     while not chain[-1].is_zero() and chain[-1].degree() > 0:
         chain.append(-(chain[-2] % chain[-1]))
     return [p for p in chain if not p.is_zero()]
-
-
-def _variations(chain: list[fmpq_poly], balls: list[arb_poly], x: fmpq) -> int:
-    """Sign changes along the chain at ``x`` (zeros dropped).
-
-    Each sign is read from the chain's ball polynomial at ``x`` (exact when
-    ``x`` is dyadic) where the ball excludes zero, else from the exact value.
-    """
-    point, signs = arb(x), []
-    for p, ball in zip(chain, balls):
-        v = ball(point)
-        if not (v > 0 or v < 0):
-            exact = p(x)
-            if exact == 0:
-                continue
-            signs.append(exact > 0)
-        else:
-            signs.append(bool(v > 0))
-    return sum(1 for a, b in pairwise(signs) if a != b)
 
 
 def _variations_at_infinity(chain: list[fmpq_poly], direction: int) -> int:
@@ -405,108 +384,6 @@ def real_root_count(P: fmpq_poly) -> int:
     return _variations_at_infinity(chain, -1) - _variations_at_infinity(chain, 1)
 
 
-def real_root_intervals(P: fmpq_poly, bits: int = 60) -> list[tuple[fmpq, fmpq, int]]:
-    """``(lo, hi, multiplicity)`` of each distinct real root of ``P``, by position, exactly.
-
-    Each interval holds that root and no other; it is bisected (Sturm counts,
-    then sign changes of the square-free factor) to a width below
-    ``2**-bits`` times the root's magnitude (or ``2**-bits``), or is the point
-    ``(r, r)`` of a rational root ``r``.  Multiplicities come from FLINT's
-    square-free factorisation; nothing is decided in floating point, however
-    far apart the roots lie.
-
-    Examples
-    --------
-    >>> [(float(lo), k) for lo, hi, k in real_root_intervals(fmpq_poly([-2, 0, 1]) ** 2 * fmpq_poly([1, 1]))]
-    [(-1.4142135623730951, 2), (-1.0, 1), (1.4142135623730951, 2)]
-    """
-    out: list[tuple[fmpq, fmpq, int]] = []
-    if P.degree() <= 0:
-        return out
-    saved = ctx.prec
-    try:
-        ctx.prec = 128
-        for factor, k in P.factor_squarefree()[1]:
-            if factor.degree() < 1:
-                continue
-            chain = _sturm_chain(factor)
-            balls = [arb_poly(p.coeffs()) for p in chain]
-            # Cauchy's bound, raised to a power of two: every root lies in (-M, M), and every
-            # bisection point is a dyadic number, exact as a ball.
-            ratio = max(abs(c) for c in factor.coeffs()[:-1]) / abs(factor.leading_coefficient())
-            bound = fmpq(2) ** max(1, int(ratio.p).bit_length() - int(ratio.q).bit_length() + 2)
-            ends = (_variations(chain, balls, -bound), _variations(chain, balls, bound))
-            pending = [(-bound, bound, *ends)]
-            while pending:
-                lo, hi, v_lo, v_hi = pending.pop()
-                if v_lo - v_hi == 1:
-                    out.append((*_refine(factor, lo, hi, bits), k))
-                elif v_lo - v_hi > 1:
-                    mid = (lo + hi) / 2
-                    v_mid = _variations(chain, balls, mid)
-                    pending += [(lo, mid, v_lo, v_mid), (mid, hi, v_mid, v_hi)]
-    finally:
-        ctx.prec = saved
-    return sorted(out)
-
-
-def _refine(sqf: fmpq_poly, lo: fmpq, hi: fmpq, bits: int) -> tuple[fmpq, fmpq]:
-    """The one root of the square-free ``sqf`` in ``(lo, hi]``, in an interval ``2**-bits`` wide (relative).
-
-    Newton's iteration in ball arithmetic proposes the root (fast); the
-    proposal counts only once exact signs of ``sqf`` at both ends of its
-    interval differ (there is one root in ``(lo, hi]``, so it is inside).
-    Where that fails, exact bisection.  ``lo`` may be another root (the
-    interval is open there): signs are taken against ``hi``'s.
-    """
-    if sqf(hi) == 0:
-        return hi, hi
-    s_hi = sqf(hi) > 0
-    scale = fmpq(1, 2**bits)
-    saved = ctx.prec
-    try:
-        ctx.prec = 2 * bits + 16
-        p, dp = arb_poly(sqf.coeffs()), arb_poly(sqf.derivative().coeffs())
-        x = (arb(lo) + arb(hi)) / 2
-        for _ in range(bits):  # quadratic convergence: a handful of steps, unless the start is poor
-            step = (p(x) / dp(x)).mid()
-            if not step.is_finite():
-                break
-            x = (x - step).mid()
-            # (float comparisons of midpoints: this only proposes; the exact signs below decide)
-            if abs(float(step)) <= abs(float(x)) * 2.0 ** (-bits - 2):
-                break
-        guess = _exact(x) if x.is_finite() else None
-    finally:
-        ctx.prec = saved
-    if guess is not None and lo < guess < hi:
-        width = scale * max(abs(guess), fmpq(1)) / 2
-        a, b = max(lo, guess - width), min(hi, guess + width)
-        fa, fb = sqf(a), sqf(b)
-        if fa == 0 and a != lo:
-            return a, a
-        if fb == 0:
-            return b, b
-        if a != lo and (fa > 0) != (fb > 0):
-            return a, b
-    while hi - lo > scale * max(abs(lo), abs(hi), fmpq(1)):
-        mid = (lo + hi) / 2
-        value = sqf(mid)
-        if value == 0:
-            return mid, mid
-        if (value > 0) == s_hi:
-            hi = mid
-        else:
-            lo = mid
-    return lo, hi
-
-
-def _exact(x: arb) -> fmpq:
-    """The midpoint of ``x`` as an exact rational (a dyadic number)."""
-    man, exp = x.mid().man_exp()
-    return fmpq(int(man)) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(int(man), 2 ** int(-exp))
-
-
 def cayley_circle_count(P: fmpq_poly, n: int) -> int:
     """Distinct unit-circle roots of ``f`` from its Cayley form ``P`` at degree ``n`` (:func:`cayley_transform`).
 
@@ -521,6 +398,29 @@ def cayley_circle_count(P: fmpq_poly, n: int) -> int:
     ((-8)*x, 2)
     """
     return int(P.degree() < n) + real_root_count(P)
+
+
+def cayley_circle_roots(P: fmpq_poly, m: int) -> list[CircleRoot]:
+    """The distinct circle roots of ``f`` from its rational Cayley form ``P`` (:func:`cayley_real_form`), by argument.
+
+    The real roots of each square-free factor of ``P`` (exact multiplicity),
+    isolated by :func:`rpr3.certify.isolate.real_roots`, and ``t = 1`` with
+    multiplicity ``m``, the degree lost to the Cayley form.
+
+    Examples
+    --------
+    >>> t = GaussPoly.gen()
+    >>> P, m = cayley_real_form((t - 1) * (t - 1) * (t * t + 1))
+    >>> [(r.argument, r.multiplicity) for r in cayley_circle_roots(P, m)]
+    [(-90.0, 1), (0.0, 2), (90.0, 1)]
+    """
+    roots = [CircleRoot(0.0, m, None)] if m else []
+    if P.degree() > 0:
+        for factor, k in P.factor_squarefree()[1]:
+            for lo, hi in real_roots(factor):
+                bounds = (fmpq_to_fraction(lo), fmpq_to_fraction(hi))
+                roots.append(CircleRoot(cayley_argument(float((bounds[0] + bounds[1]) / 2)), k, bounds))
+    return sorted(roots, key=lambda r: r.argument)
 
 
 def circle_root_count(f: GaussPoly) -> int:
@@ -538,17 +438,6 @@ def circle_root_count(f: GaussPoly) -> int:
     """
     P, m = cayley_real_form(f)
     return cayley_circle_count(P, P.degree() + m)
-
-
-def arb_to_fraction_bounds(x: arb) -> tuple[Fraction, Fraction]:
-    """The exact endpoints of the ball ``x`` as fractions."""
-    lo_man, lo_exp = x.lower().man_exp()
-    hi_man, hi_exp = x.upper().man_exp()
-    return _dyadic(int(lo_man), int(lo_exp)), _dyadic(int(hi_man), int(hi_exp))
-
-
-def _dyadic(man: int, exp: int) -> Fraction:
-    return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
 
 
 def round_ball(x: arb) -> float | None:

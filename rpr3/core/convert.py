@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from flint import acb, arb, fmpq
+from flint import acb, arb, fmpq, fmpq_poly
 
 from ..errors import InputError
 from .numbers import QI, qi_from_sympy
@@ -43,6 +43,7 @@ __all__ = [
     "fmpq_pair_to_qq_i",
     "qq_i_to_fmpq_pair",
     "rational_to_fraction",
+    "qq_poly_to_fmpq_poly",
 ]
 
 
@@ -113,3 +114,16 @@ def rational_to_fraction(value: Any) -> Fraction:
     if not z.is_real:
         raise InputError(f"not a real fraction: {z}")
     return z.re
+
+
+def qq_poly_to_fmpq_poly(poly: Any) -> fmpq_poly:
+    """A univariate sympy ``Poly`` over ``QQ`` (or ``ZZ``) as ``flint.fmpq_poly``, exactly.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> x = sympy.Symbol("x")
+    >>> qq_poly_to_fmpq_poly(sympy.Poly(x**2 / 3 - 2, x))
+    1/3*x^2 + (-2)
+    """
+    return fmpq_poly([fmpq(int(c.p), int(c.q)) for c in reversed(poly.all_coeffs())])
