@@ -165,12 +165,20 @@ class GaussPoly:
         norm = a * a + b * b
         return self.scale(a / norm, -b / norm)
 
-    def evaluate(self, z: complex) -> complex:
-        """Numeric value at ``z`` (double precision)."""
-        value = 0j
+    def at(self, z: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+        """The value at the Gaussian rational ``z = (re, im)``, exactly (Horner's rule), as ``(re, im)``.
+
+        Examples
+        --------
+        >>> t = GaussPoly.gen()
+        >>> (t * t + 1).at((fmpq(0), fmpq(1))), (t * 2 - 1).at((fmpq(1, 2), fmpq(3)))
+        ((0, 0), (0, 6))
+        """
+        x, y = z
+        re, im = fmpq(0), fmpq(0)
         for a, b in reversed(self.coeffs()):
-            value = value * z + complex(float(a), float(b))
-        return value
+            re, im = re * x - im * y + a, re * y + im * x + b
+        return re, im
 
     # -- arithmetic modulo a monic polynomial ------------------------------
     def divrem(self, m: GaussPoly) -> tuple[GaussPoly, GaussPoly]:

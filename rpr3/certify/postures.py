@@ -32,9 +32,10 @@ from fractions import Fraction
 from functools import cached_property
 from typing import Any
 
-from flint import acb, arb, ctx, fmpq
+from flint import acb, arb, ctx
 
 from ..algebra.gausspoly import GaussPoly
+from ..core.angles import normalize_degrees
 from ..core.convert import fraction_to_fmpq, qi_from_fmpq, qi_to_acb
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry, parse_legs
@@ -276,10 +277,6 @@ def _report(x: arb, final: bool) -> tuple[float, float] | None:
     return value, float((x - value).abs_upper())
 
 
-def _normalize(angle: float) -> float:
-    return 180.0 if angle == -180.0 else angle
-
-
 def _posture(
     values: list[acb], legs: Sequence[Fraction], geometry: Geometry, root: CertifiedRoot, final: bool
 ) -> Posture | None:
@@ -294,7 +291,7 @@ def _posture(
             return None
         reported.append(r[0])
         error = max(error, r[1])
-    theta_a, theta_b, theta_c, alpha = (_normalize(a) for a in reported[:4])
+    theta_a, theta_b, theta_c, alpha = (normalize_degrees(a) for a in reported[:4])
     o_a, o_b, o_c = (complex(reported[4 + 2 * i], reported[5 + 2 * i]) for i in range(3))
     # float() of the exact upper bound may round down by half an ulp: step up once.
     radius = math.nextafter(error, math.inf) if error else 0.0
@@ -310,15 +307,6 @@ def _posture(
         multiplicity=root.multiplicity,
         enclosure_radius=radius,
     )
-
-
-def _horner(f: GaussPoly, z: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
-    """``f(z)`` exactly, for a Gaussian rational ``z``."""
-    x, y = z
-    re, im = fmpq(0), fmpq(0)
-    for a, b in reversed(f.coeffs()):
-        re, im = re * x - im * y + a, re * y + im * x + b
-    return re, im
 
 
 def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str = "fast") -> Solution:
@@ -374,7 +362,7 @@ def solve(legs: Sequence[object], geometry: object = PAPER_GEOMETRY, method: str
             postures: list[Posture | None] = []
             for root in roots:
                 values = (
-                    [qi_to_acb(_horner(h, root.exact)) for h in shape.coordinates]
+                    [qi_to_acb(h.at(root.exact)) for h in shape.coordinates]
                     if root.exact
                     else [h(root.ball) for h in coords]
                 )

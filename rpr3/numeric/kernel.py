@@ -238,7 +238,7 @@ def _collect(roots, nr, s, p, d, keep_a, keep_z, keep_w, keep_r):
             if not res <= _POSTURE_OK or m == MAX_ROOTS:
                 failed = True
                 continue
-            # alpha in (-180, 180], as atan2 would give it (the roots are in [0, 2 pi)).
+            # alpha in (-180, 180] as core.angles has it, inline: this runs compiled, in numba
             a = math.degrees(a + 2.0 * math.pi if a <= -math.pi else a - 2.0 * math.pi if a > math.pi else a)
             if _seen(a, z, keep_a, keep_z, m, s[0]):
                 continue  # the dependent branch met a posture twice

@@ -25,6 +25,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle
 
+from ..core.angles import degrees_of
 from .postures import POSTURE_SCALE_IN, posture_axes
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
@@ -34,10 +35,6 @@ _NAMES = ("a", "b", "c")
 _ACCENT = "#1f5fa8"  # angles and their points on the circle
 _ARC_RADIUS = 1.1  # world units
 _CIRCLE_PANEL_IN = 1.6
-
-
-def _degrees(z: complex) -> float:
-    return math.degrees(cmath.phase(z))
 
 
 def _angle_mark(ax: Axes, at: complex, start: float, stop: float, radius: float, text: str, label: str) -> None:
@@ -110,9 +107,9 @@ def manipulator_figure(
     fig = Figure()
     ax = fig.add_axes((0, 0, 1, 1))
     posture_axes(ax, base_pts, joint_pts)
-    thetas = [_degrees(j - k) for k, j in zip(base_pts, joint_pts)]
-    alpha = _degrees((joint_pts[1] - joint_pts[0]) / (plat[1] - plat[0]))
-    side = _degrees(plat[1] - plat[0])
+    thetas = [degrees_of(j - k) for k, j in zip(base_pts, joint_pts)]
+    alpha = degrees_of((joint_pts[1] - joint_pts[0]) / (plat[1] - plat[0]))
+    side = degrees_of(plat[1] - plat[0])
 
     for k, (b, j) in enumerate(zip(base_pts, joint_pts)):
         _angle_mark(ax, b, 0.0, thetas[k], _ARC_RADIUS, rf"$\theta_{_NAMES[k]}$", f"_theta:{k}")
