@@ -274,8 +274,7 @@ class GaussPoly:
         ``self`` is a unit exactly when that matrix is invertible, and one
         p-adic (Dixon) solve with several right-hand sides divides them all.
         With large coefficients this is faster than :meth:`invmod` and products,
-        whose intermediate rationals grow (about twice as fast, measured, for
-        ``t D`` modulo the sextic of the six-mode GSR legs).
+        whose intermediate rationals grow.
 
         Examples
         --------

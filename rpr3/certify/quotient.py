@@ -1,7 +1,7 @@
 """Counting points of a zero-dimensional position ideal through its quotient algebra.
 
 This is the exact count used when ``cisbar_alpha`` does not separate the
-solutions, so that roots of the eliminant and postures are no longer in
+solutions, so that roots of the eliminant and postures are not in
 one-to-one correspondence.  ``A = Q(i)[x]/I`` has the standard monomials of
 the reduced basis as a basis; multiplication by a polynomial ``h`` is a
 matrix ``M_h`` whose eigenvalues are the values of ``h`` at the points of

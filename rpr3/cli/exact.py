@@ -13,8 +13,7 @@ from .common import DECIMALS, GEOMETRY_HELP, emit, emit_json, fixed, geometry_op
 __all__ = ["register", "COMMANDS", "MAX_SPREAD"]
 
 #: Orders of magnitude from the shortest to the longest length that ``solve`` takes: its certified
-#: roots lie about 10**-(2 spread) apart, and its time grows about as the fourth power of the spread
-#: (measured: 1 s at 10**200, 12 s at 10**300 on a shared 2-core machine).
+#: roots lie about 10**-(2 spread) apart, and its time grows about as the fourth power of the spread.
 MAX_SPREAD = 300
 
 

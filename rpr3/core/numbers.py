@@ -288,7 +288,7 @@ def _finite_float(value: float) -> QI:
     if not math.isfinite(value):
         raise InputError(f"not a finite number: {value!r}")
     # The repr of a finite float is always a plain decimal, [-]d.d[e[+-]d], which
-    # Fraction reads exactly (and 5x faster than the general grammar).
+    # Fraction reads exactly (and faster than the general grammar).
     return QI(Fraction(repr(float(value))), Fraction(0))
 
 

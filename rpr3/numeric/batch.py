@@ -118,7 +118,7 @@ __all__ = [
 GRID = 32
 #: Pieces an uncertified cell is cut into at each refinement.  Halves rather than eighths,
 #: as one or two halvings settle most such cells, each for one evaluation of the derivatives
-#: of ``F`` instead of seven (measured 2-4 % off the kernel's time, the same rows flagged).
+#: of ``F`` instead of seven (the same rows flagged).
 SUBDIVIDE = 2
 #: Refinements before a cell is settled as a double root (width 2 pi / GRID / 2**18 ~ 7e-7).
 MAX_DEPTH = 18

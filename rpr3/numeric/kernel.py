@@ -17,18 +17,16 @@ core (the interpreter lock); this kernel does neither.
 Compilation: every function is compiled once and cached on disk
 (:mod:`rpr3.numeric.jit`: beside this file, in ``NUMBA_CACHE_DIR`` or in the
 user's cache folder, and read from the cache a wheel ships).  Without a
-cache the first call compiles for 12-16 s (measured with an empty cache,
-import included, on a shared 2-core machine; 0.2 s once cached).  Choices
-that keep it there: the kernel is serial and ``nogil`` (the threads of
+cache the first call compiles for seconds, once cached it loads in a
+fraction of one.  Choices that keep the compilation short: the kernel is serial and ``nogil`` (the threads of
 :func:`rpr3.numeric.batch.solve_batch` use the cores) rather than numba's
 ``parallel=True``; no helper builds a Python wrapper; the helpers called
 with literal integers have explicit signatures, so that each is compiled
 once instead of once per literal.  Three helpers called for every triple
 are inlined by numba (``inline="always"``: ``_isolate_roots``,
 ``_postures``, ``_coefficients``): a call between compiled functions
-passes every array as a struct of seven or more words, and the three calls
-cost 13-17 % of the kernel's time (measured, one thread); inlining more
-helpers gained nothing and doubled the compilation.
+passes every array as a struct of seven or more words, a cost these three
+calls avoid; inlining more helpers gains nothing and lengthens the compilation.
 
 Examples
 --------
@@ -86,8 +84,7 @@ def _atan2_many(y, x, out, n):
     tan(pi / 24) < 0.132``; atan's Taylor series ``u - u**3/3 + ...`` to
     ``u**21`` then leaves out less than ``1e-19`` relative.  Every choice is
     a select, not a branch, so that the compiler runs four angles at a time
-    in vector registers: measured 9 % off the solving kernel's time against
-    the same code called angle by angle (six-mode design, one thread).
+    in vector registers.
     """
     for j in range(n):
         yj, xj = y[j], x[j]

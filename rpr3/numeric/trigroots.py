@@ -39,11 +39,11 @@ __all__ = ["HELPER", "EPS", "MAX_ROOTS", "STACK"]
 #: Options of the helper functions, called from compiled code only: no Python or C wrapper to build,
 #: and no reference counting (``_nrt``): a helper neither allocates nor keeps an array, and
 #: otherwise each call increments and decrements the count of every array argument, atomic
-#: operations that took about a tenth of the kernel's time.  ``contract``, the one fast-math
+#: operations that cost a share of the kernel's time.  ``contract``, the one fast-math
 #: flag allowed, lets the compiler fuse ``a * b + c`` into one instruction rounded once (where
 #: the processor has it): each such result is as accurate or more than the two roundings it
-#: replaces, so every error bound of the kernel still holds, and it took 4-6 % off the time
-#: (measured, one thread); it does not reorder or drop operations as the other flags would.
+#: replaces, so every error bound of the kernel still holds; it does not reorder or drop
+#: operations as the other flags would.
 HELPER: dict[str, Any] = {
     "error_model": "numpy",
     "no_cpython_wrapper": True,
@@ -110,10 +110,9 @@ def _hermite5_start(lo, hi, f0, f1, d0, d1, e0, e1):
     """Zero of the quintic Hermite interpolant of ``F`` (values, ``F'`` and ``F''`` at both ends of ``[lo, hi]``).
 
     Its error, ``<= B6 h**6 / 46080``, is ~1e-7 on a grid cell: one Halley
-    step then finishes the root.  Three Newton steps from the secant point:
-    4-6 % off the solving kernel's time (measured, one thread) against two
-    from the zero of the cubic interpolant, itself two Newton steps from the
-    secant point, for about 1 % more second Halley steps.
+    step then finishes the root.  It is reached by three Newton steps from the
+    secant point (cheaper than two from the zero of the cubic interpolant,
+    itself two Newton steps from the secant point).
     """
     h = hi - lo
     m0, m1, q0, q1 = d0 * h, d1 * h, 0.5 * e0 * h * h, 0.5 * e1 * h * h

@@ -1,7 +1,6 @@
-"""The figure builders of :mod:`rpr3.plot`, under their former one-module name.
+"""The figure builders of :mod:`rpr3.plot` in one namespace.
 
-A facade kept for callers written before the split; new code imports from the
-module that holds each builder:
+Each builder lives in the module listed here, and new code imports it from there:
 
 - :mod:`rpr3.plot.style`: :data:`.PAPER_STYLE` and :func:`save_svg`;
 - :mod:`rpr3.plot.circle`: :func:`power_of_a_point_figure` (Fig. 1) and
