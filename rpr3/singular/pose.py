@@ -120,14 +120,6 @@ class PoseSystem:
     degenerate: TrigPoly
     _sides: tuple[tuple[QI, QI], tuple[QI, QI]] = field(repr=False)
 
-    def leg_vector(self, k: int, powers: Powers) -> acb:
-        """``O_k - K`` for ``k = 0, 1, 2`` (legs a, b, c) as a ball over the boxes behind ``powers``."""
-        z = qi_to_acb(QI(self.sa)) * powers.x[1]
-        if k == 0:
-            return z
-        p, d = self._sides[k - 1]
-        return z + qi_to_acb(p) * powers.w[1] - qi_to_acb(d)
-
     def base_side(self, k: int, powers: Powers) -> acb:
         """``v_k = (k - a) cis(alpha) - (K - A)`` for ``k = 1, 2`` (legs b, c)."""
         p, d = self._sides[k - 1]
