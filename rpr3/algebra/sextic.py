@@ -49,6 +49,7 @@ from flint import fmpq
 from ..core.convert import fraction_to_fmpq
 from ..core.geometry import Geometry, parse_legs
 from ..core.numbers import QI
+from ..errors import InvariantError
 from .gausspoly import GaussPoly, gaussian_parts
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -313,7 +314,7 @@ def sextic_tensor(geometry: Geometry, *, reduced: bool = False) -> np.ndarray:
         for piece in pieces:
             quotient, remainder = piece.divrem(double)
             if not remainder.is_zero():  # cannot happen (see congruence_rotation); never round it away
-                raise ArithmeticError("S is not divisible by (t - t0)**2")
+                raise InvariantError("S is not divisible by (t - t0)**2")
             quotients.append(quotient.scale(*scale))
         pieces = tuple(quotients)
     # each exact coefficient rounded once

@@ -30,6 +30,7 @@ from ..algebra.cayley import cayley
 from ..algebra.pair import GaussPair
 from ..algebra.selfinversive import self_inversive_factor
 from ..core.convert import qq_poly_to_fmpq_poly
+from ..errors import InputError, InvariantError
 from .roots import CircleRoot, cayley_circle_roots
 
 __all__ = ["CircleRoot", "cayley_real_form", "sturm_count", "count_circle_roots", "circle_roots"]
@@ -56,7 +57,7 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
 
     Raises
     ------
-    ValueError
+    InputError
         If ``f`` is not self-inversive.
 
     Examples
@@ -67,12 +68,12 @@ def cayley_real_form(f: Poly) -> tuple[Poly, int]:
     """
     u = self_inversive_factor(f)
     if u is None:
-        raise ValueError("the polynomial is not self-inversive")
+        raise InputError("the polynomial is not self-inversive")
     n = f.degree()
     coeffs = [GaussPair(*c.as_real_imag()) for c in reversed(f.set_domain(QQ_I).all_coeffs())]
     P = cayley(coeffs, Poly(_TAU, _TAU, domain=QQ), n) * GaussPair(*(I if u == -1 else 1 + u).as_real_imag())
     if not P.im.is_zero:  # cannot happen for self-inversive f; never round it away
-        raise ArithmeticError("the Cayley transform is not real")
+        raise InvariantError("the Cayley transform is not real")
     return P.re.set_domain(QQ), n - P.re.degree()
 
 

@@ -26,6 +26,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle
 
 from ..core.angles import degrees_of
+from ..errors import InputError
 from .postures import POSTURE_SCALE_IN, posture_axes
 from .style import INK, LABEL_FONTSIZE, as_points, paper_styled
 
@@ -85,7 +86,7 @@ def manipulator_figure(
 
     Raises
     ------
-    ValueError
+    InputError
         On wrong numbers of points, non-finite points, a leg of length zero or
         an unknown ``layout``.
 
@@ -100,7 +101,7 @@ def manipulator_figure(
     60.75
     """
     if layout not in ("wide", "tall"):
-        raise ValueError(f"layout must be 'wide' or 'tall', got {layout!r}")
+        raise InputError(f"layout must be 'wide' or 'tall', got {layout!r}")
     base_pts = as_points(base, "base", 3)
     plat = as_points(platform, "platform", 3)
     joint_pts = as_points(joints, "joints", 3)
