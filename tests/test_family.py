@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rpr3.core.designs import SIX_MODE_GEOMETRY
-from rpr3.core.numbers import QI
+from rpr3.core.numbers import MAX_DIGITS, QI
 from rpr3.errors import InputError
 from rpr3.numeric.family import MAX_DESIGNS, Parameter, family_from_dict, load_family, platform_c_family
 
@@ -80,7 +80,7 @@ BAD = [
     ({"parameters": {"s": {"range": [0, 1], "steps": 3, "values": [1]}}}, "not both"),
     ({"parameters": {"s": {"values": [1, 1]}}}, "distinct"),
     ({"parameters": {"s": {"values": ["nan"]}}}, "not a Gaussian rational"),
-    ({"parameters": {"s": {"values": ["1e400"]}}}, "exponent too large"),
+    ({"parameters": {"s": {"values": [f"1e{MAX_DIGITS + 1}"]}}}, "exponent too large"),
     ({"parameters": {"s": {"values": ["\u0663"]}}}, "not a Gaussian rational"),
     ({"parameters": {"s": {"values": ["1_000"]}}}, "not a Gaussian rational"),
     ({"parameters": {"s": {"values": ["I"]}}}, "must be real"),
