@@ -105,7 +105,7 @@ def test_map_table_is_the_grid_of_counts(tmp_path, capsys):
     assert main(["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "3/2", "8", "--n", "7", "--out", str(out),
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
-    modes = assembly_mode_counts((1.0, 8.0), (1.5, 8.0), 7, geometry=PAPER_GEOMETRY, geometry=2.0)
+    modes = assembly_mode_counts(2.0, (1.0, 8.0), (1.5, 8.0), 7, geometry=PAPER_GEOMETRY)
     table = pq.read_table(out)
     assert table.column_names == ["s_a", "s_b", "s_c", "count", "resolved"] and table.num_rows == 49
     sb, sc = np.meshgrid(np.linspace(1, 8, 7), np.linspace(1.5, 8, 7))

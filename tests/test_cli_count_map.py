@@ -44,7 +44,7 @@ def test_map_writes_svg(capsys, tmp_path) -> None:
     assert code == 0 and svg.read_text().startswith("<?xml")
     assert sum(summary["counts"].values()) == 900
     assert summary["continuum"] == 0
-    assert summary["resolved"] == assembly_mode_counts((1.0, 8.0), (1.0, 8.0), 30, geometry=PAPER_GEOMETRY, geometry=2.0).resolved.sum()
+    assert summary["resolved"] == assembly_mode_counts(2.0, (1.0, 8.0), (1.0, 8.0), 30, geometry=PAPER_GEOMETRY).resolved.sum()
 
 
 @pytest.mark.parametrize("args", [

@@ -235,7 +235,7 @@ def test_collinear_designs_answer_or_refuse_in_one_line():
     assert "\n" not in str(err.value)
 
 
-@pytest.mark.parametrize("bad", [0, -1, "abc", float("nan"), f"1e{MAX_DIGITS + 1}"])
+@pytest.mark.parametrize("bad", [0, -1, "abc", float("nan"), "1e400", f"1e{MAX_DIGITS + 1}"])
 def test_bad_first_leg_is_refused(bad):
     with pytest.raises(InputError):
         cusps(bad, geometry=SIX_MODE_GEOMETRY)

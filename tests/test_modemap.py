@@ -19,7 +19,7 @@ def grid_legs(sa: float, sb_range, sc_range, n: int) -> np.ndarray:
 
 
 def test_counts_follow_the_meshgrid_layout_and_are_exact() -> None:
-    modes = assembly_mode_counts((3.0, 4.0), (2.0, 3.0), 5, geometry=PAPER_GEOMETRY, geometry=2.0)
+    modes = assembly_mode_counts(2.0, (3.0, 4.0), (2.0, 3.0), 5, geometry=PAPER_GEOMETRY)
     legs = grid_legs(2.0, (3, 4), (2, 3), 5)
     exact = [exact_count(list(row), geometry=PAPER_GEOMETRY) for row in legs]
     assert modes.counts.ravel().tolist() == exact
@@ -27,7 +27,7 @@ def test_counts_follow_the_meshgrid_layout_and_are_exact() -> None:
 
 
 def test_six_mode_map_has_every_even_count() -> None:
-    modes = assembly_mode_counts((2.0, 32.0), (2.0, 32.0), 120, geometry=SIX_MODE_GEOMETRY, geometry=15.0)
+    modes = assembly_mode_counts(15.0, (2.0, 32.0), (2.0, 32.0), 120, geometry=SIX_MODE_GEOMETRY)
     assert set(np.unique(modes.counts)) == {0, 2, 4, 6}
     _, resolved = count_batch_resolved(grid_legs(15.0, (2, 32), (2, 32), 120), geometry=SIX_MODE_GEOMETRY)
     assert int(modes.resolved.sum()) == int(resolved.sum())
@@ -37,16 +37,16 @@ def test_six_mode_map_has_every_even_count() -> None:
 
 
 def test_continuum_on_the_map() -> None:
-    modes = assembly_mode_counts((5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY, geometry=5.0)
+    modes = assembly_mode_counts(5.0, (5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY)
     assert modes.continuum.tolist() == [[True, False, False], [False] * 3, [False] * 3]
     assert modes.counts[0, 0] == CONTINUUM and modes.resolved.sum() >= 1
-    fig = assembly_mode_map((5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY, geometry=5.0)
+    fig = assembly_mode_map(5.0, (5.0, 6.0), (5.0, 6.0), 3, geometry=TRANSLATION_GEOMETRY)
     assert fig.axes[0].images[0].get_array()[0, 0] == CONTINUUM  # drawn, in its own colour
     assert next(t.get_text() for t in fig.axes[1].get_yticklabels()) == r"$\infty$"
 
 
 def test_map_figure() -> None:
-    fig = assembly_mode_map((2.0, 32.0), (2.0, 32.0), 40, geometry=SIX_MODE_GEOMETRY, geometry=15.0)
+    fig = assembly_mode_map(15.0, (2.0, 32.0), (2.0, 32.0), 40, geometry=SIX_MODE_GEOMETRY)
     assert fig.axes[0].images[0].get_array().shape == (40, 40)
 
 

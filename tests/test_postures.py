@@ -130,5 +130,5 @@ def test_forward_of_inverse_contains_the_pose(platform, position, t_alpha, legs,
     assume(sol.status == "finite")
     target = [gaussian_to_complex(expand(j)) for j in joints]
     assert any(max(abs(x - y) for x, y in zip(p.platform, target)) < 1e-8 for p in sol.postures)
-    assert [round(v, 9) for v in pose_legs(gaussian_to_complex(expand(u)), geometry=geometry, geometry=target[0])] == \
+    assert [round(v, 9) for v in pose_legs(target[0], gaussian_to_complex(expand(u)), geometry=geometry)] == \
         [round(float(s), 9) for s in legs]
