@@ -88,7 +88,9 @@ def real_roots(poly: fmpq_poly, *, bits: int = 60, positive: bool = False) -> li
     eps = fmpq(1, fmpz(2) ** bits)
     # python-flint's stub says list[acb]; fmpz_poly.complex_roots really returns (root, multiplicity) pairs
     balls = [r for r, _ in cast("list[tuple[acb, int]]", num.complex_roots())]
-    spans = [(_exact(r.real.lower()), _exact(r.real.upper())) for r in balls]
+    # from the exact midpoint and radius: arb's lower() and upper() round to the working
+    # precision, which can merge the spans of two roots closer than 2**-53 (relative)
+    spans = [(_exact(r.real.mid()) - _exact(r.real.rad()), _exact(r.real.mid()) + _exact(r.real.rad())) for r in balls]
     out = []
     for k, r in enumerate(balls):
         if r.imag != 0 or (positive and not r.real > 0):
@@ -96,12 +98,19 @@ def real_roots(poly: fmpq_poly, *, bits: int = 60, positive: bool = False) -> li
         lo, hi = spans[k]
         # room to the nearest other root ball, so a widened interval still holds one root
         gaps = [a - hi for a, _ in spans if a > hi] + [lo - b for _, b in spans if b < lo]
-        room = min(gaps) / 4 if gaps else fmpq(1)
+        room = first = min(gaps) / 4 if gaps else fmpq(1)
         while sqf(lo) == 0 or sqf(hi) == 0 or (sqf(lo) > 0) == (sqf(hi) > 0):
             if room < eps * eps:  # cannot happen for a simple root of a square-free polynomial
                 raise CertificationError("root enclosure without a sign change")
             lo, hi, room = lo - room, hi + room, room / 2
             if positive and lo <= 0:
                 lo = spans[k][0] / 2
+        # end points on the grid of eps/8, outward, where the room allows (less than a
+        # quarter of the gap is added): short dyadic end points, widths of about eps
+        grid = eps / 8
+        if grid <= first:
+            glo, ghi = fmpq((lo / grid).floor()) * grid, fmpq((hi / grid).ceil()) * grid
+            if sqf(glo) != 0 and sqf(ghi) != 0 and not (positive and glo <= 0):
+                lo, hi = glo, ghi
         out.append(refine_root(sqf, lo, hi, eps))
     return sorted(out)

@@ -97,7 +97,12 @@ def _register_cusps(subparsers: argparse._SubParsersAction) -> None:
     text = "the cusps at a fixed s_a (three postures meeting), proven and complete, and the shared-orientation points"
     p = subparsers.add_parser("cusps", help=text, description=text[0].upper() + text[1:] + ".")
     p.set_defaults(subparser=p)
-    p.add_argument("--sa", required=True, metavar="S_A", help="the fixed length of leg a, a positive rational")
+    p.add_argument(
+        "--sa",
+        required=True,
+        metavar="S_A",
+        help="the fixed length of leg a, a positive rational within 10^12 of the sides of the design",
+    )
     p.add_argument("--geometry", metavar="G", help=GEOMETRY_HELP)
     p.add_argument("--json", action="store_true", help="print JSON instead of lines")
 

@@ -227,7 +227,8 @@ def _krawczyk(f: Any, jac: Any, mid: list[arb], radius: float) -> list[arb] | No
         - y * arb_mat([[v] for v in f(mid)])
         + e * arb_mat([[b - m] for b, m in zip(box, mid)])
     )
-    inside = all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(n))
+    # arb decides the strict inclusion exactly (end points rounded to the working precision would not)
+    inside = all(box[i].contains_interior(k[i, 0]) for i in range(n))
     return box if inside else None
 
 

@@ -63,7 +63,7 @@ from flint import acb, arb, arb_mat, ctx, fmpq, fmpq_mpoly, fmpq_poly
 from ..certify.isolate import excludes_zero, real_roots, refine_root
 from ..core.convert import qi_to_acb
 from ..core.designs import as_geometry
-from ..core.geometry import PAPER_GEOMETRY, Geometry
+from ..core.geometry import PAPER_GEOMETRY, Geometry, length_spread
 from ..core.numbers import QI, positive_rational
 from ..errors import CertificationError, InputError
 from .trig import Powers, TrigPoly
@@ -81,7 +81,13 @@ __all__ = [
     "PRECISIONS",
     "joints",
     "SquareSystem",
+    "MAX_SPREAD",
 ]
+
+#: Decimal orders of magnitude the first leg and the sides of a design may span
+#: (:func:`rpr3.core.geometry.length_spread`): beyond, the proofs of the singular
+#: layer run out of precision (at 10^19 already, on the six-mode design).
+MAX_SPREAD = 12
 
 #: Working precisions (bits) tried in turn when a candidate is not decided.
 PRECISIONS = (128, 256, 512, 1024)
@@ -128,6 +134,12 @@ class PoseSystem:
 
 @lru_cache(maxsize=64)
 def _pose_system(sa: Fraction, geometry: Geometry) -> PoseSystem:
+    spread = length_spread((sa,), geometry)
+    if spread > MAX_SPREAD:
+        raise InputError(
+            f"s_a and the design's sides span 10^{spread:.0f} (at most 10^{MAX_SPREAD}): the singular analysis "
+            "certifies points whose separation shrinks with the spread, past the precision it raises to"
+        )
     s = QI(sa)
     sides = ((geometry.p_ab, geometry.d_ab), (geometry.p_ac, geometry.d_ac))
     legs = []
@@ -252,7 +264,8 @@ def krawczyk(system: Sequence[TrigPoly] | SquareSystem, point: tuple[arb, arb], 
         - y * fm
         + (arb_mat([[1, 0], [0, 1]]) - y * jx) * arb_mat([[b - v] for b, v in zip(box, m)])
     )
-    inside = all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(2))
+    # arb decides the strict inclusion exactly (end points rounded to the working precision would not)
+    inside = all(box[i].contains_interior(k[i, 0]) for i in range(2))
     return (box[0], box[1]) if inside else None
 
 

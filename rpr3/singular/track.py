@@ -245,7 +245,7 @@ def _krawczyk(system: PoseSystem, centre: Sequence[arb], radius: Sequence[float]
     fm = arb_mat([[v] for v in _values(system, m, u)])
     e = arb_mat([[1, 0], [0, 1]]) - y * _jacobian(system, box)
     k = arb_mat([[v] for v in m]) - y * fm + e * arb_mat([[b - v] for b, v in zip(box, m)])
-    if not all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(2)):
+    if not _inside([k[0, 0], k[1, 0]], box):
         return None
     near_one = (1 - e[0, 0]) * (1 - e[1, 1]) - e[0, 1] * e[1, 0]
     det_y = (y[0, 0] * y[1, 1] - y[0, 1] * y[1, 0]).abs_upper()
@@ -264,7 +264,8 @@ def _box(centre: Sequence[arb], radius: Sequence[float]) -> list[arb]:
 
 
 def _inside(inner: Sequence[arb], outer: Sequence[arb]) -> bool:
-    return all(bool(a.lower() > b.lower() and a.upper() < b.upper()) for a, b in zip(inner, outer))
+    """Each ball of ``inner`` in the interior of ``outer``'s, decided exactly by arb (no rounded end points)."""
+    return all(b.contains_interior(a) for a, b in zip(inner, outer))
 
 
 def _point_box(system: PoseSystem, x: Sequence[arb], u: Sequence[arb], bits: int = 0) -> list[arb] | None:
