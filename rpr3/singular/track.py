@@ -409,7 +409,7 @@ def _fold_point(system: PoseSystem, piece: Piece, x: list[arb], lam: float) -> t
             + (arb_mat([[int(i == j) for j in range(3)] for i in range(3)]) - y * jac(box))
             * arb_mat([[b - w] for b, w in zip(box, m)])
         )
-        if all(bool(k[i, 0].lower() > box[i].lower() and k[i, 0].upper() < box[i].upper()) for i in range(3)):
+        if _inside([k[i, 0] for i in range(3)], box):
             tight = 2.0 ** (-ctx.prec // 3)  # the Newton point is far closer to the fold than the proven box
             return arb(m[0], tight), arb(m[1], tight), arb(m[2], tight)
     return None
