@@ -159,10 +159,15 @@ def table(rounds: int = ROUNDS, n: int = 10**6) -> dict[str, dict]:
     return {name: measure(geometry, n=n, rounds=rounds) for name, geometry in GEOMETRIES.items()}
 
 
+#: Column headings short enough for the book's column (the routes keep their names in the JSON).
+_SHORT = {"count_batch, out=": "count, out=", "count_batch, fresh": "count, fresh", "solve_batch, out=": "solve, out="}
+
+
 def markdown(result: dict[str, dict]) -> list[str]:
     """The table as Markdown lines (thousands of triples/s, ``best / median``; ratios of medians to the peer)."""
     out = [
-        "| geometry | re-solved rows | " + " | ".join(ROUTES) + " | count_batch, out= / numpy | numpy wrong | load |",
+        "| geometry | re-solved rows | " + " | ".join(_SHORT.get(k, k) for k in ROUTES)
+        + " | count, out= / numpy | numpy wrong | load |",
         "|---" * (len(ROUTES) + 5) + "|",
     ]
     for name, r in result.items():
