@@ -524,7 +524,7 @@ def cayley_circle_roots(P: fmpq_poly, m: int) -> list[CircleRoot]:
     """The distinct circle roots of ``f`` from its rational Cayley form ``P`` (:func:`cayley_real_form`), by argument.
 
     The real roots of ``P`` with their exact multiplicities, isolated by Sturm
-    sequences in rational arithmetic (:func:`real_root_intervals`: arb's complex
+    sequences in rational arithmetic (``real_root_intervals``: arb's complex
     isolation of :mod:`rpr3.certify.isolate` slows down by orders of magnitude on
     the Cayley forms of designs whose lengths span hundreds of orders), and
     ``t = 1`` with multiplicity ``m``, the degree lost to the Cayley form.
