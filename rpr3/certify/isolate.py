@@ -16,7 +16,7 @@ from flint import acb, arb, fmpq, fmpq_poly, fmpz, fmpz_poly
 
 from ..errors import CertificationError
 
-__all__ = ["excludes_zero", "refine_root", "real_roots"]
+__all__ = ["exact_midpoint", "excludes_zero", "refine_root", "real_roots"]
 
 
 def excludes_zero(x: arb) -> bool:
@@ -30,8 +30,15 @@ def excludes_zero(x: arb) -> bool:
     return bool(x > 0 or x < 0)
 
 
-def _exact(x: object) -> fmpq:
-    """An exact arb (a ball endpoint) as a rational."""
+def exact_midpoint(x: object) -> fmpq:
+    """The midpoint of the arb ``x`` as an exact rational (a dyadic number).
+
+    Examples
+    --------
+    >>> from flint import arb
+    >>> exact_midpoint(arb("0.375 +/- 0.1"))
+    3/8
+    """
     man, exp = x.mid().man_exp()  # type: ignore[attr-defined]
     return fmpq(man) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(man, fmpz(2) ** int(-exp))
 
@@ -90,7 +97,10 @@ def real_roots(poly: fmpq_poly, *, bits: int = 60, positive: bool = False) -> li
     balls = [r for r, _ in cast("list[tuple[acb, int]]", num.complex_roots())]
     # from the exact midpoint and radius: arb's lower() and upper() round to the working
     # precision, which can merge the spans of two roots closer than 2**-53 (relative)
-    spans = [(_exact(r.real.mid()) - _exact(r.real.rad()), _exact(r.real.mid()) + _exact(r.real.rad())) for r in balls]
+    spans = []
+    for r in balls:
+        mid, rad = exact_midpoint(r.real.mid()), exact_midpoint(r.real.rad())
+        spans.append((mid - rad, mid + rad))
     out = []
     for k, r in enumerate(balls):
         if r.imag != 0 or (positive and not r.real > 0):

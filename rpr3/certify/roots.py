@@ -47,6 +47,7 @@ from ..algebra.pair import GaussPair
 from ..core.angles import normalize_degrees
 from ..core.convert import fmpq_to_fraction, qi_to_acb
 from ..errors import CertificationError, InputError, InvariantError
+from .isolate import exact_midpoint
 
 __all__ = [
     "START_PREC",
@@ -489,7 +490,7 @@ def _refine(sqf: fmpq_poly, lo: fmpq, hi: fmpq, bits: int) -> tuple[fmpq, fmpq]:
             # (float comparisons of midpoints: this only proposes; the exact signs below decide)
             if abs(float(step)) <= abs(float(x)) * 2.0 ** (-bits - 2):
                 break
-        guess = _exact(x) if x.is_finite() else None
+        guess = exact_midpoint(x) if x.is_finite() else None
     finally:
         ctx.prec = saved
     if guess is not None and lo < guess < hi:
@@ -512,12 +513,6 @@ def _refine(sqf: fmpq_poly, lo: fmpq, hi: fmpq, bits: int) -> tuple[fmpq, fmpq]:
         else:
             lo = mid
     return lo, hi
-
-
-def _exact(x: arb) -> fmpq:
-    """The midpoint of ``x`` as an exact rational (a dyadic number)."""
-    man, exp = x.mid().man_exp()
-    return fmpq(int(man)) * fmpq(2) ** int(exp) if exp >= 0 else fmpq(int(man), 2 ** int(-exp))
 
 
 def cayley_circle_roots(P: fmpq_poly, m: int) -> list[CircleRoot]:
