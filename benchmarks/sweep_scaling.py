@@ -1,15 +1,15 @@
-"""Sweep scaling: one sweep serially, on one local worker and on two, in interleaved rounds.
+"""Sweep scaling: one ``rpr3 sweep`` command serially, on one local worker and on two, in interleaved rounds.
 
-The sweep (``SPEC``: 256 designs of the platform joint ``c`` around the
-six-mode design, shares and max modes on a 300 x 300 leg grid, 16 chunks)
-runs for about a minute serially on this machine.  Each round runs it
-serially (``workers=0``, in this process, the compiled kernel already
-loaded), on a ``LocalCluster`` of one worker process and of two (cluster
-start-up and the workers' kernel loading included: what a user waits for);
-the rounds are interleaved so that a change of the machine's load hits every
-configuration alike.  The load average is recorded before and after, and the
-tables are checked equal.  Results go to ``benchmarks/sweep_results.md`` and
-``.json``.
+The sweep (``ARGS``: 400 designs of the platform joint ``c`` around the
+six-mode design, shares and max modes on a 300 x 300 leg grid, 24 chunks)
+runs for about a minute serially on this machine.  Each round runs the
+command as a new process, serially (``--workers 0``), on a ``LocalCluster``
+of one worker process and of two: the interpreter's start, the imports, the
+cluster's start and the workers' kernel loading are all included (what a user
+waits for).  The rounds are interleaved so that a change of the machine's load
+hits every configuration alike.  The load average is recorded before and
+after, and the tables are checked equal.  Results go to
+``benchmarks/sweep_results.md`` and ``.json``.
 
 Run: ``python benchmarks/sweep_scaling.py [--rounds R]``.
 """
@@ -22,13 +22,14 @@ import os
 import pathlib
 import platform
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
 
-from rpr3.numeric.family import platform_c_family
-from rpr3.numeric.sweep import LegGrid, SweepSpec, compute_chunk, sweep
-
 HERE = pathlib.Path(__file__).parent
-SPEC = SweepSpec(platform_c_family("six-mode", (11, 15), (14, 18), 16), LegGrid(15, (12, 20), (12, 20), 300))
+ARGS = ["--geometry", "six-mode", "--re", "11", "15", "--im", "14", "18", "--k", "20",
+        "--sa", "15", "--sb-range", "12", "20", "--sc-range", "12", "20", "--n", "300"]
 CONFIGS = {"serial": 0, "1 worker": 1, "2 workers": 2}
 
 
@@ -36,23 +37,33 @@ def load() -> str:
     return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
+def run(workers: int, out: pathlib.Path) -> tuple[float, str]:
+    """Seconds the command takes, and the table it writes."""
+    command = [sys.executable, "-m", "rpr3", "sweep", *ARGS, "--workers", str(workers), "--out", str(out), "--json"]
+    started = time.perf_counter()
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - started, out.read_text()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=2)
     args = parser.parse_args()
-    compute_chunk(SweepSpec(SPEC.family, SPEC.legs, chunk_size=1), 0)  # the kernel loaded in this process
-    before = load()
-    times: dict[str, list[float]] = {name: [] for name in CONFIGS}
-    reference = None
-    for _ in range(args.rounds):
-        for name, workers in CONFIGS.items():
-            started = time.perf_counter()
-            table = sweep(SPEC, workers=workers, progress=False)
-            times[name].append(time.perf_counter() - started)
-            reference = reference or table.columns
-            if table.columns != reference:
-                raise SystemExit(f"{name}: the table differs from the serial one")
-            print(f"{name}: {times[name][-1]:.1f} s (load {load()})", flush=True)
+    with tempfile.TemporaryDirectory() as scratch:
+        summary = json.loads(subprocess.run([sys.executable, "-m", "rpr3", "sweep", *ARGS, "--workers", "0", "--out",
+                                             f"{scratch}/first.csv", "--json"], check=True, capture_output=True,
+                                            text=True).stdout)  # the kernel's cache filled; the sweep's size
+        before = load()
+        times: dict[str, list[float]] = {name: [] for name in CONFIGS}
+        reference = None
+        for _ in range(args.rounds):
+            for name, workers in CONFIGS.items():
+                seconds, table = run(workers, pathlib.Path(scratch) / f"{workers}.csv")
+                times[name].append(seconds)
+                reference = reference or table
+                if table != reference:
+                    raise SystemExit(f"{name}: the table differs from the serial one")
+                print(f"{name}: {seconds:.1f} s (load {load()})", flush=True)
     after = load()
     best_serial = min(times["serial"])
     rows = [
@@ -66,8 +77,9 @@ def main() -> None:
         for name, t in times.items()
     ]
     result = {
-        "sweep": {"designs": len(SPEC.family), "legs_per_design": SPEC.legs.n**2, "chunks": SPEC.chunks,
-                  "chunk_size": SPEC.chunk_size, "features": list(SPEC.features)},
+        "sweep": {"command": ["rpr3", "sweep", *ARGS], "designs": summary["designs"],
+                  "legs_per_design": summary["legs"]["n"] ** 2, "chunks": summary["chunks"],
+                  "chunk_size": summary["chunk_size"], "features": summary["features"]},
         "rounds": args.rounds,
         "cpus": os.cpu_count(),
         "python": platform.python_version(),
@@ -80,9 +92,10 @@ def main() -> None:
     lines = [
         "# Sweep scaling",
         "",
-        f"{len(SPEC.family)} designs x {SPEC.legs.n**2} legs ({', '.join(SPEC.features)}), {SPEC.chunks} chunks of "
-        f"{SPEC.chunk_size}; {args.rounds} interleaved rounds on {os.cpu_count()} cores; load average "
-        f"(1, 5, 15 min) before {before}, after {after}.",
+        f"`rpr3 sweep {' '.join(ARGS)} --workers W`: {summary['designs']} designs x {summary['legs']['n'] ** 2} legs "
+        f"({', '.join(summary['features'])}), {summary['chunks']} chunks of {summary['chunk_size']}; each run a new "
+        f"process; {args.rounds} interleaved rounds on {os.cpu_count()} cores; load average (1, 5, 15 min) before "
+        f"{before}, after {after}.",
         "",
         "| run | min (s) | median (s) | speed-up (min) | speed-up (median) |",
         "| --- | ---: | ---: | ---: | ---: |",

@@ -71,7 +71,8 @@ def _family(args: argparse.Namespace) -> Family:
 
 def _sweep(args: argparse.Namespace) -> None:
     """Run ``sweep``: check everything, then compute chunk by chunk and write."""
-    from ..numeric.sweep import FEATURES, MAX_LEGS, LegGrid, SweepAborted, SweepSpec, sweep
+    from ..numeric.cluster import SweepAborted
+    from ..numeric.sweep import FEATURES, MAX_LEGS, LegGrid, SweepSpec, sweep
 
     family = _family(args)
     n = integer_option(args.n, "--n", 2, MAX_LEGS)

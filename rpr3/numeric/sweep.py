@@ -44,7 +44,7 @@ size, by default sized from :data:`FEATURES`' cost estimates to run for about
 is one task: a worker imports the compiled kernel once and keeps it for every
 chunk it is given.  :func:`sweep` runs the chunks serially (``workers=0``), on
 a ``dask.distributed.LocalCluster`` of ``workers`` processes, or on a running
-scheduler (``scheduler``); the results are written chunk by chunk into a
+scheduler (``scheduler``) (:mod:`rpr3.numeric.cluster`); the results are written chunk by chunk into a
 Parquet dataset (:mod:`rpr3.numeric.dataset`) as they come, so an interrupted
 sweep resumed with ``resume=True`` computes only the missing chunks, and the
 dataset is the same as an uninterrupted run's.  The chunking depends on the
@@ -65,9 +65,7 @@ import csv
 import importlib
 import io
 import json
-import os
 import sys
-import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -78,7 +76,8 @@ import numpy as np
 from .._version import __version__
 from ..core.geometry import parse_legs
 from ..core.numbers import positive_rational
-from ..errors import CertificationError, InputError, Rpr3Error
+from ..errors import CertificationError, InputError
+from .cluster import open_cluster, run_chunks
 from .dataset import Dataset, arrow_table
 from .family import JOINTS, Family
 from .limits import LEG_RANGE
@@ -92,7 +91,6 @@ __all__ = [
     "LegGrid",
     "SweepSpec",
     "SweepTable",
-    "SweepAborted",
     "available_features",
     "read_sweep",
     "compute_chunk",
@@ -103,10 +101,6 @@ __all__ = [
 MAX_LEGS = 1000
 #: A chunk is sized to run for about this long (seconds, from the cost estimates).
 CHUNK_SECONDS = 10.0
-
-
-class SweepAborted(Rpr3Error):
-    """The cluster failed (workers or scheduler lost); the chunks already written are kept."""
 
 
 @dataclass(frozen=True)
@@ -414,6 +408,14 @@ def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometr
         return None
 
 
+def _task_modules(spec: SweepSpec) -> list[str]:
+    """The modules a task of ``spec`` imports (what a worker is best started with)."""
+    modules = [__name__]
+    if {"shares", "max_modes"} & set(spec.features):
+        modules += [f"{__package__}.batch", "rpr3.certify.counting"]
+    return modules + [FEATURES[f].needs[0] for f in spec.features if FEATURES[f].needs is not None]
+
+
 def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
     """The rows of chunk ``chunk``, as columns (what one task computes).
 
@@ -503,12 +505,6 @@ def read_sweep(path: str) -> SweepTable:
     return SweepTable(description, columns)
 
 
-def _scheduler_error(address: str, timeout: float, err: BaseException) -> InputError:
-    if isinstance(err, (ValueError, TypeError)):
-        return InputError(f"--scheduler {address!r:.80}: not an address such as tcp://host:8786 ({err!s:.80})")
-    return InputError(f"--scheduler {address!r:.80}: no scheduler answered within {timeout:g} s ({type(err).__name__})")
-
-
 def sweep(
     spec: SweepSpec,
     out: str | None = None,
@@ -540,7 +536,7 @@ def sweep(
         Times a chunk whose worker died is tried again elsewhere.
     connect_timeout, worker_timeout : float
         Seconds to reach the scheduler; seconds to wait while the cluster has
-        no worker before giving up with :class:`SweepAborted`.
+        no worker before giving up with :class:`~rpr3.numeric.cluster.SweepAborted`.
     argv : sequence of str, optional
         The command line, logged in the dataset's manifest.
     on_chunk : callable, optional
@@ -553,7 +549,7 @@ def sweep(
 
     Raises
     ------
-    SweepAborted
+    rpr3.numeric.cluster.SweepAborted
         When the workers or the scheduler are lost; the chunks already
         written stay, and ``resume=True`` finishes the sweep.
     """
@@ -561,9 +557,9 @@ def sweep(
     if out is not None:
         store = Dataset(out, json.loads(json.dumps(spec.to_dict())), spec.column_types())
         store.check(resume)
-    client_factory = None
+    open_client = None
     if workers or scheduler is not None:
-        client_factory = _client_factory(workers, scheduler, connect_timeout)
+        open_client = open_cluster(workers, scheduler, timeout=connect_timeout, preload=_task_modules(spec))
     done = store.open(argv or ["rpr3.numeric.sweep.sweep"]) if store is not None else set()
     todo = [k for k in range(spec.chunks) if k not in done]
     parts: dict[int, dict[str, list]] = {}
@@ -583,11 +579,12 @@ def sweep(
     designs = sum(min(spec.chunk_size, len(spec.family) - k * spec.chunk_size) for k in todo)
     bar = tqdm(total=designs, desc="designs", unit="design", file=sys.stderr, disable=not show)
     try:
-        if client_factory is None:
+        if open_client is None:
             for k in todo:
                 keep(k, compute_chunk(spec, k))
         else:
-            _on_dask(spec, todo, client_factory, retries, worker_timeout, keep)
+            with open_client() as client:
+                run_chunks(compute_chunk, spec, todo, client, keep=keep, retries=retries, worker_timeout=worker_timeout)
     finally:
         bar.close()
     if store is not None:
@@ -595,113 +592,3 @@ def sweep(
     names = spec.column_types()
     columns = {name: [v for k in sorted(parts) for v in parts[k][name]] for name in names}
     return SweepTable(json.loads(json.dumps(spec.to_dict())), columns)
-
-
-def _client_factory(workers: int, scheduler: str | None, timeout: float) -> Callable[[], Any]:
-    """A function that opens the Dask client (and the local cluster), checked up front."""
-    try:
-        import distributed
-    except ImportError:
-        raise InputError(
-            "--workers and --scheduler need dask.distributed: pip install 'rpr3-gauss[sweep]' (or --workers 0)"
-        ) from None
-    if scheduler is None:
-        limit = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-        if type(workers) is not int or not 0 <= workers <= limit:
-            raise InputError(
-                f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}"
-            )
-
-        def local() -> Any:
-            import logging
-
-            cluster = distributed.LocalCluster(
-                n_workers=workers,
-                threads_per_worker=1,
-                processes=True,
-                dashboard_address=None,
-                # the scheduler's HTTP server on a free port: the default one may be another cluster's
-                scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-                silence_logs=logging.CRITICAL,
-            )
-            client = distributed.Client(cluster)
-            return client, cluster
-
-        return local
-    client = _connect(distributed, scheduler, timeout)
-
-    def remote() -> Any:
-        return client, None
-
-    return remote
-
-
-def _connect(distributed: Any, address: str, timeout: float) -> Any:
-    """A client of the scheduler at ``address``, or :class:`InputError` within ``timeout`` seconds."""
-    import logging
-
-    # The client logs a failed connection at length before raising: the one error line is ours.
-    logger = logging.getLogger("distributed")
-    level = logger.level
-    logger.setLevel(logging.CRITICAL)
-    try:
-        return distributed.Client(address, timeout=timeout)
-    except Exception as err:  # a bad address (ValueError, TypeError) or no answer (OSError, TimeoutError)
-        raise _scheduler_error(address, timeout, err) from None
-    finally:
-        logger.setLevel(level)
-
-
-def _on_dask(
-    spec: SweepSpec,
-    todo: list[int],
-    client_factory: Callable[[], Any],
-    retries: int,
-    worker_timeout: float,
-    keep: Callable[[int, dict[str, list]], None],
-) -> None:
-    import distributed
-
-    client, cluster = client_factory()
-    try:
-        run = f"{os.getpid()}-{time.time_ns()}"  # task keys unique to this run on a shared scheduler
-        futures = {
-            client.submit(compute_chunk, spec, k, retries=retries, pure=False, key=f"rpr3-sweep-{run}-{k}"): k
-            for k in todo
-        }
-        pending = set(futures)
-        idle_since: float | None = None
-        while pending:
-            try:
-                finished, pending = distributed.wait(pending, timeout=2, return_when="FIRST_COMPLETED")
-            except distributed.TimeoutError:
-                finished = set()
-            except OSError as err:  # the connection closed (CommClosedError is one)
-                raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
-            for future in finished:
-                try:
-                    columns = future.result()
-                except distributed.KilledWorker:
-                    raise SweepAborted(
-                        f"chunk {futures[future]} was on {retries + 1} workers that died; the chunks written are kept"
-                    ) from None
-                except (OSError, distributed.client.FutureCancelledError) as err:
-                    raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
-                keep(futures[future], columns)
-            if finished:
-                idle_since = None
-                continue
-            try:
-                alive = bool(client.nthreads())
-            except OSError as err:
-                raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
-            if alive:
-                idle_since = None
-            elif idle_since is None:
-                idle_since = time.monotonic()
-            elif time.monotonic() - idle_since > worker_timeout:
-                raise SweepAborted(f"the cluster has had no worker for {worker_timeout:g} s")
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
