@@ -9,7 +9,7 @@ from rpr3.paper.transcription import load_paper_values
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Test modules that read the book's sources (book/), which the sdist does not carry.
-NEED_THE_BOOK = {"test_browser.py", "test_explorer_data.py", "test_paper_figures.py"}
+NEED_THE_BOOK = {"test_browser.py", "test_built_book.py", "test_explorer_data.py", "test_paper_figures.py"}
 
 # Tests do not time things: no hypothesis example fails for being slow on a shared machine.
 settings.register_profile("rpr3", deadline=None)
