@@ -147,7 +147,7 @@ sphinx:
     # third-party objects (mostly from type hints) cannot resolve. Ignore
     # those, and only those; references into rpr3 must resolve.
     nitpick_ignore_regex:
-      - ["py:.*", "(sympy|mpmath|numpy|np|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json|os|importlib)(\\..*)?"]
+      - ["py:.*", "(sympy|mpmath|numpy|np|flint|matplotlib|fractions|decimal|typing|collections|pathlib|argparse|json|os|importlib|contextlib)(\\..*)?"]
       - ["py:.*", "(Poly|Expr|Symbol|Rational|GroebnerBasis|Fraction|Path|Sequence|Iterable|Mapping|ndarray|mpc|mpf)"]
       - ["py:.*", "(fmpq|fmpz|fmpq_poly|fmpz_poly|acb|arb|acb_poly|fmpz_mpoly|fmpq_mpoly|fmpz_mpoly_ctx|Figure|Axes|BinaryIO|Any|Callable)"]
       # Names in annotations that autodoc leaves unqualified (postponed evaluation);
