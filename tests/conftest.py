@@ -1,4 +1,5 @@
 import json
+import signal
 from pathlib import Path
 
 import pytest
@@ -10,6 +11,15 @@ from rpr3.paper.transcription import load_paper_values
 ROOT = Path(__file__).resolve().parents[1]
 #: Test modules that read the book's sources (book/), which the sdist does not carry.
 NEED_THE_BOOK = {"test_browser.py", "test_built_book.py", "test_explorer_data.py", "test_paper_figures.py"}
+
+def sigint_as_in_a_terminal() -> None:
+    """``preexec_fn`` of a command a test interrupts: SIGINT handled by default, as in a terminal.
+
+    pytest-xdist's workers ignore SIGINT, and an ignored signal stays ignored
+    across ``exec``: the command would run on as if never interrupted.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
 
 # Tests do not time things: no hypothesis example fails for being slow on a shared machine.
 settings.register_profile("rpr3", deadline=None)

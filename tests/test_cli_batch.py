@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
+from conftest import sigint_as_in_a_terminal
 
 from rpr3.certify.counting import exact_count
 from rpr3.certify.postures import solve
@@ -158,7 +159,7 @@ def test_sigint_exits_130_and_leaves_no_file(tmp_path, command):
             else ["map", "--sa", "2", "--sb-range", "1", "8", "--sc-range", "1", "8", "--n", "2000",
                   "--out", str(tmp_path / "m.csv")])
     proc = subprocess.Popen([sys.executable, "-m", "rpr3", *argv], cwd=tmp_path, env=ENV, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE)
+                            stderr=subprocess.PIPE, preexec_fn=sigint_as_in_a_terminal)
     time.sleep(4)
     assert proc.poll() is None, proc.communicate()
     proc.send_signal(signal.SIGINT)

@@ -9,6 +9,7 @@ import time
 
 import pyarrow.parquet as pq
 import pytest
+from conftest import sigint_as_in_a_terminal
 
 from rpr3.errors import InputError
 from rpr3.numeric.dataset import MANIFEST, METADATA_KEY, Dataset, part_name, read_dataset
@@ -108,7 +109,8 @@ def test_sigint_exits_130_and_leaves_whole_parts(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "rpr3", "sweep", "--re", "11", "15", "--im", "14", "18", "--k", "4",
                              "--geometry", "six-mode", "--sa", "15", "--sb-range", "12", "20", "--sc-range", "12", "20",
                              "--n", "300", "--chunk-size", "1", "--workers", "0", "--out", str(out)],
-                            env=ENV, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            env=ENV, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal)
     for _ in range(1200):
         if out.exists() and parts(out):
             break

@@ -549,7 +549,7 @@ def sweep(
 
     Raises
     ------
-    rpr3.numeric.cluster.SweepAborted
+    ~rpr3.numeric.cluster.SweepAborted
         When the workers or the scheduler are lost; the chunks already
         written stay, and ``resume=True`` finishes the sweep.
     """
