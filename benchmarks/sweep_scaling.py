@@ -6,8 +6,10 @@ runs for about a minute serially on this machine.  Each round runs the
 command as a new process, serially (``--workers 0``), on a ``LocalCluster``
 of one worker process and of two: the interpreter's start, the imports, the
 cluster's start and the workers' kernel loading are all included (what a user
-waits for).  The rounds are interleaved so that a change of the machine's load
-hits every configuration alike.  The load average is recorded before and
+waits for); and, as the machine's own ceiling for two processes, two
+processes started together that each compute half of the chunks with
+``compute_chunk`` (no Dask, no output).  The rounds are interleaved so that
+a change of the machine's load hits every configuration alike.  The load average is recorded before and
 after, and the tables are checked equal.  Results go to
 ``benchmarks/sweep_results.md`` and ``.json``.
 
@@ -31,6 +33,17 @@ HERE = pathlib.Path(__file__).parent
 ARGS = ["--geometry", "six-mode", "--re", "11", "15", "--im", "14", "18", "--k", "20",
         "--sa", "15", "--sb-range", "12", "20", "--sc-range", "12", "20", "--n", "300"]
 CONFIGS = {"serial": 0, "1 worker": 1, "2 workers": 2}
+#: The machine's own ceiling for two processes: each computes half of the chunks (no Dask, no output).
+HALVES = "2 processes, half each"
+HALF = (
+    "import sys\n"
+    "from rpr3.numeric.family import platform_c_family\n"
+    "from rpr3.numeric.sweep import LegGrid, SweepSpec, compute_chunk\n"
+    "spec = SweepSpec(platform_c_family('six-mode', (11, 15), (14, 18), 20), LegGrid(15, (12, 20), (12, 20), 300))\n"
+    "half = (spec.chunks + 1) // 2\n"
+    "for k in range(int(sys.argv[1]) * half, min(spec.chunks, (int(sys.argv[1]) + 1) * half)):\n"
+    "    compute_chunk(spec, k)\n"
+)
 
 
 def load() -> str:
@@ -45,6 +58,15 @@ def run(workers: int, out: pathlib.Path) -> tuple[float, str]:
     return time.perf_counter() - started, out.read_text()
 
 
+def halves() -> float:
+    """Seconds until two processes, started together, have each computed half of the chunks."""
+    started = time.perf_counter()
+    procs = [subprocess.Popen([sys.executable, "-c", HALF, str(i)]) for i in (0, 1)]
+    if any(p.wait() for p in procs):
+        raise SystemExit("a half failed")
+    return time.perf_counter() - started
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=2)
@@ -54,7 +76,7 @@ def main() -> None:
                                              f"{scratch}/first.csv", "--json"], check=True, capture_output=True,
                                             text=True).stdout)  # the kernel's cache filled; the sweep's size
         before = load()
-        times: dict[str, list[float]] = {name: [] for name in CONFIGS}
+        times: dict[str, list[float]] = {name: [] for name in [*CONFIGS, HALVES]}
         reference = None
         for _ in range(args.rounds):
             for name, workers in CONFIGS.items():
@@ -64,6 +86,8 @@ def main() -> None:
                 if table != reference:
                     raise SystemExit(f"{name}: the table differs from the serial one")
                 print(f"{name}: {seconds:.1f} s (load {load()})", flush=True)
+            times[HALVES].append(halves())
+            print(f"{HALVES}: {times[HALVES][-1]:.1f} s (load {load()})", flush=True)
     after = load()
     best_serial = min(times["serial"])
     rows = [

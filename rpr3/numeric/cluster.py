@@ -41,6 +41,7 @@ import multiprocessing
 import os
 import time
 from collections.abc import Callable, Iterator, Sequence
+from multiprocessing import forkserver
 from typing import Any
 
 from ..errors import InputError, Rpr3Error
@@ -89,6 +90,9 @@ def open_cluster(
                 f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}"
             )
 
+        # The fork server starts now: it imports while this process opens the output and the scheduler.
+        start_method = _start_method(preload)
+
         @contextlib.contextmanager
         def local() -> Iterator[Any]:
             import dask
@@ -96,7 +100,7 @@ def open_cluster(
             # Read whenever a worker process starts, so set for the cluster's lifetime. The workers'
             # statistical profiler is off: it wakes every 10 ms and takes the interpreter lock from the
             # task, and a cluster without a dashboard shows no profile.
-            with dask.config.set({**_start_method(preload), "distributed.worker.profile.enabled": False}):
+            with dask.config.set({**start_method, "distributed.worker.profile.enabled": False}):
                 cluster = distributed.LocalCluster(
                     n_workers=workers,
                     threads_per_worker=1,
@@ -124,7 +128,11 @@ def open_cluster(
 
 
 def _start_method(preload: Sequence[str]) -> dict[str, Any]:
-    """Dask's settings for workers forked from a server that has imported ``preload`` (none without one)."""
+    """Dask's settings for workers forked from a server that has imported ``preload`` (none without one).
+
+    The server is started here, so that its imports overlap what this process does until the
+    first worker is forked.
+    """
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return {}
     import dask
@@ -135,6 +143,7 @@ def _start_method(preload: Sequence[str]) -> dict[str, Any]:
         # dask names its own modules for the server on its first call; ours are named after it. A
         # server already running (an earlier cluster of this process) keeps what it imported.
         get_mp_context().set_forkserver_preload(["distributed", *preload])
+    forkserver.ensure_running()
     return setting
 
 
