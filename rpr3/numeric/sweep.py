@@ -413,7 +413,7 @@ def _task_modules(spec: SweepSpec) -> list[str]:
     modules = [__name__]
     if {"shares", "max_modes"} & set(spec.features):
         modules += [f"{__package__}.batch", "rpr3.certify.counting"]
-    return modules + [FEATURES[f].needs[0] for f in spec.features if FEATURES[f].needs is not None]
+    return modules + [needs[0] for f in spec.features if (needs := FEATURES[f].needs) is not None]
 
 
 def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
