@@ -35,11 +35,15 @@ ARGS = ["--geometry", "six-mode", "--re", "11", "15", "--im", "14", "18", "--k",
 CONFIGS = {"serial": 0, "1 worker": 1, "2 workers": 2}
 #: The machine's own ceiling for two processes: each computes half of the chunks (no Dask, no output).
 HALVES = "2 processes, half each"
+#: One half: the sweep the command described in its JSON summary (``argv[2]``), chunks of half ``argv[1]``.
 HALF = (
-    "import sys\n"
-    "from rpr3.numeric.family import platform_c_family\n"
+    "import json, sys\n"
+    "from rpr3.numeric.family import family_from_dict\n"
     "from rpr3.numeric.sweep import LegGrid, SweepSpec, compute_chunk\n"
-    "spec = SweepSpec(platform_c_family('six-mode', (11, 15), (14, 18), 20), LegGrid(15, (12, 20), (12, 20), 300))\n"
+    "run = json.loads(sys.argv[2])\n"
+    "legs = run['legs']\n"
+    "spec = SweepSpec(family_from_dict(run['family']), LegGrid(legs['sa'], legs['sb_range'], legs['sc_range'],"
+    " legs['n']), run['features'], chunk_size=run['chunk_size'])\n"
     "half = (spec.chunks + 1) // 2\n"
     "for k in range(int(sys.argv[1]) * half, min(spec.chunks, (int(sys.argv[1]) + 1) * half)):\n"
     "    compute_chunk(spec, k)\n"
@@ -58,10 +62,10 @@ def run(workers: int, out: pathlib.Path) -> tuple[float, str]:
     return time.perf_counter() - started, out.read_text()
 
 
-def halves() -> float:
+def halves(summary: dict) -> float:
     """Seconds until two processes, started together, have each computed half of the chunks."""
     started = time.perf_counter()
-    procs = [subprocess.Popen([sys.executable, "-c", HALF, str(i)]) for i in (0, 1)]
+    procs = [subprocess.Popen([sys.executable, "-c", HALF, str(i), json.dumps(summary)]) for i in (0, 1)]
     if any(p.wait() for p in procs):
         raise SystemExit("a half failed")
     return time.perf_counter() - started
@@ -86,7 +90,7 @@ def main() -> None:
                 if table != reference:
                     raise SystemExit(f"{name}: the table differs from the serial one")
                 print(f"{name}: {seconds:.1f} s (load {load()})", flush=True)
-            times[HALVES].append(halves())
+            times[HALVES].append(halves(summary))
             print(f"{HALVES}: {times[HALVES][-1]:.1f} s (load {load()})", flush=True)
     after = load()
     best_serial = min(times["serial"])
