@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from sympy import I, Rational
 
 from rpr3.core.geometry import parse_legs
-from rpr3.core.numbers import MAX_DIGITS, QI, InputError, gaussian, positive_rational
+from rpr3.core.numbers import MAX_DIGITS, QI, InputError, gaussian, positive_rational, qi_from_sympy
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -117,3 +117,15 @@ def test_legs_from_numpy_arrays_and_sequences():
 def test_bad_leg_collections_refused(bad):
     with pytest.raises(InputError):
         parse_legs(bad)
+
+
+@pytest.mark.parametrize("text", ["1/2", "__import__('os').system('true')", b"1"])
+def test_qi_from_sympy_reads_no_text(text):
+    """Text goes through the grammar (``gaussian``); the sympy bridge refuses it before sympy sees it."""
+    with pytest.raises(InputError, match="not a Gaussian rational"):
+        qi_from_sympy(text)
+
+
+def test_qi_from_sympy_takes_numbers_and_sympy_values():
+    assert qi_from_sympy(Fraction(1, 3)) == QI(Fraction(1, 3), 0) == qi_from_sympy(Rational(1, 3))
+    assert qi_from_sympy(Rational(1, 2) - 3 * I) == gaussian("1/2 - 3*I")

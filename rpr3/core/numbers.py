@@ -470,7 +470,9 @@ def qi_from_sympy(value: Any) -> QI:
     """
     import sympy
 
-    try:  # strict: a string is refused here, never parsed
+    if isinstance(value, (str, bytes)):  # text is read by the package's grammar, never by sympy
+        raise InputError(f"not a Gaussian rational: {type(value).__name__} (read text with rpr3.core.numbers.gaussian)")
+    try:  # strict: numbers only (int, Fraction, ...), nothing parsed
         expr = value if isinstance(value, sympy.Basic) else sympy.sympify(value, strict=True)
     except sympy.SympifyError:
         raise InputError(f"not a Gaussian rational: {type(value).__name__}") from None
