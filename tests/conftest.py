@@ -1,5 +1,9 @@
+import functools
 import json
+import os
 import signal
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -19,6 +23,33 @@ def sigint_as_in_a_terminal() -> None:
     across ``exec``: the command would run on as if never interrupted.
     """
     signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+#: The user a root test runs commands as, so that permission bits hold.
+NOBODY = 65534
+AS_NOBODY = ["setpriv", f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups"]
+
+
+@functools.cache
+def _nobody_cannot_run_python() -> str | None:
+    done = subprocess.run([*AS_NOBODY, sys.executable, "-c", "import numpy, rpr3"], cwd="/", capture_output=True,
+                          text=True, timeout=120)
+    return done.stderr.strip().splitlines()[-1] if done.returncode else None
+
+
+def require_nobody_can_run_python() -> None:
+    """Fail (in CI) or skip when the user ``nobody`` cannot run this interpreter with rpr3 and numpy.
+
+    A test run as root runs its commands as ``nobody``; a checkout or venv below
+    a private folder (``mktemp -d`` makes them 0700) is out of that user's
+    reach, and the command would fail on its imports, not on what is tested.
+    """
+    reason = _nobody_cannot_run_python()
+    if reason:
+        message = f"user nobody cannot import rpr3 with {sys.executable} ({reason}): clone into a folder every user can enter"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
 
 
 # Tests do not time things: no hypothesis example fails for being slow on a shared machine.

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import jsonschema
 import pytest
+from conftest import AS_NOBODY, require_nobody_can_run_python
 
 from rpr3.cli import main
 from rpr3.core.numbers import MAX_DIGITS
@@ -273,11 +274,13 @@ def test_a_read_only_folder_is_refused_before_the_work():
     import sys
     import tempfile
 
+    if os.geteuid() == 0:
+        require_nobody_can_run_python()
     folder = Path(tempfile.mkdtemp(prefix="rpr3-ro-"))
     (folder / "legs.csv").write_text("s_a,s_b,s_c\n2,3,4\n")
     try:
         folder.chmod(0o555)
-        user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] if os.geteuid() == 0 else []
+        user = AS_NOBODY if os.geteuid() == 0 else []
         env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
         for argv in ([*MAP, "--out", str(folder / "m.csv")], ["batch", "--in", str(folder / "legs.csv"), "--out", str(folder / "r.csv")]):
             done = subprocess.run([*user, sys.executable, "-m", "rpr3", *argv], capture_output=True, text=True,

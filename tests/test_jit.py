@@ -14,12 +14,12 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from conftest import AS_NOBODY, NOBODY, require_nobody_can_run_python
 
 import rpr3
 from rpr3.numeric.jit import SHIPPED
 
 PACKAGE = Path(rpr3.__file__).resolve().parent
-NOBODY = 65534
 AS_OTHER_USER = os.geteuid() == 0
 PROBE = (
     "import json; from rpr3.numeric.batch import count_batch, solve_batch; from rpr3.numeric import kernel\n"
@@ -52,6 +52,8 @@ def _writable(path: Path) -> None:
 @pytest.fixture
 def install():
     """``(site, home)``: a copy of the package without any compiled cache, in a folder every user can enter."""
+    if AS_OTHER_USER:
+        require_nobody_can_run_python()
     root = Path(tempfile.mkdtemp(prefix="rpr3-readonly-"))
     root.chmod(0o755)
     site, home = root / "site", root / "home"
@@ -65,7 +67,7 @@ def install():
 def _run(site: Path, home: Path) -> tuple[dict, str]:
     env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "XDG_CACHE_HOME", "PYTHONPATH")}
     env.update(HOME=str(home), PYTHONPATH=str(site), PYTHONDONTWRITEBYTECODE="1")
-    user = ["setpriv", f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups"] if AS_OTHER_USER else []
+    user = AS_NOBODY if AS_OTHER_USER else []
     done = subprocess.run([*user, sys.executable, "-c", PROBE], cwd=site.parent, env=env, capture_output=True,
                           text=True, timeout=600)
     assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr[-2000:]
