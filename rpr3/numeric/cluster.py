@@ -15,8 +15,9 @@ same time on the same cores.  A local cluster made here starts its workers
 platform has it: one single-threaded server process imports those modules
 once and forks every worker from itself, so a fork never copies a process
 that runs other threads.  Where there is no fork server (Windows), workers
-are spawned.  Their statistical profiler is off (there is no dashboard to
-show it, and it interrupts the tasks a hundred times a second).
+are spawned.  Dask's periodic housekeeping, which feeds a dashboard a local
+cluster does not have, is made rare (:data:`QUIET`): the statistical
+profiler alone interrupts a task a hundred times a second.
 
 Examples
 --------
@@ -46,7 +47,7 @@ from typing import Any
 
 from ..errors import InputError, Rpr3Error
 
-__all__ = ["SweepAborted", "open_cluster", "run_chunks"]
+__all__ = ["QUIET", "SweepAborted", "open_cluster", "run_chunks"]
 
 
 class SweepAborted(Rpr3Error):
@@ -97,10 +98,8 @@ def open_cluster(
         def local() -> Iterator[Any]:
             import dask
 
-            # Read whenever a worker process starts, so set for the cluster's lifetime. The workers'
-            # statistical profiler is off: it wakes every 10 ms and takes the interpreter lock from the
-            # task, and a cluster without a dashboard shows no profile.
-            with dask.config.set({**start_method, "distributed.worker.profile.enabled": False}):
+            # Read whenever a worker process starts, so set for the cluster's lifetime.
+            with dask.config.set({**start_method, **QUIET}):
                 cluster = distributed.LocalCluster(
                     n_workers=workers,
                     threads_per_worker=1,
@@ -125,6 +124,21 @@ def open_cluster(
             yield client
 
     return remote
+
+
+#: Dask settings of a local cluster: its periodic housekeeping made rare.  Each of these callbacks
+#: runs on an event loop that takes the interpreter lock from a worker's task (or, in this process,
+#: from the scheduler), and a local cluster has no dashboard to show what they measure: the
+#: statistical profiler (every 10 ms), the event-loop watchdog (20 ms), the memory monitor (100 ms;
+#: a chunk's memory is small and flat), the system monitor (500 ms), and work stealing (100 ms;
+#: the scheduler hands equal chunks to workers as they free up).
+QUIET: dict[str, Any] = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.memory.monitor-interval": "2s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.scheduler.work-stealing": False,
+}
 
 
 def _start_method(preload: Sequence[str]) -> dict[str, Any]:
