@@ -14,7 +14,8 @@ proven boxes of the posture at ``lam_0`` and at ``lam_1`` (point Krawczyk tests)
 lie inside ``X``.  The posture is then a continuous function of the parameter
 inside the tube, no other posture comes into it, and the smallest ``|det J|``
 over the tube bounds how far it stayed from a singular posture.  Steps grow
-after a success and halve after a failure.
+after a success and halve after a failure.  The Krawczyk tests and their
+boxes are those of :mod:`rpr3.singular.boxes`.
 
 **A meeting.**  When steps shrink below ``2**-30`` of a piece, the posture is
 approaching a fold: a Krawczyk test on ``(u_b - s_b(lam)**2, u_c - s_c(lam)**2,
@@ -48,7 +49,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
 
-from flint import arb, arb_mat, ctx
+from flint import arb, ctx
 
 from ..core.angles import ball_degrees
 from ..core.convert import fmpq_to_fraction, fraction_to_fmpq
@@ -56,9 +57,19 @@ from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
+from .boxes import (
+    ball_box,
+    box_inside,
+    fold_box,
+    leg_jacobian,
+    leg_krawczyk,
+    leg_newton,
+    midpoint_matrix,
+    posture_box,
+    same_turn,
+)
 from .paths import LegPath, Piece
 from .pose import PoseSystem, pose_system
-from .trig import Powers
 
 __all__ = ["Meeting", "CarriedPosture", "Track", "track_path", "track_loop", "MAX_SAMPLES"]
 
@@ -191,89 +202,6 @@ class Track:
         }
 
 
-# --- the leg equations in ball arithmetic ----------------------------------------------------
-
-
-def _values(system: PoseSystem, x: Sequence[arb], u: Sequence[arb]) -> list[arb]:
-    pw = Powers(x[0], x[1], 1)
-    return [f.at(pw) - v for f, v in zip(system.legs, u)]
-
-
-def _jacobian(system: PoseSystem, x: Sequence[arb]) -> arb_mat:
-    pw = Powers(x[0], x[1], 1)
-    j = [f.at(pw) for f in system.jacobian]
-    return arb_mat([[j[0], j[1]], [j[2], j[3]]])
-
-
-def _mid(m: arb_mat) -> arb_mat:
-    return arb_mat([[m[i, j].mid() for j in range(m.ncols())] for i in range(m.nrows())])
-
-
-def _newton(system: PoseSystem, x: Sequence[arb], u: Sequence[arb], steps: int = 40) -> list[arb] | None:
-    """Newton's method on midpoints for ``F(x) = u`` (a guess for the proofs; nothing decided from it)."""
-    x = [v.mid() for v in x]
-    u = [v.mid() for v in u]
-    tiny = 2.0 ** (-ctx.prec + 20)
-    for _ in range(steps):
-        f = arb_mat([[v.mid()] for v in _values(system, x, u)])
-        try:
-            step = _mid(_jacobian(system, x)).solve(f)
-        except ZeroDivisionError:
-            return None
-        x = [(x[i] - step[i, 0]).mid() for i in range(2)]
-        size = max(abs(float(step[i, 0].mid())) for i in range(2))
-        if not math.isfinite(size) or size > 4:
-            return None
-        if size <= tiny:
-            return x
-    return x
-
-
-def _krawczyk(system: PoseSystem, centre: Sequence[arb], radius: Sequence[float], u: Sequence[arb]) -> float | None:
-    """Prove one solution of ``F(x) = u`` in ``centre +/- radius`` for every ``u`` of the balls; None if not proven.
-
-    Returns a proven lower bound of ``|det J|`` over the box: with ``Y`` the
-    inverse of the midpoint Jacobian, ``det J(x) = det(Y J(x)) / det Y``, and
-    ``det(Y J(x))`` is enclosed over the whole box (``Y J(box)`` is close to ``I``).
-    """
-    m = [v.mid() for v in centre]
-    box = [arb(v, r) for v, r in zip(m, radius)]
-    try:
-        y = _mid(_mid(_jacobian(system, m)).inv())
-    except ZeroDivisionError:
-        return None
-    fm = arb_mat([[v] for v in _values(system, m, u)])
-    e = arb_mat([[1, 0], [0, 1]]) - y * _jacobian(system, box)
-    k = arb_mat([[v] for v in m]) - y * fm + e * arb_mat([[b - v] for b, v in zip(box, m)])
-    if not _inside([k[0, 0], k[1, 0]], box):
-        return None
-    near_one = (1 - e[0, 0]) * (1 - e[1, 1]) - e[0, 1] * e[1, 0]
-    det_y = (y[0, 0] * y[1, 1] - y[0, 1] * y[1, 0]).abs_upper()
-    return float((near_one.abs_lower() / det_y).lower())
-
-
-def _same_turn(box: Sequence[arb], reference: Sequence[arb]) -> list[arb]:
-    """``box`` moved by whole turns (exactly) to the branch of the angles of ``reference``."""
-    two_pi = 2 * arb.pi()
-    turns = [round(float((r.mid() - b.mid()) / two_pi)) for b, r in zip(box, reference)]
-    return [b + k * two_pi for b, k in zip(box, turns)]
-
-
-def _box(centre: Sequence[arb], radius: Sequence[float]) -> list[arb]:
-    return [arb(v.mid(), r) for v, r in zip(centre, radius)]
-
-
-def _inside(inner: Sequence[arb], outer: Sequence[arb]) -> bool:
-    """Each ball of ``inner`` in the interior of ``outer``'s, decided exactly by arb (no rounded end points)."""
-    return all(b.contains_interior(a) for a, b in zip(inner, outer))
-
-
-def _point_box(system: PoseSystem, x: Sequence[arb], u: Sequence[arb], bits: int = 0) -> list[arb] | None:
-    """A box around ``x`` (radius ``2**-bits``, default half the precision) proven to hold one solution of ``F = u``."""
-    r = [2.0 ** -(bits or ctx.prec // 2)] * 2
-    return _box(x, r) if _krawczyk(system, x, r, u) is not None else None
-
-
 # --- carrying one posture ------------------------------------------------------------------
 
 
@@ -309,8 +237,8 @@ class _Carrier:
                 out.steps += 1
                 self._record(out, k + lam, x)
                 tick(k + lam)
-        tight = _point_box(self.system, x, self.path.pieces[-1].squares(arb(1)), ctx.prec - 32)
-        if tight is None or not _inside(tight, box):
+        tight = posture_box(self.system, x, self.path.pieces[-1].squares(arb(1)), ctx.prec - 32)
+        if tight is None or not box_inside(tight, box):
             raise CertificationError("the end of a carried posture could not be refined")
         return out, tight
 
@@ -324,10 +252,10 @@ class _Carrier:
     ) -> tuple[list[arb], list[arb]] | None:
         system = self.system
         u1 = piece.squares(arb(nxt))
-        x1 = _newton(system, x, u1)
+        x1 = leg_newton(system, x, u1)
         if x1 is None:
             return None
-        box1 = _point_box(system, x1, u1)
+        box1 = posture_box(system, x1, u1)
         if box1 is None:
             return None
         centre = [((a + b) / 2).mid() for a, b in zip(x, x1)]
@@ -335,17 +263,17 @@ class _Carrier:
         # the tube holds the poses of every leg pair of the ball u (a box, wider than the path's image),
         # which the linearised solve J^-1 (u - u_mid) bounds, and the chord between the two ends
         try:
-            y = _mid(_jacobian(system, centre)).inv()
+            y = midpoint_matrix(leg_jacobian(system, centre)).inv()
         except ZeroDivisionError:
             return None
         spread = [sum(abs(float(y[i, j].mid())) * float(u[j].rad()) for j in range(2)) for i in range(2)]
         chord = [abs(float((b - a).mid())) for a, b in zip(x, x1)]
         tiny = 2.0 ** (-ctx.prec // 3)
         radius = [1.25 * s + 0.6 * c + tiny for s, c in zip(spread, chord)]
-        tube = _box(centre, radius)
-        if not (_inside(box, tube) and _inside(box1, tube)):
+        tube = ball_box(centre, radius)
+        if not (box_inside(box, tube) and box_inside(box1, tube)):
             return None
-        det_lower = _krawczyk(system, centre, radius, u)
+        det_lower = leg_krawczyk(system, centre, radius, u)
         if det_lower is None:
             return None
         out.min_abs_det = min(out.min_abs_det, det_lower)
@@ -354,7 +282,7 @@ class _Carrier:
     def _meet(self, piece: Piece, k: int, x: list[arb], lam: float) -> tuple[Meeting, tuple[arb, arb, arb]]:
         """The certified fold ahead of the posture (module docstring); raises when none can be proven."""
         system = self.system
-        fold = _fold_point(system, piece, x, lam)
+        fold = fold_box(system, piece, x, lam)
         if fold is None:
             raise CertificationError(
                 f"a posture could be carried no further at path parameter {k + lam:.9f} and no fold was proven there"
@@ -364,55 +292,6 @@ class _Carrier:
         return Meeting(
             k + float(where.mid()), float(b.mid()), float(c.mid()), ball_degrees(theta), ball_degrees(alpha)
         ), fold
-
-
-def _fold_point(system: PoseSystem, piece: Piece, x: list[arb], lam: float) -> tuple[arb, arb, arb] | None:
-    """``(theta, alpha, lam)`` balls of the unique regular fold near the posture, by Newton and Krawczyk in 3-D."""
-    pd = (system.det.d_theta(), system.det.d_alpha())
-
-    def f(v: Sequence[arb]) -> list[arb]:
-        pw = Powers(v[0], v[1], 2)
-        u = piece.squares(v[2])
-        return [system.legs[0].at(pw) - u[0], system.legs[1].at(pw) - u[1], system.det.at(pw)]
-
-    def jac(v: Sequence[arb]) -> arb_mat:
-        pw = Powers(v[0], v[1], 2)
-        j = [g.at(pw) for g in system.jacobian]
-        r = piece.rates(v[2])
-        return arb_mat([[j[0], j[1], -r[0]], [j[2], j[3], -r[1]], [pd[0].at(pw), pd[1].at(pw), arb(0)]])
-
-    v = [x[0].mid(), x[1].mid(), arb(lam)]
-    for _ in range(60):
-        try:
-            step = _mid(jac(v)).solve(arb_mat([[w.mid()] for w in f(v)]))
-        except ZeroDivisionError:
-            return None
-        v = [(v[i] - step[i, 0]).mid() for i in range(3)]
-        if max(abs(float(step[i, 0].mid())) for i in range(3)) < 2.0 ** (-ctx.prec + 20):
-            break
-    if not -1e-9 <= float(v[2]) <= 1 + 1e-9:
-        return None
-    reach = [abs(float((v[i] - x[i].mid()).mid())) for i in range(2)] + [abs(float(v[2]) - lam)]
-    for scale in (2.0, 8.0):
-        # one radius for the three coordinates: the lam-width of a fold's box has to hold the
-        # quadratic turn of the solution curve, not only the distance in lam to the last posture
-        radius = [scale * max(*reach, 2.0 ** (-ctx.prec // 3))] * 3
-        m = v
-        box = [arb(w, r) for w, r in zip(m, radius)]
-        try:
-            y = _mid(_mid(jac(m)).inv())
-        except ZeroDivisionError:
-            return None
-        k = (
-            arb_mat([[w] for w in m])
-            - y * arb_mat([[w] for w in f(m)])
-            + (arb_mat([[int(i == j) for j in range(3)] for i in range(3)]) - y * jac(box))
-            * arb_mat([[b - w] for b, w in zip(box, m)])
-        )
-        if _inside([k[i, 0] for i in range(3)], box):
-            tight = 2.0 ** (-ctx.prec // 3)  # the Newton point is far closer to the fold than the proven box
-            return arb(m[0], tight), arb(m[1], tight), arb(m[2], tight)
-    return None
 
 
 # --- the public entry points ---------------------------------------------------------------------
@@ -431,8 +310,8 @@ def _start_postures(system: PoseSystem, legs: tuple[Fraction, Fraction, Fraction
     out = []
     for p in solution.postures:
         guess = [arb(math.radians(p.theta_a)), arb(math.radians(p.alpha))]
-        x = _newton(system, guess, u)
-        box = None if x is None else _point_box(system, x, u)
+        x = leg_newton(system, guess, u)
+        box = None if x is None else posture_box(system, x, u)
         if x is None or box is None:
             raise CertificationError("a start posture could not be refined in pose space")
         out.append((x, box))
@@ -496,7 +375,7 @@ def track_path(
             x, box = starts[i]
             c, end_box = carrier.carry(i, x, box, _ticker(progress, done * n, total))
             if end_box is not None and path.closed:
-                hits = [j for j, b in enumerate(start_boxes) if _inside(_same_turn(end_box, b), b)]
+                hits = [j for j, b in enumerate(start_boxes) if box_inside(same_turn(end_box, b), b)]
                 if len(hits) != 1:
                     raise CertificationError("a carried posture came back to no single start posture")
                 c.end = hits[0]
