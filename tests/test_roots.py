@@ -98,7 +98,7 @@ def test_real_roots_of_polynomials_built_from_them(roots, c, spread):
     from flint import fmpq_poly
 
     from rpr3.certify.isolate import real_roots
-    from rpr3.certify.roots import real_root_count
+    from rpr3.certify.sturm import real_root_count
 
     distinct: dict = {}
     for r, k in roots:
@@ -124,7 +124,7 @@ def test_real_root_count_agrees_with_sympy(coefficients):
     import sympy
     from flint import fmpq_poly
 
-    from rpr3.certify.roots import real_root_count
+    from rpr3.certify.sturm import real_root_count
 
     x = sympy.Symbol("x")
     expected = len(set(sympy.Poly(list(reversed(coefficients)), x).real_roots()))

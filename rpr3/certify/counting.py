@@ -61,10 +61,10 @@ from .roots import (
     cayley_circle_roots,
     cayley_real_form,
     circle_root_count,
-    real_root_count,
     self_inversive_unit,
 )
 from .separating import circle_eliminant
+from .sturm import real_root_count
 
 if TYPE_CHECKING:  # pragma: no cover
     import sympy
