@@ -9,15 +9,8 @@ import rpr3
 from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.errors import CertificationError, InputError
 from rpr3.numeric.family import family_from_dict, platform_c_family
-from rpr3.numeric.sweep import (
-    CHUNK_SECONDS,
-    FEATURES,
-    LegGrid,
-    SweepSpec,
-    available_features,
-    compute_chunk,
-    sweep,
-)
+from rpr3.numeric.features import FEATURES, available_features
+from rpr3.numeric.sweep import CHUNK_SECONDS, LegGrid, SweepSpec, compute_chunk, sweep
 
 LEGS = LegGrid(15, (14, 18), ("29/2", "39/2"), 4)
 

@@ -14,7 +14,8 @@ from conftest import sigint_as_in_a_terminal
 from rpr3.errors import InputError
 from rpr3.numeric.dataset import MANIFEST, METADATA_KEY, Dataset, part_name, read_dataset
 from rpr3.numeric.family import platform_c_family
-from rpr3.numeric.sweep import LegGrid, SweepSpec, read_sweep, sweep
+from rpr3.numeric.sweep import LegGrid, SweepSpec, sweep
+from rpr3.numeric.table import read_sweep
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ENV = {**os.environ, "PYTHONPATH": ROOT}

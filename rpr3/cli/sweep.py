@@ -3,7 +3,7 @@
 ``rpr3 sweep --family FILE`` (or the shorthand ``--re LO HI --im LO HI --k K
 [--geometry G]``: the platform joint ``c`` over a ``K x K`` grid) ``--sa S_A
 --sb-range LO HI --sc-range LO HI --n N --out DIR`` computes the features
-named by ``--features`` (:data:`rpr3.numeric.sweep.FEATURES`) for every
+named by ``--features`` (:data:`rpr3.numeric.features.FEATURES`) for every
 design and writes them, one Parquet file per chunk of designs as each chunk
 finishes, into the dataset folder ``DIR`` (:mod:`rpr3.numeric.dataset`);
 ``--resume`` computes only the chunks missing there.  ``--out F.csv`` writes
@@ -72,7 +72,8 @@ def _family(args: argparse.Namespace) -> Family:
 def _sweep(args: argparse.Namespace) -> None:
     """Run ``sweep``: check everything, then compute chunk by chunk and write."""
     from ..numeric.cluster import SweepAborted
-    from ..numeric.sweep import FEATURES, MAX_LEGS, LegGrid, SweepSpec, sweep
+    from ..numeric.features import FEATURES
+    from ..numeric.sweep import MAX_LEGS, LegGrid, SweepSpec, sweep
 
     family = _family(args)
     n = integer_option(args.n, "--n", 2, MAX_LEGS)

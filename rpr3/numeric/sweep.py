@@ -3,7 +3,8 @@
 A sweep is a :class:`SweepSpec`: a :class:`~rpr3.numeric.family.Family` of
 designs, a :class:`LegGrid` (a fixed ``s_a`` and an ``n x n`` grid of exact
 rational legs ``(s_b, s_c)``), the features to compute and the chunk size.
-Per design, each feature named adds its columns (:data:`FEATURES`):
+Per design, each feature named adds its columns
+(:data:`~rpr3.numeric.features.FEATURES`, the registry of features):
 
 * ``shares``: ``legs_0`` ... ``legs_6`` and ``legs_continuum``, how many legs
   of the grid have that many real postures (exact counts:
@@ -34,12 +35,16 @@ A proven feature is null for a design where its proof stayed undecided, or
 where it is not defined (a design singular at every posture).
 
 A feature whose function the installed :mod:`rpr3.singular` does not provide
-is refused when the sweep is made (:func:`available_features`).  Every row
-also holds the design's index, its parameter values (exact strings) and
-indices, and its six joints (exact strings).
+is refused when the sweep is made
+(:func:`~rpr3.numeric.features.available_features`).  Every row also holds
+the design's index, its parameter values (exact strings) and indices, and its
+six joints (exact strings); :func:`~rpr3.numeric.features.sweep_columns`
+lists the columns in order, and :func:`sweep` returns the rows as a
+:class:`~rpr3.numeric.table.SweepTable`.
 
 **Chunks.**  Designs ``[k c, (k + 1) c)`` form chunk ``k`` (``c`` the chunk
-size, by default sized from :data:`FEATURES`' cost estimates to run for about
+size, by default sized from the cost estimates of
+:data:`~rpr3.numeric.features.FEATURES` to run for about
 :data:`CHUNK_SECONDS` seconds, and at most an eighth of the family).  A chunk
 is one task: a worker imports the compiled kernel once and keeps it for every
 chunk it is given.  :func:`sweep` runs the chunks serially (``workers=0``), on
@@ -61,12 +66,9 @@ Examples
 
 from __future__ import annotations
 
-import csv
-import importlib
-import io
 import json
 import sys
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -78,21 +80,17 @@ from ..core.geometry import parse_legs
 from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
 from .cluster import open_cluster, run_chunks
-from .dataset import Dataset, arrow_table
+from .dataset import Dataset
 from .family import JOINTS, Family
+from .features import DEFAULT_FEATURES, FEATURES, available_features, sweep_columns
 from .limits import LEG_RANGE
+from .table import SweepTable, read_sweep
 
 __all__ = [
-    "FEATURES",
-    "DEFAULT_FEATURES",
     "CHUNK_SECONDS",
     "MAX_LEGS",
-    "Feature",
     "LegGrid",
     "SweepSpec",
-    "SweepTable",
-    "available_features",
-    "read_sweep",
     "compute_chunk",
     "sweep",
 ]
@@ -101,65 +99,6 @@ __all__ = [
 MAX_LEGS = 1000
 #: A chunk is sized to run for about this long (seconds, from the cost estimates).
 CHUNK_SECONDS = 10.0
-
-
-@dataclass(frozen=True)
-class Feature:
-    """A per-design feature: its columns (name -> type) and a rough cost (seconds a design)."""
-
-    columns: Mapping[str, str]
-    cost: Callable[[int], float]
-    #: ``(module, attribute)`` of the :mod:`rpr3.singular` function it needs, if any.
-    needs: tuple[str, str] | None = None
-
-
-_SHARE_COLUMNS = {f"legs_{k}": "int" for k in range(7)} | {"legs_continuum": "int"}
-#: Every feature, by the name the command line uses.
-FEATURES: dict[str, Feature] = {
-    "shares": Feature(_SHARE_COLUMNS | {f"share_{k}": "float" for k in (0, 2, 4, 6)}, lambda n: 0.01 + 3e-6 * n * n),
-    "max_modes": Feature({"max_modes": "int"}, lambda n: 0.01 + 3e-6 * n * n),
-    "cusps": Feature({"cusps": "int"}, lambda n: 1.0, ("rpr3.singular.cusps", "cusps")),
-    "shared_orientations": Feature(
-        {"shared_orientations": "int"}, lambda n: 1.0, ("rpr3.singular.cusps", "shared_orientations")
-    ),
-    "nodes": Feature(
-        {"crunodes": "int", "acnodes": "int", "nodes": "int"}, lambda n: 2.0, ("rpr3.singular.nodes", "nodes")
-    ),
-    "curve_length": Feature(
-        {"curve_length_lo": "float", "curve_length_hi": "float"},
-        lambda n: 5.0,
-        ("rpr3.singular.curve", "SingularCurve.length"),
-    ),
-    "mode_change": Feature({"mode_change_found": "bool"}, lambda n: 20.0, ("rpr3.singular.connect", "connect")),
-}
-#: The features of a sweep that names none.
-DEFAULT_FEATURES = ("shares", "max_modes")
-
-
-def available_features() -> tuple[str, ...]:
-    """The features whose functions the installed package provides.
-
-    Examples
-    --------
-    >>> {"shares", "max_modes", "cusps"} <= set(available_features())
-    True
-    """
-    out = []
-    for name, feature in FEATURES.items():
-        if feature.needs is not None:
-            module, attribute = feature.needs
-            try:
-                target: Any = importlib.import_module(module)
-            except ImportError:
-                continue
-            for part in attribute.split("."):
-                target = getattr(target, part, None)
-            if target is None:
-                continue
-        out.append(name)
-    return tuple(out)
-
-
 
 
 def _kernel_leg(value: Fraction, option: str) -> Fraction:
@@ -295,7 +234,7 @@ class SweepSpec:
         return -(-len(self.family) // self.chunk_size)
 
     def _columns(self) -> list[tuple[str, str]]:
-        return _columns(self.family.names, self.features)
+        return sweep_columns(self.family.names, self.features)
 
     def column_types(self) -> dict[str, str]:
         """Every column of the table, in order, with its type."""
@@ -316,13 +255,6 @@ class SweepSpec:
             "chunk_size": self.chunk_size,
             "designs": len(self.family),
         } | self._start_dict()
-
-
-def _columns(names: Sequence[str], features: Sequence[str]) -> list[tuple[str, str]]:
-    """``(column, type)`` of a sweep with these parameters and features, in order (names may repeat)."""
-    out = [("design", "int"), *((n, "str") for n in names), *((f"{n}_index", "int") for n in names)]
-    out += [(j, "str") for j in JOINTS]
-    return out + [column for f in features for column in FEATURES[f].columns.items()]
 
 
 def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:
@@ -409,7 +341,12 @@ def _mode_change(start: tuple[tuple[Fraction, Fraction, Fraction], int], geometr
 
 
 def _task_modules(spec: SweepSpec) -> list[str]:
-    """The modules a task of ``spec`` imports (what a worker is best started with)."""
+    """The modules a task of ``spec`` imports (what a worker is best started with).
+
+    This module brings what it imports at load time (the feature registry,
+    the table, the family); the others are those its features import on
+    first use.
+    """
     modules = [__name__]
     if {"shares", "max_modes"} & set(spec.features):
         modules += [f"{__package__}.batch", "rpr3.certify.counting"]
@@ -439,70 +376,6 @@ def compute_chunk(spec: SweepSpec, chunk: int) -> dict[str, list]:
         for name in columns:
             columns[name].append(row[name])
     return columns
-
-
-@dataclass(frozen=True)
-class SweepTable:
-    """A sweep's rows as columns (name -> list, in design order), with the sweep's description."""
-
-    description: dict[str, Any]
-    columns: dict[str, list]
-
-    def __len__(self) -> int:
-        return len(self.columns.get("design", ()))
-
-    def to_csv(self) -> str:
-        """CSV text: a first line ``# rpr3 sweep`` and the description as JSON, then the header and rows."""
-        out = io.StringIO()
-        out.write("# rpr3 sweep " + json.dumps(self.description, sort_keys=True) + "\n")
-        writer = csv.writer(out, lineterminator="\n")
-        writer.writerow(self.columns)
-        writer.writerows(zip(*self.columns.values()))
-        return out.getvalue()
-
-    def types(self) -> dict[str, str]:
-        """Each column's type, as the sweep's description defines it."""
-        return dict(_columns(list(self.description["family"]["parameters"]), self.description["features"]))
-
-    def to_arrow(self) -> Any:
-        """The table as a ``pyarrow.Table`` (needs pyarrow), the description in its metadata."""
-        from .dataset import require_pyarrow
-
-        require_pyarrow()
-        return arrow_table(self.columns, self.types(), self.description)
-
-    def to_parquet(self, path: str) -> None:
-        """Write the table as one Parquet file (needs pyarrow), the description in its metadata."""
-        from .dataset import require_pyarrow
-
-        require_pyarrow().write_table(self.to_arrow(), path)
-
-    def grid(self, column: str) -> np.ndarray:
-        """``column`` of a two-parameter family as an array ``[j, i]`` (``i`` the first parameter's index).
-
-        Nulls become NaN.
-        """
-        names = list(self.description["family"]["parameters"])
-        if len(names) != 2:
-            raise InputError(f"a grid needs a family of two parameters, this one has {len(names)}")
-        rows, cols = (self.columns[f"{n}_index"] for n in names[::-1])
-        out = np.full((max(rows) + 1, max(cols) + 1), np.nan)
-        for j, i, v in zip(rows, cols, self.columns[column]):
-            out[j, i] = np.nan if v is None else float(v)
-        return out
-
-    def axis(self, parameter: str) -> np.ndarray:
-        """The values of ``parameter`` by its index, as floats."""
-        pairs = dict(zip(self.columns[f"{parameter}_index"], self.columns[parameter]))
-        return np.array([float(Fraction(pairs[k])) for k in sorted(pairs)])
-
-
-def read_sweep(path: str) -> SweepTable:
-    """The :class:`SweepTable` of a dataset folder written by :func:`sweep`."""
-    from .dataset import read_dataset
-
-    description, columns = read_dataset(path)
-    return SweepTable(description, columns)
 
 
 def sweep(

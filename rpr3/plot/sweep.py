@@ -10,7 +10,8 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
-from ..numeric.sweep import FEATURES, SweepTable
+from ..numeric.features import FEATURES
+from ..numeric.table import SweepTable
 
 __all__ = ["table_figure"]
 
