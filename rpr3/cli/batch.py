@@ -7,7 +7,7 @@ exactly from the legs as given, so every count (and with ``--postures``
 every posture of a re-solved row) is exact.  The output table has the input's
 leg columns as given, ``count`` (``-1``: infinitely many postures) and
 ``resolved``, with ``--postures`` the postures' columns
-(:meth:`rpr3.numeric.batch.BatchSolution.columns`); the geometry and the
+(:meth:`rpr3.numeric.solution.BatchSolution.columns`); the geometry and the
 command line are in its metadata (:mod:`rpr3.cli.tables`).
 """
 
@@ -70,8 +70,9 @@ def _batch(args: argparse.Namespace) -> None:
     chunks = read_legs(args.source, source_format, chunk)
     import numpy as np
 
-    from ..numeric.batch import count_batch_resolved, resolve_rows, solve_batch
+    from ..numeric.batch import count_batch_resolved, solve_batch
     from ..numeric.limits import CONTINUUM, MAX_POSTURES
+    from ..numeric.resolve import resolve_rows
 
     metadata = table_metadata(
         "batch", args.argv, geometry=geometry.to_dict(), postures=args.postures, count_continuum=CONTINUUM
@@ -124,11 +125,11 @@ def _batch(args: argparse.Namespace) -> None:
 
 
 def _counts(legs: Any, count: Any, flags: Any, geometry: Any) -> Any:
-    """A counts-only :class:`~rpr3.numeric.batch.BatchSolution` (no posture arrays)."""
+    """A counts-only :class:`~rpr3.numeric.solution.BatchSolution` (no posture arrays)."""
     import numpy as np
 
-    from ..numeric.batch import BatchSolution
     from ..numeric.limits import CONTINUUM, MAX_POSTURES
+    from ..numeric.solution import BatchSolution
 
     none = np.empty((0, MAX_POSTURES))
     return BatchSolution(

@@ -56,13 +56,14 @@ For a design whose platform is directly congruent to its base
 ``t0`` whatever the legs, and no posture there unless the three legs are
 equal (then a circle of them).  The kernel works on ``t0 S / (t - t0)**2``
 instead (degree two in ``theta``), and triples of equal legs are flagged.
-**Flagged rows are re-solved exactly** on the rational value of the legs'
-decimals (``repr``): counting, by :func:`rpr3.certify.counting.exact_count`;
-solving, by the certified solve :func:`rpr3.certify.postures.solve`, whose
-postures replace the kernel's in that row.  So every count returned is exact,
-every row holds exactly ``count`` postures (none for a continuum, reported as
-:data:`~rpr3.numeric.limits.CONTINUUM`, ``-1``, and in ``continuum``), and a re-solved row's
-postures are certified.
+**Flagged rows are re-solved exactly** (:mod:`rpr3.numeric.resolve`) on the
+rational value of the legs' decimals (``repr``): counting, by
+:func:`rpr3.certify.counting.exact_count`; solving, by the certified solve
+:func:`rpr3.certify.postures.solve`, whose postures replace the kernel's in
+that row.  So every count returned is exact, every row holds exactly
+``count`` postures (none for a continuum, reported as
+:data:`~rpr3.numeric.limits.CONTINUUM`, ``-1``, and in ``continuum``), and a
+re-solved row's postures are certified.
 
 When solving, each root is polished by a bracketed Halley iteration from
 the zero of the quintic Hermite interpolant of ``F`` on its cell.  The posture then
@@ -73,43 +74,39 @@ are ill-conditioned a few Newton steps on all three legs follow.  A posture
 is kept only if its loop-closure residual ``max_k | |O_k - K| - s_k | / s_k``
 is at most ``1e-10`` (a root of ``F`` with no posture flags the triple).
 
-The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`).
+The per-triple work is a compiled kernel (:mod:`rpr3.numeric.kernel`); the
+result is a :class:`~rpr3.numeric.solution.BatchSolution`.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import os
-from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
 from itertools import pairwise
-from typing import Any
 
 import numpy as np
 
 from ..algebra.sextic import LEG_MONOMIALS, congruence_rotation, sextic_tensor
-from ..certify.counting import exact_count
 from ..core.designs import as_geometry
 from ..core.geometry import PAPER_GEOMETRY, Geometry
 from ..core.numbers import gaussian_to_complex
-from ..errors import InputError, require
+from ..errors import InputError
 from .kernel import _solve_kernel
 from .limits import CONTINUUM, LEG_RANGE, MAX_POSTURES
+from .resolve import resolve_flagged, resolve_rows
+from .solution import BatchSolution
 
 __all__ = [
     "GRID",
     "SUBDIVIDE",
     "MAX_DEPTH",
     "LEG_RANGE",
-    "BatchSolution",
     "solve_batch",
     "count_batch",
     "count_batch_resolved",
-    "resolve_flagged",
-    "resolve_rows",
     "compile_kernels",
 ]
 
@@ -237,116 +234,6 @@ def grid_tables(cells: int) -> tuple[np.ndarray, np.ndarray]:
     return points, tabs
 
 
-@dataclass
-class BatchSolution:
-    """Real postures of many leg triples, padded to :data:`~rpr3.numeric.limits.MAX_POSTURES` with NaN.
-
-    Attributes
-    ----------
-    legs : ndarray
-        The ``(N, 3)`` leg lengths.
-    count : ndarray
-        The exact number of real postures of each triple, shape ``(N,)``
-        (``int64``); :data:`~rpr3.numeric.limits.CONTINUUM` (``-1``) for infinitely many.
-    alpha, theta_a, theta_b, theta_c : ndarray
-        Angles in degrees, ``(-180, 180]``, shape ``(N, 6)``, sorted by
-        ``alpha``; NaN past the kernel's count.
-    platform : ndarray
-        ``(O_a, O_b, O_c)`` of each posture (complex), shape ``(N, 6, 3)``.
-    residual : ndarray
-        ``max_k | |O_k - K| - s_k | / s_k``, at most ``1e-10``, shape ``(N, 6)``.
-    resolved : ndarray
-        Booleans, shape ``(N,)``: triples the kernel flagged (see above),
-        re-solved by the certified :func:`~rpr3.certify.postures.solve`: their
-        postures are its certified ones (residual included), ``count`` of them.
-        Every row, re-solved or not, has ``count`` non-NaN postures (none for
-        a continuum).
-    continuum : ndarray
-        Booleans, shape ``(N,)``: ``count == CONTINUUM``.
-    """
-
-    legs: np.ndarray
-    count: np.ndarray
-    alpha: np.ndarray
-    theta_a: np.ndarray
-    theta_b: np.ndarray
-    theta_c: np.ndarray
-    platform: np.ndarray
-    residual: np.ndarray
-    resolved: np.ndarray
-    continuum: np.ndarray
-    geometry: Geometry | None = None
-
-    def columns(self, postures: bool = True) -> dict[str, np.ndarray]:
-        """The result as named columns, one row per triple: the table of :meth:`to_arrow`.
-
-        ``s_a, s_b, s_c`` (the legs), ``count`` (:data:`~rpr3.numeric.limits.CONTINUUM` for
-        infinitely many), ``resolved``, then with ``postures`` for each ``k``
-        of 1..6: ``alpha_k, theta_a_k, theta_b_k, theta_c_k`` (degrees),
-        ``o_a_x_k, o_a_y_k, o_b_x_k, o_b_y_k, o_c_x_k, o_c_y_k`` (the
-        platform joints) and ``residual_k``, NaN past ``count``.
-
-        Examples
-        --------
-        >>> cols = solve_batch([[2, 3.5, 2.5]]).columns()
-        >>> list(cols)[:6], len(cols), cols["alpha_1"].round(2).tolist()
-        (['s_a', 's_b', 's_c', 'count', 'resolved', 'alpha_1'], 71, [-19.18])
-        """
-        out = {"s_a": self.legs[:, 0], "s_b": self.legs[:, 1], "s_c": self.legs[:, 2]}
-        out |= {"count": self.count, "resolved": self.resolved}
-        if postures:
-            if self.alpha.shape[0] != len(self.count):
-                raise InputError("this result holds counts only (count_batch): no posture columns")
-            for k in range(MAX_POSTURES):
-                n = k + 1
-                out |= {f"alpha_{n}": self.alpha[:, k], f"theta_a_{n}": self.theta_a[:, k]}
-                out |= {f"theta_b_{n}": self.theta_b[:, k], f"theta_c_{n}": self.theta_c[:, k]}
-                for j, joint in enumerate("abc"):
-                    out[f"o_{joint}_x_{n}"] = self.platform[:, k, j].real
-                    out[f"o_{joint}_y_{n}"] = self.platform[:, k, j].imag
-                out[f"residual_{n}"] = self.residual[:, k]
-        return out
-
-    def metadata(self) -> dict[str, str]:
-        """What a table of this result records about itself: the geometry and the package version (JSON)."""
-        from .._version import __version__
-
-        geometry = None if self.geometry is None else self.geometry.to_dict()
-        return {"rpr3": json.dumps({"version": __version__, "geometry": geometry, "count_continuum": CONTINUUM})}
-
-    def to_arrow(self, postures: bool = True) -> Any:
-        """A ``pyarrow.Table`` of :meth:`columns`, :meth:`metadata` in its schema (needs pyarrow: the ``data`` extra).
-
-        Examples
-        --------
-        >>> table = solve_batch([[2, 3.5, 2.5], [3.5, 6, 7.5]]).to_arrow(postures=False)
-        >>> table.column_names, table["count"].to_pylist()
-        (['s_a', 's_b', 's_c', 'count', 'resolved'], [2, 4])
-        """
-        pa: Any = require("pyarrow", "Arrow tables", "data")
-        return pa.table(self.columns(postures)).replace_schema_metadata(self.metadata())
-
-    def to_pandas(self, postures: bool = True) -> Any:
-        """A ``pandas.DataFrame`` of :meth:`columns`, :meth:`metadata` in ``attrs`` (needs pandas: the ``data`` extra).
-
-        Examples
-        --------
-        >>> frame = solve_batch([[2, 3.5, 2.5]]).to_pandas()
-        >>> int(frame.loc[0, "count"]), round(float(frame.loc[0, "alpha_2"]), 2)
-        (2, 19.18)
-        """
-        pd: Any = require("pandas", "pandas data frames", "data")
-        frame = pd.DataFrame(self.columns(postures))
-        frame.attrs.update(self.metadata())
-        return frame
-
-    def __repr__(self) -> str:
-        return (
-            f"BatchSolution(N={len(self.count)}, postures={int(self.count[self.count > 0].sum())}, "
-            f"resolved={int(self.resolved.sum())}, continuum={int(self.continuum.sum())})"
-        )
-
-
 def _check_legs(legs: object) -> np.ndarray:
     arr = np.ascontiguousarray(legs, dtype=float)
     if arr.ndim != 2 or arr.shape[1] != 3:
@@ -370,73 +257,6 @@ def _buffer(out: np.ndarray | None, shape: tuple[int, ...], dtype: type, name: s
             f"{name} must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, got {out.dtype} {out.shape}"
         )
     return out
-
-
-def resolve_flagged(legs: np.ndarray, count: np.ndarray, flagged: np.ndarray, geometry: Geometry) -> None:
-    """Overwrite ``count`` on the ``flagged`` rows by the exact count (in place).
-
-    Each flagged row is re-solved by :func:`rpr3.certify.counting.exact_count`
-    on its legs read as the rationals their decimals (``repr``) spell;
-    infinitely many postures become :data:`~rpr3.numeric.limits.CONTINUUM`.
-
-    Examples
-    --------
-    >>> from rpr3.core.designs import TRANSLATION_GEOMETRY
-    >>> count = np.array([2, 2])
-    >>> resolve_flagged(np.array([[5.0, 5.0, 5.0], [2.0, 3.5, 2.5]]), count, np.array([True, True]),
-    ...                 TRANSLATION_GEOMETRY)
-    >>> count.tolist()
-    [-1, 4]
-    """
-    for i in np.flatnonzero(flagged):
-        exact = exact_count([float(x) for x in legs[i]], geometry=geometry)
-        count[i] = CONTINUUM if exact is None else exact
-
-
-def resolve_rows(
-    out: BatchSolution, rows: Sequence[int] | np.ndarray, legs: Sequence[Sequence[object]], geometry: Geometry
-) -> None:
-    """Re-solve ``rows`` of ``out`` exactly from ``legs`` (one exact triple per row), in place.
-
-    With postures (:func:`solve_batch`) each row takes count and postures
-    from the certified :func:`~rpr3.certify.postures.solve` (sorted by
-    ``alpha``, the residual that of the certified joints: rounding only);
-    counts only, the count from :func:`~rpr3.certify.counting.exact_count`.
-    The rows are marked ``resolved``.  :func:`solve_batch` calls it on the
-    rows its kernel flags, with the rationals their decimals spell; a caller
-    whose legs are exact values that no double holds passes those.
-
-    Examples
-    --------
-    >>> sol = solve_batch([[1 / 3, 0.5, 0.5]])
-    >>> resolve_rows(sol, [0], [("1/3", "1/2", "1/2")], PAPER_GEOMETRY)
-    >>> sol.count.tolist(), sol.resolved.tolist()
-    ([0], [True])
-    """
-    from ..certify.postures import solve
-
-    with_postures = out.alpha.shape[0] == len(out.count)
-    base = np.array([gaussian_to_complex(k) for k in geometry.base])
-    for i, exact_legs in zip(rows, legs):
-        out.resolved[i] = True
-        if not with_postures:
-            exact = exact_count(exact_legs, geometry=geometry)
-            out.count[i] = CONTINUUM if exact is None else exact
-            out.continuum[i] = exact is None
-            continue
-        solution = solve(exact_legs, geometry=geometry)
-        postures = sorted(solution.postures, key=lambda p: p.alpha)
-        out.count[i] = CONTINUUM if solution.status == "positive-dimensional" else len(postures)
-        out.continuum[i] = solution.status == "positive-dimensional"
-        for name in ("alpha", "theta_a", "theta_b", "theta_c", "residual"):
-            getattr(out, name)[i] = np.nan
-        out.platform[i] = complex(np.nan, np.nan)
-        lengths = np.array([float(s) for s in solution.legs])
-        for k, p in enumerate(postures):
-            out.alpha[i, k], out.theta_a[i, k], out.theta_b[i, k], out.theta_c[i, k] = p.alpha, *p.angles[:3]
-            joints = np.array(p.platform)
-            out.platform[i, k] = joints
-            out.residual[i, k] = float(np.max(np.abs(np.abs(joints - base) - lengths) / lengths))
 
 
 def _run(
@@ -591,7 +411,8 @@ def count_batch_resolved(
 
     ``exact=False`` skips the re-solve: ``count`` is then the kernel's own on
     the ``resolved`` (flagged) rows and may be wrong there -- a way to time the
-    kernel alone, or to re-solve the flagged rows later with :func:`resolve_flagged`.
+    kernel alone, or to re-solve the flagged rows later with
+    :func:`~rpr3.numeric.resolve.resolve_flagged`.
 
     Examples
     --------
