@@ -49,3 +49,14 @@ def test_a_wrong_import_is_caught() -> None:
         assert not lint_imports(config_filename=str(ROOT / "pyproject.toml"), no_logo=True, cache_dir=None)
     finally:
         bad.unlink()
+
+
+#: A module is one job: past this many lines it is split by job (see the layout in the README).
+MODULE_LINES = 500
+
+
+def test_no_module_is_over_the_line_limit() -> None:
+    package = ROOT / "rpr3"
+    long = {p.relative_to(ROOT).as_posix(): n for p in package.rglob("*.py")
+            if (n := len(p.read_text(encoding="utf-8").splitlines())) > MODULE_LINES}
+    assert not long, f"modules over {MODULE_LINES} lines (split each by job): {long}"
