@@ -2,10 +2,12 @@
 
 import csv
 import json
+import operator
 import os
 import shutil
 import subprocess
 import sys
+import threading
 import time
 
 import jsonschema
@@ -224,11 +226,55 @@ def test_losing_every_worker_is_one_line_and_keeps_the_chunks(cluster, tmp_path)
         time.sleep(0.2)
     for p in procs[1:]:
         p.kill()
-    _, stderr = proc.communicate(timeout=120)
+    try:
+        _, stderr = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+        proc.communicate()
     assert proc.returncode == 1, stderr
     assert stderr.count("error:") == 1 and "Traceback" not in stderr
     assert "no worker for 5 s" in stderr and "finish with --resume" in stderr
     assert 1 <= len(parts(out)) < 16
+
+
+@pytest.mark.slow
+def test_results_left_on_workers_that_died_end_the_run_not_hang_it(cluster):
+    """Chunks finished on workers killed before their results are fetched: SweepAborted within the timeout.
+
+    The client computes such a result again, which without a worker never happens: waiting for it
+    without a bound would hang the sweep (seen as a run that outlived its workers by minutes).
+    """
+    import distributed
+
+    from rpr3.numeric.cluster import SweepAborted, run_chunks
+
+    address, procs = cluster
+    kept: list[int] = []
+    outcome: list[BaseException] = []
+
+    def keep(chunk, value):
+        assert value == chunk
+        kept.append(chunk)
+        if len(kept) == 1:
+            time.sleep(1)  # by now every other chunk has finished, its result still on its worker
+            for p in procs[1:]:
+                p.kill()
+                p.wait()
+
+    def work(client):
+        try:
+            run_chunks(operator.add, 0, range(6), client, keep=keep, worker_timeout=3)
+        except BaseException as err:  # handed to the test's thread
+            outcome.append(err)
+
+    with distributed.Client(address, timeout=30) as client:
+        client.wait_for_workers(2, timeout=60)
+        runner = threading.Thread(target=work, args=(client,), daemon=True)
+        runner.start()
+        runner.join(90)
+        assert not runner.is_alive(), "run_chunks still waits for results no worker holds"
+    assert len(outcome) == 1 and isinstance(outcome[0], SweepAborted), outcome
+    assert "no worker for 3 s" in str(outcome[0]) and len(kept) < 6
 
 
 def test_without_dask_or_pyarrow_the_message_names_the_extra(capsys, tmp_path, monkeypatch):

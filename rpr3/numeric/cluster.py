@@ -181,6 +181,27 @@ def _connect(distributed: Any, address: str, timeout: float) -> Any:
         logger.setLevel(level)
 
 
+class _UnfetchedResultNotice(logging.Filter):
+    """Drops asyncio's report of a result fetch that :func:`run_chunks` stopped waiting for.
+
+    Dask fetches a result in a task that ends in ``AllExit`` when the fetch is given up; asyncio
+    reports such a task, when it is collected (as late as the interpreter's exit), with a traceback
+    on standard error.  The chunk is computed again or the run ends in :class:`SweepAborted`, which
+    says what happened in one line.
+    """
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        from distributed.client import AllExit
+
+        return not (record.exc_info and isinstance(record.exc_info[1], AllExit))
+
+
+def _drop_unfetched_result_notices() -> None:
+    logger = logging.getLogger("asyncio")
+    if not any(isinstance(f, _UnfetchedResultNotice) for f in logger.filters):
+        logger.addFilter(_UnfetchedResultNotice())
+
+
 def run_chunks(
     fn: Callable[[Any, int], Any],
     spec: Any,
@@ -218,6 +239,7 @@ def run_chunks(
     """
     import distributed
 
+    _drop_unfetched_result_notices()
     run = f"{os.getpid()}-{time.time_ns()}"  # task keys unique to this run on a shared scheduler
     futures = {client.submit(fn, spec, k, retries=retries, pure=False, key=f"rpr3-sweep-{run}-{k}"): k for k in todo}
     pending = set(futures)
@@ -229,9 +251,15 @@ def run_chunks(
             finished = set()
         except OSError as err:  # the connection closed (CommClosedError is one)
             raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
+        kept = False
         for future in finished:
             try:
-                result = future.result()
+                # A result still on a worker that has died since is computed again, and without a
+                # worker never: so wait a little, and otherwise in the loop, where no worker is noticed.
+                result = future.result(timeout=2)
+            except distributed.TimeoutError:
+                pending.add(future)
+                continue
             except distributed.KilledWorker:
                 raise SweepAborted(
                     f"chunk {futures[future]} was on {retries + 1} workers that died; the chunks written are kept"
@@ -239,7 +267,8 @@ def run_chunks(
             except (OSError, distributed.client.FutureCancelledError) as err:
                 raise SweepAborted(f"lost the scheduler ({type(err).__name__})") from None
             keep(futures[future], result)
-        if finished:
+            kept = True
+        if kept:
             idle_since = None
             continue
         try:
