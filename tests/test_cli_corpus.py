@@ -35,10 +35,12 @@ BAD_NUMBERS = {
     "hex": "0x10", "two-dots": "1.5.5", "comma": "1,5", "complex": "3+4*I", "imaginary": "2*I", "python": "True",
     "call": "__import__('os')", "power": "2**8", "percent": "50%", "tiny-exponent": f"1e-{MAX_DIGITS + 1}",
 }
-#: Numbers that are valid positive rationals, however odd.
+#: Numbers that are valid positive rationals, however odd.  "many-digits" is past Python's
+#: 4300-digit cap on int(str) and str(int), the limit a conversion could trip over; the work
+#: grows with the square of the digits, so it stays well below MAX_DIGITS (test_numbers reads that).
 ODD_NUMBERS = {
     "decimal": "2.5", "fraction": "7/2", "exponent": "2.5e0", "leading-dot": ".5e1", "padded": " 2.5 ",
-    "long-fraction": "7" * 100 + "/" + "2" * 100, "tiny": "1e-20", "many-digits": "2." + "5" * 10_000,
+    "long-fraction": "7" * 100 + "/" + "2" * 100, "tiny": "1e-20", "many-digits": "2." + "5" * 5_000,
 }
 
 LEG_COMMANDS = ("solve", "basis", "count")
