@@ -37,6 +37,7 @@ rpr3.errors.InputError: --workers must be an integer from 0 to ...
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import logging
 import multiprocessing
 import os
@@ -78,12 +79,8 @@ def open_cluster(
         No dask.distributed, a worker count outside 1 .. the cores of this
         machine, a malformed address or a scheduler that does not answer.
     """
-    try:
-        import distributed
-    except ImportError:
-        raise InputError(
-            "--workers and --scheduler need dask.distributed: pip install 'rpr3-gauss[sweep]' (or --workers 0)"
-        ) from None
+    if importlib.util.find_spec("distributed") is None:
+        raise InputError(_NO_DASK)
     if scheduler is None:
         limit = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
         if type(workers) is not int or not 1 <= workers <= limit:
@@ -91,8 +88,9 @@ def open_cluster(
                 f"--workers must be an integer from 0 to {limit} (the cores of this machine), got {workers!r:.40}"
             )
 
-        # The fork server starts now: it imports while this process opens the output and the scheduler.
+        # The fork server starts first: it imports while this process imports Dask and starts the scheduler.
         start_method = _start_method(preload)
+        distributed = _import_distributed()
 
         @contextlib.contextmanager
         def local() -> Iterator[Any]:
@@ -116,7 +114,7 @@ def open_cluster(
                     cluster.close()
 
         return local
-    client = _connect(distributed, scheduler, timeout)
+    client = _connect(_import_distributed(), scheduler, timeout)
 
     @contextlib.contextmanager
     def remote() -> Iterator[Any]:
@@ -141,24 +139,30 @@ QUIET: dict[str, Any] = {
 }
 
 
+_NO_DASK = "--workers and --scheduler need dask.distributed: pip install 'rpr3-gauss[sweep]' (or --workers 0)"
+
+
+def _import_distributed() -> Any:
+    try:
+        import distributed
+    except ImportError:
+        raise InputError(_NO_DASK) from None
+    return distributed
+
+
 def _start_method(preload: Sequence[str]) -> dict[str, Any]:
     """Dask's settings for workers forked from a server that has imported ``preload`` (none without one).
 
-    The server is started here, so that its imports overlap what this process does until the
-    first worker is forked.
+    The server is started here, before this process imports Dask, so that the two import at once
+    until the first worker is forked.  A server already running (an earlier cluster of this
+    process) keeps what it imported; Dask's own choice of modules for the server, made when it
+    forks the first worker, comes after the start and so changes nothing.
     """
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return {}
-    import dask
-    from distributed.utils import get_mp_context
-
-    setting = {"distributed.worker.multiprocessing-method": "forkserver"}
-    with dask.config.set(setting):
-        # dask names its own modules for the server on its first call; ours are named after it. A
-        # server already running (an earlier cluster of this process) keeps what it imported.
-        get_mp_context().set_forkserver_preload(["distributed", *preload])
+    multiprocessing.get_context("forkserver").set_forkserver_preload(["distributed", *preload])
     forkserver.ensure_running()
-    return setting
+    return {"distributed.worker.multiprocessing-method": "forkserver"}
 
 
 def _scheduler_error(address: str, timeout: float, err: BaseException) -> InputError:
