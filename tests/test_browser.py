@@ -27,7 +27,9 @@ The static checks of the HTML and the PDF are in ``test_built_book.py``. The
 explorer is driven through ``window.rpr3Explorer.solve`` and its inputs and
 compared with ``rpr3.certify.postures.solve`` (``_build/explorer-comparison.json``).
 Screenshots of every page at both widths go to ``_build/screenshots/``
-(``NAME-1280.png``, ``NAME-390.png``).
+(``NAME-1280.png``, ``NAME-390.png``): the first screen of each, or the whole
+page (up to 20,000 px) with ``RPR3_SCREENSHOTS=full`` (a third of the
+survey's time, for pictures no test reads).
 
 Needs ``make book`` first (the test fails, not skips, without the build) and
 Debian's ``chromium`` at /usr/bin/chromium (missing: fail when ``CI`` is set,
@@ -60,6 +62,10 @@ CHROMIUM_ARGS = [
     "--disable-background-networking",
     "--disable-component-update",
     "--disable-sync",
+    # Every request but this machine's goes to a proxy that is not there, so it fails at once in
+    # the browser (the survey still records it), instead of each request going through a Python
+    # route: that doubled the survey's page loads. Chromium never proxies loopback addresses.
+    "--proxy-server=http://127.0.0.1:9",
 ]
 LOCAL_HOSTS = {"127.0.0.1", "localhost"}
 HARMLESS_SCHEMES = {"data", "blob", "about"}
@@ -72,7 +78,9 @@ TIMEOUT_MS = 90_000
 EVENT_LIMIT_MS = 60_000
 
 
-#: Pages taller than this (the API reference) are shot one screen high: a full
+#: Whole pages are shot only when asked: the shots are for a reader of the build, not for a test.
+FULL_SHOTS = os.environ.get("RPR3_SCREENSHOTS") == "full"
+#: Pages taller than this (the API reference) are shot one screen high even then: a full
 #: shot of them takes longer than the rest of the survey.
 FULL_SHOT_MAX_PX = 20_000
 
@@ -80,8 +88,8 @@ FULL_SHOT_MAX_PX = 20_000
 def _shot(page, page_path: str, width: int) -> None:
     SHOTS.mkdir(parents=True, exist_ok=True)
     name = page_path.replace("/", "_").removesuffix(".html") + f"-{width}.png"
-    tall = page.evaluate("() => document.documentElement.scrollHeight") > FULL_SHOT_MAX_PX
-    page.screenshot(path=str(SHOTS / name), full_page=not tall, timeout=TIMEOUT_MS)
+    full = FULL_SHOTS and page.evaluate("() => document.documentElement.scrollHeight") <= FULL_SHOT_MAX_PX
+    page.screenshot(path=str(SHOTS / name), full_page=full, timeout=TIMEOUT_MS)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -374,13 +382,6 @@ def survey(server, browser) -> dict[str, dict]:
     page.set_default_timeout(TIMEOUT_MS)
     seen: dict[str, list[str]] = {"external": [], "failed": [], "js": []}
 
-    def route(r):
-        if _is_local(r.request.url):
-            r.continue_()
-        else:
-            seen["external"].append(r.request.url)
-            r.abort()
-
     def on_response(resp):
         if resp.status >= 400 and _is_local(resp.url) and not resp.url.endswith("/favicon.ico"):
             seen["failed"].append(f"{resp.status} {resp.url}")
@@ -389,7 +390,6 @@ def survey(server, browser) -> dict[str, dict]:
         if _is_local(req.url):
             seen["failed"].append(f"{req.failure} {req.url}")
 
-    context.route("**/*", route)
     page.on("request", lambda req: None if _is_local(req.url) else seen["external"].append(req.url))
     page.on("response", on_response)
     page.on("requestfailed", on_failed)
