@@ -70,8 +70,10 @@ $(STAMP): requirements.txt pyproject.toml
 	  echo "creating $(VENV) with $$base ($$($$base -V 2>&1))"; \
 	  $$base -m venv $(VENV); \
 	fi
-	$(PY) -m pip install --disable-pip-version-check -q -r requirements.txt
-	$(PY) -m pip install --disable-pip-version-check -q -e . --no-deps
+	@# --no-compile: Python compiles a module when it is first imported and keeps the result,
+	@# and most modules of the installed packages are never imported here.
+	$(PY) -m pip install --disable-pip-version-check -q --no-compile -r requirements.txt
+	$(PY) -m pip install --disable-pip-version-check -q --no-compile -e . --no-deps
 	@touch $@
 
 book: $(STAMP)
