@@ -70,10 +70,8 @@ $(STAMP): requirements.txt pyproject.toml
 	  echo "creating $(VENV) with $$base ($$($$base -V 2>&1))"; \
 	  $$base -m venv $(VENV); \
 	fi
-	@# --no-compile: Python compiles a module when it is first imported and keeps the result,
-	@# and most modules of the installed packages are never imported here.
-	$(PY) -m pip install --disable-pip-version-check -q --no-compile -r requirements.txt
-	$(PY) -m pip install --disable-pip-version-check -q --no-compile -e . --no-deps
+	$(PY) -m pip install --disable-pip-version-check -q -r requirements.txt
+	$(PY) -m pip install --disable-pip-version-check -q -e . --no-deps
 	@touch $@
 
 book: $(STAMP)
