@@ -70,6 +70,8 @@ $(STAMP): requirements.txt pyproject.toml
 	  echo "creating $(VENV) with $$base ($$($$base -V 2>&1))"; \
 	  $$base -m venv $(VENV); \
 	fi
+	@# pip byte-compiles every module here, on purpose: where PYTHONDONTWRITEBYTECODE is set (the CI
+	@# machine sets it) nothing compiled at import is kept, and every process would compile again.
 	$(PY) -m pip install --disable-pip-version-check -q -r requirements.txt
 	$(PY) -m pip install --disable-pip-version-check -q -e . --no-deps
 	@touch $@
