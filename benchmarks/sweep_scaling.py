@@ -9,8 +9,8 @@ cluster's start and the workers' kernel loading are all included (what a user
 waits for); and, as the machine's own ceiling for two processes, two
 processes started together that each compute half of the chunks with
 ``compute_chunk`` (no Dask, no output).  The rounds are interleaved so that
-a change of the machine's load hits every configuration alike.  The load average is recorded before and
-after, and the tables are checked equal.  Results go to
+a change of the machine's load hits every configuration alike.  The load
+average is recorded before and after, and the tables are checked equal.  Results go to
 ``benchmarks/sweep_results.md`` and ``.json``.
 
 Run: ``python benchmarks/sweep_scaling.py [--rounds R]``.
@@ -38,12 +38,8 @@ HALVES = "2 processes, half each"
 #: One half: the sweep the command described in its JSON summary (``argv[2]``), chunks of half ``argv[1]``.
 HALF = (
     "import json, sys\n"
-    "from rpr3.numeric.family import family_from_dict\n"
-    "from rpr3.numeric.sweep import LegGrid, SweepSpec, compute_chunk\n"
-    "run = json.loads(sys.argv[2])\n"
-    "legs = run['legs']\n"
-    "spec = SweepSpec(family_from_dict(run['family']), LegGrid(legs['sa'], legs['sb_range'], legs['sc_range'],"
-    " legs['n']), run['features'], chunk_size=run['chunk_size'])\n"
+    "from rpr3.numeric.sweep import compute_chunk, sweep_spec_from_dict\n"
+    "spec = sweep_spec_from_dict(json.loads(sys.argv[2]))\n"
     "half = (spec.chunks + 1) // 2\n"
     "for k in range(int(sys.argv[1]) * half, min(spec.chunks, (int(sys.argv[1]) + 1) * half)):\n"
     "    compute_chunk(spec, k)\n"

@@ -1,5 +1,6 @@
 """Design sweeps (rpr3.numeric.sweep): features against an independent computation, chunks, workers."""
 
+import json
 from fractions import Fraction
 
 import numpy as np
@@ -10,7 +11,7 @@ from rpr3.core.designs import SIX_MODE_GEOMETRY
 from rpr3.errors import CertificationError, InputError
 from rpr3.numeric.family import family_from_dict, platform_c_family
 from rpr3.numeric.features import FEATURES, available_features
-from rpr3.numeric.sweep import CHUNK_SECONDS, LegGrid, SweepSpec, compute_chunk, sweep
+from rpr3.numeric.sweep import CHUNK_SECONDS, LegGrid, SweepSpec, compute_chunk, sweep, sweep_spec_from_dict
 
 LEGS = LegGrid(15, (14, 18), ("29/2", "39/2"), 4)
 
@@ -177,3 +178,16 @@ def test_nodes_and_shared_orientations_are_the_proven_lists():
         assert table.columns["nodes"][d] == len(kinds)
         assert table.columns["shared_orientations"][d] == len(shared_orientations(15, geometry=design.geometry))
     assert table.columns["crunodes"][0] == 6  # the six-mode design's six crunodes at s_a = 15
+
+
+def test_a_spec_comes_back_from_its_description():
+    """``sweep_spec_from_dict`` inverts ``to_dict`` (what a dataset stores), start and chunk size included."""
+    fam = family_from_dict({"base": "general", "parameters": {"x": {"values": ["1", "3/2"]}},
+                            "joints": {"c": {"constant": "0", "x": "1+2*I"}}})
+    spec = SweepSpec(fam, LegGrid(3, (7, 8), (7, 8), 2), ["max_modes"], chunk_size=1)
+    assert sweep_spec_from_dict(json.loads(json.dumps(spec.to_dict()))) == spec
+    if "mode_change" in available_features():
+        moving = SweepSpec(fam, LegGrid(3, (7, 8), (7, 8), 2), ["mode_change"], start=((3, "4347/625", 7), 1))
+        assert sweep_spec_from_dict(moving.to_dict()) == moving
+    with pytest.raises(InputError, match="not the description of a sweep"):
+        sweep_spec_from_dict({"family": fam.to_dict(), "features": ["max_modes"], "chunk_size": 1})

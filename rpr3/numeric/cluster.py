@@ -127,10 +127,10 @@ def open_cluster(
 #: The Dask settings of a local cluster, which make its periodic housekeeping rare.  Each callback
 #: runs on an event loop that takes the interpreter lock from a worker's task (or, in this process,
 #: from the scheduler), and a local cluster has no dashboard to show what they measure (Dask's
-#: default intervals in parentheses): the
-#: statistical profiler (every 10 ms), the event-loop watchdog (20 ms), the memory monitor (100 ms;
-#: a chunk's memory is small and flat), the system monitor (500 ms), and work stealing (100 ms;
-#: the scheduler hands equal chunks to workers as they free up).
+#: default intervals in parentheses): the statistical profiler (every 10 ms), the event-loop
+#: watchdog (20 ms), the memory monitor (100 ms; a chunk's memory is small and flat), the system
+#: monitor (500 ms), and work stealing (100 ms; the scheduler hands equal chunks to workers as
+#: they free up).
 QUIET: dict[str, Any] = {
     "distributed.worker.profile.enabled": False,
     "distributed.admin.tick.interval": "1s",

@@ -68,7 +68,7 @@ from __future__ import annotations
 
 import json
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -81,7 +81,7 @@ from ..core.numbers import positive_rational
 from ..errors import CertificationError, InputError
 from .cluster import open_cluster, run_chunks
 from .dataset import Dataset
-from .family import JOINTS, Family
+from .family import JOINTS, Family, family_from_dict
 from .features import DEFAULT_FEATURES, FEATURES, available_features, sweep_columns
 from .limits import LEG_RANGE
 from .table import SweepTable, read_sweep
@@ -91,6 +91,7 @@ __all__ = [
     "MAX_LEGS",
     "LegGrid",
     "SweepSpec",
+    "sweep_spec_from_dict",
     "compute_chunk",
     "sweep",
 ]
@@ -255,6 +256,34 @@ class SweepSpec:
             "chunk_size": self.chunk_size,
             "designs": len(self.family),
         } | self._start_dict()
+
+
+def sweep_spec_from_dict(data: Mapping[str, Any]) -> SweepSpec:
+    """The :class:`SweepSpec` that :meth:`SweepSpec.to_dict` describes (a dataset's or ``--json``'s description).
+
+    Raises
+    ------
+    InputError
+        For a missing key, or what :class:`SweepSpec` refuses.
+
+    Examples
+    --------
+    >>> from rpr3.numeric.family import platform_c_family
+    >>> spec = SweepSpec(platform_c_family("six-mode", (12, 14), (15, 17), 2), LegGrid(15, (14, 18), (15, 19), 3))
+    >>> sweep_spec_from_dict(spec.to_dict()) == spec
+    True
+    """
+    try:
+        legs, start = data["legs"], data.get("start")
+        return SweepSpec(
+            family_from_dict(data["family"]),
+            LegGrid(legs["sa"], legs["sb_range"], legs["sc_range"], legs["n"]),
+            data["features"],
+            data["chunk_size"],
+            None if start is None else (start["legs"], start["posture"]),
+        )
+    except (KeyError, TypeError) as err:
+        raise InputError(f"not the description of a sweep (no {err!s:.60})") from None
 
 
 def _counts(spec: SweepSpec, geometry: Any, floats: np.ndarray) -> np.ndarray:

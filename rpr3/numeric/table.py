@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
-from .dataset import arrow_table
+from .dataset import arrow_table, read_dataset, require_pyarrow
 from .features import sweep_columns
 
 __all__ = ["SweepTable", "read_sweep"]
@@ -57,15 +57,11 @@ class SweepTable:
 
     def to_arrow(self) -> Any:
         """The table as a ``pyarrow.Table`` (needs pyarrow), the description in its metadata."""
-        from .dataset import require_pyarrow
-
         require_pyarrow()
         return arrow_table(self.columns, self.types(), self.description)
 
     def to_parquet(self, path: str) -> None:
         """Write the table as one Parquet file (needs pyarrow), the description in its metadata."""
-        from .dataset import require_pyarrow
-
         require_pyarrow().write_table(self.to_arrow(), path)
 
     def grid(self, column: str) -> np.ndarray:
@@ -90,7 +86,5 @@ class SweepTable:
 
 def read_sweep(path: str) -> SweepTable:
     """The :class:`SweepTable` of a dataset folder written by :func:`~rpr3.numeric.sweep.sweep`."""
-    from .dataset import read_dataset
-
     description, columns = read_dataset(path)
     return SweepTable(description, columns)
